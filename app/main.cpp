@@ -1,0 +1,94 @@
+// medusa: render (headless frame dump), demo (window) and bench (per-pass GPU times).
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include "app.h"
+#include "engine/shader.h"
+#include "engine/vk_check.h"
+
+using namespace medusa;
+using namespace medusa::app;
+
+namespace {
+
+void add_common(CLI::App& command, CommonOptions& options)
+{
+    command.add_option("--scene", options.scene, "scene file (.json) or a glTF file (.gltf/.glb)");
+    command.add_option("--shot", options.shot, "shot name or index");
+    command.add_option("--device", options.device, "use the Vulkan device whose name contains this");
+    command.add_option("--detail-scale", options.detailScale, "skinDetailScale: 'auto' or a number in (0, 1]");
+    command.add_flag("--validation", options.validation,
+                     "Khronos validation with synchronization validation; any message makes the exit code 3");
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    CLI::App cli{"medusa: the techniques of NVIDIA's 2008 Medusa demo on Vulkan"};
+    cli.require_subcommand(1);
+
+    CommonOptions renderOptions, benchOptions, demoOptions;
+    uint32_t width = 1280, height = 720;
+    std::string out = "frame.png", dumpDir;
+    CLI::App* render = cli.add_subcommand("render", "render one frame headless and write it to an image");
+    add_common(*render, renderOptions);
+    render->add_option("--width", width, "image width")->check(CLI::Range(16u, 8192u));
+    render->add_option("--height", height, "image height")->check(CLI::Range(16u, 8192u));
+    render->add_option("--out", out, "output image (.png or .exr)");
+    render->add_option("--dump-passes", dumpDir, "also write every image each pass wrote, as EXR, into this folder");
+
+    uint32_t benchWidth = 1280, benchHeight = 720;
+    int frames = 30, warmup = 3;
+    std::string json;
+    CLI::App* bench = cli.add_subcommand("bench", "render frames and print per-pass GPU times");
+    add_common(*bench, benchOptions);
+    bench->add_option("--width", benchWidth, "frame width")->check(CLI::Range(16u, 8192u));
+    bench->add_option("--height", benchHeight, "frame height")->check(CLI::Range(16u, 8192u));
+    bench->add_option("--frames", frames, "measured frames")->check(CLI::Range(1, 100000));
+    bench->add_option("--warmup", warmup, "frames rendered before measuring")->check(CLI::Range(0, 100000));
+    bench->add_option("--json", json, "also write the results as JSON to this file");
+
+    int demoFrames = 0;
+    std::string screenshot;
+    CLI::App* demo = cli.add_subcommand("demo", "open a window and render the scene interactively");
+    add_common(*demo, demoOptions);
+    demo->add_option("--frames", demoFrames, "exit after this many frames (0: run until closed)")->check(CLI::Range(0, 1000000));
+    demo->add_option("--screenshot", screenshot, "write the last frame to this image (.png) on exit");
+
+    try {
+        cli.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return cli.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return cli.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::fprintf(stderr, "medusa: %s\n", e.what());
+        std::fprintf(stderr, "Run 'medusa --help' or 'medusa <command> --help' for usage.\n");
+        return kUsage;
+    }
+
+    bool validation = false;
+    try {
+        if (render->parsed()) {
+            validation = renderOptions.validation;
+            return finish(run_render(renderOptions, width, height, out, dumpDir), validation);
+        }
+        if (bench->parsed()) {
+            validation = benchOptions.validation;
+            return finish(run_bench(benchOptions, benchWidth, benchHeight, frames, warmup, json), validation);
+        }
+        validation = demoOptions.validation;
+        return finish(run_demo(demoOptions, demoFrames, screenshot), validation);
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "medusa: %s\n", e.what());
+    } catch (const DeviceError& e) {
+        std::fprintf(stderr, "medusa: %s\n", e.what());
+    } catch (const VulkanError& e) {
+        std::fprintf(stderr, "medusa: Vulkan error: %s\n", e.what());
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "medusa: error: %s\n", e.what());
+    }
+    return finish(kError, validation);
+}

@@ -1,0 +1,630 @@
+#include "frame_graph.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+#include <glm/gtc/packing.hpp>
+
+#include "image_io.h"
+#include "vk_check.h"
+
+namespace medusa {
+
+// ---- PassContext ------------------------------------------------------------------------------
+
+VkImageView PassContext::view(ImageRef image) const { return graph.images_.at(image.index).view; }
+VkImage PassContext::image(ImageRef image) const { return graph.images_.at(image.index).image; }
+const ImageDesc& PassContext::desc(ImageRef image) const { return graph.images_.at(image.index).desc; }
+
+VkDescriptorSet PassContext::allocate_set(VkDescriptorSetLayout layout) const
+{
+    VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    info.descriptorPool = graph.descriptorPool_;
+    info.descriptorSetCount = 1;
+    info.pSetLayouts = &layout;
+    VkDescriptorSet set;
+    VK_CHECK(vkAllocateDescriptorSets(context.device(), &info, &set));
+    return set;
+}
+
+void PassContext::set_viewport(uint32_t width, uint32_t height) const
+{
+    const VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, {width, height}};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
+// ---- PassBuilder ------------------------------------------------------------------------------
+
+PassBuilder& PassBuilder::add(ImageRef image, Use use, LoadOp load, VkClearValue clear)
+{
+    if (!image.valid()) throw std::logic_error("pass '" + graph_.passes_[index_].name + "' declares an invalid image");
+    for (const ImageUse& u : graph_.passes_[index_].uses)
+        if (u.image.index == image.index)
+            throw std::logic_error("pass '" + graph_.passes_[index_].name + "' declares image '" +
+                                   graph_.images_[image.index].name + "' twice");
+    graph_.passes_[index_].uses.push_back({image, use, load, clear});
+    return *this;
+}
+
+PassBuilder& PassBuilder::sample(ImageRef image, Use use) { return add(image, use); }
+PassBuilder& PassBuilder::storage_read(ImageRef image) { return add(image, Use::StorageRead); }
+PassBuilder& PassBuilder::storage_write(ImageRef image) { return add(image, Use::StorageWrite); }
+PassBuilder& PassBuilder::transfer_src(ImageRef image) { return add(image, Use::TransferSrc); }
+PassBuilder& PassBuilder::transfer_dst(ImageRef image) { return add(image, Use::TransferDst); }
+PassBuilder& PassBuilder::depth_read(ImageRef image) { return add(image, Use::DepthRead); }
+
+PassBuilder& PassBuilder::color(ImageRef image, LoadOp load, glm::vec4 clear)
+{
+    VkClearValue value{};
+    std::memcpy(value.color.float32, &clear, sizeof(float) * 4);
+    return add(image, Use::ColorAttachment, load, value);
+}
+
+PassBuilder& PassBuilder::depth(ImageRef image, LoadOp load, float clear)
+{
+    VkClearValue value{};
+    value.depthStencil = {clear, 0};
+    return add(image, Use::DepthAttachment, load, value);
+}
+
+PassBuilder& PassBuilder::record(std::function<void(PassContext&)> fn)
+{
+    graph_.passes_[index_].record = std::move(fn);
+    return *this;
+}
+
+// ---- FrameGraph -------------------------------------------------------------------------------
+
+namespace {
+
+VkImageUsageFlags usage_bit(Use use)
+{
+    switch (use) {
+        case Use::SampledFragment:
+        case Use::SampledVertex:
+        case Use::SampledCompute: return VK_IMAGE_USAGE_SAMPLED_BIT;
+        case Use::StorageRead:
+        case Use::StorageWrite: return VK_IMAGE_USAGE_STORAGE_BIT;
+        case Use::ColorAttachment: return VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+        case Use::DepthAttachment:
+        case Use::DepthRead: return VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+        case Use::TransferSrc: return VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+        case Use::TransferDst: return VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+        case Use::Present: return 0;
+    }
+    return 0;
+}
+
+bool is_attachment(Use use)
+{
+    return use == Use::ColorAttachment || use == Use::DepthAttachment || use == Use::DepthRead;
+}
+
+std::string shape_key(const ImageDesc& d)
+{
+    char key[128];
+    std::snprintf(key, sizeof key, "%d:%ux%u:m%u:l%u:c%d:u%x", d.format, d.width, d.height, d.mipLevels, d.layers,
+                  d.cube ? 1 : 0, d.usage);
+    return key;
+}
+
+VkAttachmentLoadOp load_op(LoadOp op)
+{
+    switch (op) {
+        case LoadOp::Clear: return VK_ATTACHMENT_LOAD_OP_CLEAR;
+        case LoadOp::Load: return VK_ATTACHMENT_LOAD_OP_LOAD;
+        case LoadOp::DontCare: return VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    }
+    return VK_ATTACHMENT_LOAD_OP_LOAD;
+}
+
+constexpr uint32_t kMaxSetsPerFrame = 2048;
+
+}  // namespace
+
+FrameGraph::FrameGraph(Context& context) : context_(context)
+{
+    const VkDescriptorPoolSize sizes[] = {
+        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kMaxSetsPerFrame * 8},
+        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kMaxSetsPerFrame},
+        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, kMaxSetsPerFrame},
+        {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kMaxSetsPerFrame},
+        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kMaxSetsPerFrame},
+    };
+    VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    info.maxSets = kMaxSetsPerFrame;
+    info.poolSizeCount = static_cast<uint32_t>(std::size(sizes));
+    info.pPoolSizes = sizes;
+    VkDescriptorPool pool;
+    VK_CHECK(vkCreateDescriptorPool(context.device(), &info, nullptr, &pool));
+    descriptorPool_ = DescriptorPoolHandle(context.device(), pool);
+}
+
+FrameGraph::~FrameGraph() = default;
+
+void FrameGraph::begin_frame()
+{
+    VK_CHECK(vkResetDescriptorPool(context_.device(), descriptorPool_, 0));
+    images_.clear();
+    passes_.clear();
+    dumps_.clear();
+}
+
+ImageRef FrameGraph::create(const std::string& name, ImageDesc desc)
+{
+    Logical logical;
+    logical.name = name;
+    logical.desc = desc;
+    images_.push_back(std::move(logical));
+    return ImageRef{static_cast<uint32_t>(images_.size() - 1)};
+}
+
+ImageRef FrameGraph::import(const std::string& name, VkImage image, VkImageView view, const ImageDesc& desc,
+                            const ImportOptions& options)
+{
+    Logical logical;
+    logical.name = name;
+    logical.desc = desc;
+    logical.imported = true;
+    logical.image = image;
+    logical.view = view;
+    logical.importOptions = options;
+    images_.push_back(std::move(logical));
+    return ImageRef{static_cast<uint32_t>(images_.size() - 1)};
+}
+
+ImageRef FrameGraph::import(const Image& image, const ImportOptions& options)
+{
+    return import(image.name(), image.get(), image.view(), image.desc(), options);
+}
+
+PassBuilder FrameGraph::add_pass(const std::string& name)
+{
+    passes_.push_back(PassDecl{name, {}, {}, false});
+    return PassBuilder(*this, passes_.size() - 1);
+}
+
+VkRenderPass FrameGraph::compatible_render_pass(const std::vector<VkFormat>& colors, VkFormat depth)
+{
+    PassDecl probe;
+    probe.name = "compatible";
+    // Build a throwaway declaration with the formats; layouts and ops do not affect compatibility.
+    std::vector<Logical> saved = images_;
+    for (VkFormat format : colors) {
+        ImageDesc d;
+        d.format = format;
+        images_.push_back(Logical{"", d});
+        probe.uses.push_back({ImageRef{uint32_t(images_.size() - 1)}, Use::ColorAttachment, LoadOp::Clear, {}});
+    }
+    if (depth != VK_FORMAT_UNDEFINED) {
+        ImageDesc d;
+        d.format = depth;
+        images_.push_back(Logical{"", d});
+        probe.uses.push_back({ImageRef{uint32_t(images_.size() - 1)}, Use::DepthAttachment, LoadOp::Clear, {}});
+    }
+    VkRenderPass pass = render_pass_for(probe);
+    images_ = std::move(saved);
+    return pass;
+}
+
+void FrameGraph::add_dump_passes()
+{
+    std::vector<PassDecl> withDumps;
+    int number = 0;
+    for (PassDecl& pass : passes_) {
+        std::vector<ImageUse> written;
+        for (const ImageUse& use : pass.uses)
+            if (is_write(use.use)) written.push_back(use);
+        const std::string passName = pass.name;
+        withDumps.push_back(std::move(pass));
+        if (written.empty()) {
+            ++number;
+            continue;
+        }
+        PassDecl dump{"dump:" + passName, {}, {}, true};
+        std::vector<std::pair<ImageRef, size_t>> copies;
+        for (const ImageUse& use : written) {
+            const Logical& image = images_[use.image.index];
+            dump.uses.push_back({use.image, Use::TransferSrc, LoadOp::Load, {}});
+            char file[512];
+            std::snprintf(file, sizeof file, "%02d-%s-%s.exr", number, passName.c_str(), image.name.c_str());
+            std::string safe = file;
+            std::replace_if(safe.begin(), safe.end(), [](char c) { return c == '/' || c == ' ' || c == ':'; }, '_');
+            const VkDeviceSize bytes = VkDeviceSize(image.desc.width) * image.desc.height * bytes_per_texel(image.desc.format);
+            dumps_.push_back(Dump{safe, image.desc,
+                                  std::make_unique<Buffer>(context_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true)});
+            copies.emplace_back(use.image, dumps_.size() - 1);
+        }
+        dump.record = [this, copies](PassContext& ctx) {
+            for (auto [image, dumpIndex] : copies) {
+                const ImageDesc& d = ctx.desc(image);
+                VkBufferImageCopy region{};
+                region.imageSubresource = {aspect_of(d.format), 0, 0, 1};
+                region.imageExtent = {d.width, d.height, 1};
+                vkCmdCopyImageToBuffer(ctx.cmd, ctx.image(image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                       dumps_[dumpIndex].buffer->get(), 1, &region);
+            }
+        };
+        withDumps.push_back(std::move(dump));
+        ++number;
+    }
+    passes_ = std::move(withDumps);
+}
+
+void FrameGraph::plan_slots()
+{
+    std::vector<Lifetime> lifetimes(images_.size());
+    std::vector<VkImageUsageFlags> usage(images_.size(), VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+    std::vector<int> first(images_.size(), -1), last(images_.size(), -1);
+    for (int p = 0; p < static_cast<int>(passes_.size()); ++p) {
+        for (const ImageUse& use : passes_[p].uses) {
+            const uint32_t i = use.image.index;
+            const Logical& image = images_[i];
+            if (first[i] < 0 && !image.imported) {
+                const bool writesFresh = is_write(use.use) && use.load != LoadOp::Load;
+                if (!writesFresh)
+                    throw std::logic_error("pass '" + passes_[p].name + "' uses image '" + image.name + "' as " +
+                                           use_name(use.use) + " before any pass writes it");
+            }
+            if (first[i] < 0) first[i] = p;
+            last[i] = p;
+            usage[i] |= usage_bit(use.use);
+        }
+    }
+    std::vector<size_t> transient;
+    std::vector<Lifetime> toAssign;
+    for (size_t i = 0; i < images_.size(); ++i) {
+        if (images_[i].imported || first[i] < 0) continue;  // unused transients get no memory
+        images_[i].desc.usage = usage[i];
+        transient.push_back(i);
+        toAssign.push_back({shape_key(images_[i].desc), first[i], last[i]});
+    }
+    std::vector<std::string> slotKeys;
+    const std::vector<int> slots = assign_slots(toAssign, slotKeys);
+
+    // Map this frame's slots onto pool images of the same shape, creating any that are missing.
+    for (PoolImage& p : pool_) p.usedThisFrame = false;
+    std::vector<int> poolOfSlot(slotKeys.size(), -1);
+    for (size_t s = 0; s < slotKeys.size(); ++s) {
+        for (size_t p = 0; p < pool_.size(); ++p) {
+            if (!pool_[p].usedThisFrame && pool_[p].key == slotKeys[s]) {
+                poolOfSlot[s] = static_cast<int>(p);
+                pool_[p].usedThisFrame = true;
+                break;
+            }
+        }
+        if (poolOfSlot[s] < 0) {
+            const size_t owner = transient[std::find(slots.begin(), slots.end(), int(s)) - slots.begin()];
+            PoolImage p;
+            p.key = slotKeys[s];
+            p.image = std::make_unique<Image>(context_, images_[owner].desc, "pool:" + images_[owner].name);
+            p.usedThisFrame = true;
+            pool_.push_back(std::move(p));
+            poolOfSlot[s] = static_cast<int>(pool_.size() - 1);
+        }
+    }
+    for (size_t t = 0; t < transient.size(); ++t) {
+        Logical& image = images_[transient[t]];
+        image.slot = poolOfSlot[slots[t]];
+        image.image = pool_[image.slot].image->get();
+        image.view = pool_[image.slot].image->view();
+    }
+}
+
+ImageState& FrameGraph::state_of(uint32_t logical)
+{
+    const Logical& image = images_[logical];
+    if (image.slot >= 0) return pool_[image.slot].state;
+    return importedStates_[image.image];
+}
+
+void FrameGraph::record_barriers(VkCommandBuffer cmd, const PassDecl& pass, std::vector<bool>& seen)
+{
+    std::vector<VkImageMemoryBarrier2> barriers;
+    for (const ImageUse& use : pass.uses) {
+        const uint32_t i = use.image.index;
+        const Logical& image = images_[i];
+        ImageState& state = state_of(i);
+        bool discard = false;
+        if (!seen[i]) {
+            seen[i] = true;
+            discard = !image.imported || image.importOptions.discard;
+            if (image.imported && image.importOptions.waitStage != VK_PIPELINE_STAGE_2_NONE) {
+                state = ImageState{};
+                state.writeStages = image.importOptions.waitStage;
+            }
+        }
+        const std::optional<Barrier> b = transition(state, access_for(use.use, use.load == LoadOp::Load), discard);
+        if (!b) continue;
+        VkImageMemoryBarrier2 vb{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+        vb.srcStageMask = b->srcStages;
+        vb.srcAccessMask = b->srcAccess;
+        vb.dstStageMask = b->dstStages;
+        vb.dstAccessMask = b->dstAccess;
+        vb.oldLayout = b->oldLayout;
+        vb.newLayout = b->newLayout;
+        vb.srcQueueFamilyIndex = vb.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        vb.image = image.image;
+        vb.subresourceRange = {aspect_of(image.desc.format), 0, VK_REMAINING_MIP_LEVELS, 0, VK_REMAINING_ARRAY_LAYERS};
+        barriers.push_back(vb);
+    }
+    if (barriers.empty()) return;
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.imageMemoryBarrierCount = static_cast<uint32_t>(barriers.size());
+    dep.pImageMemoryBarriers = barriers.data();
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+VkRenderPass FrameGraph::render_pass_for(const PassDecl& pass)
+{
+    std::vector<VkAttachmentDescription> attachments;
+    std::vector<VkAttachmentReference> colorRefs;
+    VkAttachmentReference depthRef{VK_ATTACHMENT_UNUSED, VK_IMAGE_LAYOUT_UNDEFINED};
+    std::string key;
+    for (const ImageUse& use : pass.uses) {
+        if (!is_attachment(use.use)) continue;
+        const Access access = access_for(use.use);
+        VkAttachmentDescription a{};
+        a.format = images_[use.image.index].desc.format;
+        a.samples = VK_SAMPLE_COUNT_1_BIT;
+        a.loadOp = load_op(use.load);
+        a.storeOp = use.use == Use::DepthRead ? VK_ATTACHMENT_STORE_OP_NONE : VK_ATTACHMENT_STORE_OP_STORE;
+        a.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+        a.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        a.initialLayout = a.finalLayout = access.layout;  // the graph's barriers do every transition
+        const VkAttachmentReference ref{static_cast<uint32_t>(attachments.size()), access.layout};
+        if (use.use == Use::ColorAttachment) colorRefs.push_back(ref);
+        else depthRef = ref;
+        attachments.push_back(a);
+        key += std::to_string(a.format) + "/" + std::to_string(a.loadOp) + "/" + std::to_string(a.storeOp) + "/" +
+               std::to_string(a.initialLayout) + ";";
+    }
+    auto found = renderPasses_.find(key);
+    if (found != renderPasses_.end()) return found->second;
+
+    VkSubpassDescription subpass{};
+    subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+    subpass.colorAttachmentCount = static_cast<uint32_t>(colorRefs.size());
+    subpass.pColorAttachments = colorRefs.data();
+    subpass.pDepthStencilAttachment = depthRef.attachment == VK_ATTACHMENT_UNUSED ? nullptr : &depthRef;
+    VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+    info.attachmentCount = static_cast<uint32_t>(attachments.size());
+    info.pAttachments = attachments.data();
+    info.subpassCount = 1;
+    info.pSubpasses = &subpass;
+    VkRenderPass renderPass;
+    VK_CHECK(vkCreateRenderPass(context_.device(), &info, nullptr, &renderPass));
+    renderPasses_.emplace(key, RenderPassHandle(context_.device(), renderPass));
+    return renderPass;
+}
+
+VkFramebuffer FrameGraph::framebuffer_for(VkRenderPass renderPass, const PassDecl& pass, VkExtent2D extent)
+{
+    std::vector<VkImageView> views;
+    char key[64];
+    std::snprintf(key, sizeof key, "%p:%ux%u", static_cast<void*>(renderPass), extent.width, extent.height);
+    std::string fullKey = key;
+    for (const ImageUse& use : pass.uses) {
+        if (!is_attachment(use.use)) continue;
+        views.push_back(images_[use.image.index].view);
+        std::snprintf(key, sizeof key, ":%p", static_cast<void*>(views.back()));
+        fullKey += key;
+    }
+    auto found = framebuffers_.find(fullKey);
+    if (found != framebuffers_.end()) return found->second;
+    VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+    info.renderPass = renderPass;
+    info.attachmentCount = static_cast<uint32_t>(views.size());
+    info.pAttachments = views.data();
+    info.width = extent.width;
+    info.height = extent.height;
+    info.layers = 1;
+    VkFramebuffer framebuffer;
+    VK_CHECK(vkCreateFramebuffer(context_.device(), &info, nullptr, &framebuffer));
+    framebuffers_.emplace(fullKey, FramebufferHandle(context_.device(), framebuffer));
+    return framebuffer;
+}
+
+void FrameGraph::record_pass(VkCommandBuffer cmd, const PassDecl& pass, uint32_t index)
+{
+    PassContext ctx{cmd, context_, *this};
+    std::vector<VkClearValue> clears;
+    for (const ImageUse& use : pass.uses) {
+        if (!is_attachment(use.use)) continue;
+        const ImageDesc& d = images_[use.image.index].desc;
+        if (ctx.extent.width == 0) ctx.extent = {d.width, d.height};
+        else if (ctx.extent.width != d.width || ctx.extent.height != d.height)
+            throw std::logic_error("pass '" + pass.name + "' has attachments of different sizes");
+        clears.push_back(use.clear);
+    }
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, queries_, 2 * index);
+    if (!clears.empty()) {
+        ctx.renderPass = render_pass_for(pass);
+        VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+        begin.renderPass = ctx.renderPass;
+        begin.framebuffer = framebuffer_for(ctx.renderPass, pass, ctx.extent);
+        begin.renderArea = {{0, 0}, ctx.extent};
+        begin.clearValueCount = static_cast<uint32_t>(clears.size());
+        begin.pClearValues = clears.data();
+        vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+        ctx.set_viewport(ctx.extent.width, ctx.extent.height);
+    }
+    if (pass.record) pass.record(ctx);
+    if (!clears.empty()) vkCmdEndRenderPass(cmd);
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, queries_, 2 * index + 1);
+}
+
+void FrameGraph::execute(VkCommandBuffer cmd)
+{
+    if (dump_) add_dump_passes();
+    plan_slots();
+
+    const uint32_t needed = static_cast<uint32_t>(passes_.size() * 2);
+    if (needed > queryCapacity_) {
+        queries_.reset();
+        VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+        info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+        info.queryCount = std::max(needed, 128u);
+        VkQueryPool pool;
+        VK_CHECK(vkCreateQueryPool(context_.device(), &info, nullptr, &pool));
+        queries_ = QueryPoolHandle(context_.device(), pool);
+        queryCapacity_ = info.queryCount;
+    }
+    vkCmdResetQueryPool(cmd, queries_, 0, queryCapacity_);
+
+    std::vector<bool> seen(images_.size(), false);
+    for (uint32_t p = 0; p < passes_.size(); ++p) {
+        record_barriers(cmd, passes_[p], seen);
+        record_pass(cmd, passes_[p], p);
+    }
+    recordedPasses_ = static_cast<uint32_t>(passes_.size());
+
+    // Leave imported images in the state their owner asked for (e.g. PRESENT_SRC).
+    PassDecl finals{"final", {}, {}, false};
+    for (uint32_t i = 0; i < images_.size(); ++i)
+        if (images_[i].imported && images_[i].importOptions.finalUse && seen[i])
+            finals.uses.push_back({ImageRef{i}, *images_[i].importOptions.finalUse, LoadOp::Load, {}});
+    record_barriers(cmd, finals, seen);
+
+    // Device writes that the host reads after the fence (readbacks, dumps) need a memory barrier
+    // to the host domain; a fence alone does not make them visible.
+    VkMemoryBarrier2 host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+    host.srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    host.srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT;
+    host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+    host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.memoryBarrierCount = 1;
+    dep.pMemoryBarriers = &host;
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+std::vector<PassTiming> FrameGraph::read_timings()
+{
+    std::vector<PassTiming> timings;
+    if (recordedPasses_ == 0) return timings;
+    std::vector<uint64_t> stamps(recordedPasses_ * 2);
+    VK_CHECK(vkGetQueryPoolResults(context_.device(), queries_, 0, recordedPasses_ * 2, stamps.size() * 8,
+                                   stamps.data(), 8, VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    const double period = context_.properties().limits.timestampPeriod;
+    for (uint32_t p = 0; p < recordedPasses_; ++p) {
+        if (passes_[p].dump) continue;
+        timings.push_back({passes_[p].name, double(stamps[2 * p + 1] - stamps[2 * p]) * period * 1e-6});
+    }
+    return timings;
+}
+
+namespace {
+float srgb_to_linear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
+
+ImageData decode_texels(const void* data, const ImageDesc& desc, const std::string& name)
+{
+    ImageData out;
+    out.name = name;
+    out.width = static_cast<int>(desc.width);
+    out.height = static_cast<int>(desc.height);
+    const size_t count = size_t(desc.width) * desc.height;
+    const auto* bytes = static_cast<const uint8_t*>(data);
+    auto half = [&](size_t offset) {
+        uint16_t h;
+        std::memcpy(&h, bytes + offset, 2);
+        return glm::unpackHalf1x16(h);
+    };
+    auto f32 = [&](size_t offset) {
+        float f;
+        std::memcpy(&f, bytes + offset, 4);
+        return f;
+    };
+    switch (desc.format) {
+        case VK_FORMAT_R16G16B16A16_SFLOAT:
+            out.channels = 4;
+            for (size_t i = 0; i < count * 4; ++i) out.pixels.push_back(half(i * 2));
+            break;
+        case VK_FORMAT_R16G16_SFLOAT:
+            out.channels = 3;
+            for (size_t i = 0; i < count; ++i) {
+                out.pixels.push_back(half(i * 4));
+                out.pixels.push_back(half(i * 4 + 2));
+                out.pixels.push_back(0.0f);
+            }
+            break;
+        case VK_FORMAT_R16_SFLOAT:
+            out.channels = 1;
+            for (size_t i = 0; i < count; ++i) out.pixels.push_back(half(i * 2));
+            break;
+        case VK_FORMAT_R32_SFLOAT:
+        case VK_FORMAT_D32_SFLOAT:
+            out.channels = 1;
+            for (size_t i = 0; i < count; ++i) out.pixels.push_back(f32(i * 4));
+            break;
+        case VK_FORMAT_R32G32B32A32_SFLOAT:
+            out.channels = 4;
+            for (size_t i = 0; i < count * 4; ++i) out.pixels.push_back(f32(i * 4));
+            break;
+        case VK_FORMAT_R8G8B8A8_UNORM:
+        case VK_FORMAT_R8G8B8A8_SRGB:
+        case VK_FORMAT_B8G8R8A8_UNORM:
+        case VK_FORMAT_B8G8R8A8_SRGB: {
+            out.channels = 4;
+            const bool srgb = desc.format == VK_FORMAT_R8G8B8A8_SRGB || desc.format == VK_FORMAT_B8G8R8A8_SRGB;
+            const bool bgr = desc.format == VK_FORMAT_B8G8R8A8_UNORM || desc.format == VK_FORMAT_B8G8R8A8_SRGB;
+            for (size_t i = 0; i < count; ++i)
+                for (int c = 0; c < 4; ++c) {
+                    const int src = (bgr && c < 3) ? 2 - c : c;
+                    float v = bytes[i * 4 + src] / 255.0f;
+                    out.pixels.push_back(srgb && c < 3 ? srgb_to_linear(v) : v);
+                }
+            break;
+        }
+        default: throw std::logic_error("dump: unsupported format of image " + name);
+    }
+    return out;
+}
+}  // namespace
+
+void FrameGraph::write_dumps(const std::filesystem::path& directory)
+{
+    std::filesystem::create_directories(directory);
+    for (const Dump& dump : dumps_)
+        write_image(directory / dump.file, decode_texels(dump.buffer->mapped(), dump.desc, dump.file));
+}
+
+VkDeviceSize FrameGraph::transient_bytes() const
+{
+    VkDeviceSize total = 0;
+    for (const PoolImage& p : pool_) total += p.image->bytes();
+    return total;
+}
+
+std::vector<std::vector<std::string>> FrameGraph::aliasing_report() const
+{
+    std::vector<std::vector<std::string>> report(pool_.size());
+    for (const Logical& image : images_)
+        if (image.slot >= 0) report[image.slot].push_back(image.name);
+    return report;
+}
+
+VkDeviceSize FrameGraph::transient_bytes_with_prefix(const std::string& prefix) const
+{
+    std::vector<bool> counted(pool_.size(), false);
+    VkDeviceSize total = 0;
+    for (const Logical& image : images_) {
+        if (image.slot < 0 || counted[image.slot] || image.name.rfind(prefix, 0) != 0) continue;
+        counted[image.slot] = true;
+        total += pool_[image.slot].image->bytes();
+    }
+    return total;
+}
+
+void FrameGraph::clear_pool()
+{
+    vkDeviceWaitIdle(context_.device());
+    framebuffers_.clear();
+    pool_.clear();
+}
+
+}  // namespace medusa

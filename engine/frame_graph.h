@@ -1,0 +1,188 @@
+// The frame scheduler. Passes declare the images they read and write and how; the graph then
+//  - runs the passes in the order they were added, checking every read has a writer before it,
+//  - gives transient images physical images from a pool that lives across frames, where images of
+//    one shape whose lifetimes do not overlap share one image (and so its memory),
+//  - derives every barrier and layout transition (synchronization2) from the declarations,
+//  - builds a VkRenderPass and framebuffer for passes with attachments (so that synchronization
+//    validation sees attachment hazards), and
+//  - writes a timestamp pair around every pass.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <vulkan/vulkan.h>
+
+#include "context.h"
+#include "graph_plan.h"
+#include "handle.h"
+#include "resources.h"
+
+namespace medusa {
+
+struct ImageRef {
+    uint32_t index = UINT32_MAX;
+    bool valid() const { return index != UINT32_MAX; }
+};
+
+class FrameGraph;
+
+// What a pass's record function gets.
+struct PassContext {
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    Context& context;
+    FrameGraph& graph;
+    VkRenderPass renderPass = VK_NULL_HANDLE;  // set for passes with attachments (already begun)
+    VkExtent2D extent{};                       // attachment size, or 0 for passes without
+
+    VkImageView view(ImageRef image) const;
+    VkImage image(ImageRef image) const;
+    const ImageDesc& desc(ImageRef image) const;
+    VkDescriptorSet allocate_set(VkDescriptorSetLayout layout) const;  // valid for this frame
+    // Sets viewport and scissor to the top-left `width` x `height` texels.
+    void set_viewport(uint32_t width, uint32_t height) const;
+};
+
+struct ImageUse {
+    ImageRef image;
+    Use use;
+    LoadOp load = LoadOp::Load;
+    VkClearValue clear{};
+};
+
+struct PassDecl {
+    std::string name;
+    std::vector<ImageUse> uses;
+    std::function<void(PassContext&)> record;
+    bool dump = false;  // synthetic pass inserted for --dump-passes
+};
+
+class PassBuilder {
+public:
+    PassBuilder(FrameGraph& graph, size_t index) : graph_(graph), index_(index) {}
+    PassBuilder& sample(ImageRef image, Use use = Use::SampledFragment);
+    PassBuilder& storage_read(ImageRef image);
+    PassBuilder& storage_write(ImageRef image);
+    PassBuilder& color(ImageRef image, LoadOp load, glm::vec4 clear = glm::vec4(0.0f));
+    PassBuilder& depth(ImageRef image, LoadOp load, float clear = 1.0f);
+    PassBuilder& depth_read(ImageRef image);
+    PassBuilder& transfer_src(ImageRef image);
+    PassBuilder& transfer_dst(ImageRef image);
+    PassBuilder& record(std::function<void(PassContext&)> fn);
+
+private:
+    PassBuilder& add(ImageRef image, Use use, LoadOp load = LoadOp::Load, VkClearValue clear = {});
+    FrameGraph& graph_;
+    size_t index_;
+};
+
+struct PassTiming {
+    std::string name;
+    double gpuMs = 0.0;
+};
+
+struct ImportOptions {
+    bool discard = false;  // contents on import are not needed (e.g. a freshly acquired swapchain image)
+    VkPipelineStageFlags2 waitStage = VK_PIPELINE_STAGE_2_NONE;  // a semaphore wait stage to chain from
+    std::optional<Use> finalUse;  // state to leave the image in at the end of the frame
+};
+
+class FrameGraph {
+public:
+    explicit FrameGraph(Context& context);
+    ~FrameGraph();
+    FrameGraph(const FrameGraph&) = delete;
+    FrameGraph& operator=(const FrameGraph&) = delete;
+
+    // Starts declaring a new frame. The previous frame's GPU work must have finished.
+    void begin_frame();
+
+    ImageRef create(const std::string& name, ImageDesc desc);
+    ImageRef import(const std::string& name, VkImage image, VkImageView view, const ImageDesc& desc,
+                    const ImportOptions& options = {});
+    ImageRef import(const Image& image, const ImportOptions& options = {});
+    PassBuilder add_pass(const std::string& name);
+
+    // Plans the frame (aliasing, barriers) and records it. Throws std::logic_error on a read of
+    // an image nothing wrote.
+    void execute(VkCommandBuffer cmd);
+
+    // After the frame's fence: per-pass GPU times, in execution order.
+    std::vector<PassTiming> read_timings();
+
+    // --dump-passes: after each pass, copy every image it wrote; write_dumps() (after the fence)
+    // writes them as EXR files NN-<pass>-<image>.exr into `directory`.
+    void set_dump(bool enabled) { dump_ = enabled; }
+    void write_dumps(const std::filesystem::path& directory);
+
+    // A render pass with these attachment formats; every pass with the same formats is compatible
+    // with it, so pipelines can be created before the frame.
+    VkRenderPass compatible_render_pass(const std::vector<VkFormat>& colors, VkFormat depth);
+
+    // Bytes of the pool's physical images, and the number of them, after the last execute().
+    VkDeviceSize transient_bytes() const;
+    size_t transient_images() const { return pool_.size(); }
+    // Names of the logical images of the last frame that were given each physical image.
+    std::vector<std::vector<std::string>> aliasing_report() const;
+    // Total bytes of the pool images whose logical names start with `prefix` in the last frame.
+    VkDeviceSize transient_bytes_with_prefix(const std::string& prefix) const;
+    // Drops the pool and cached framebuffers (for a resize).
+    void clear_pool();
+
+    const std::vector<PassDecl>& passes() const { return passes_; }
+
+private:
+    friend class PassBuilder;
+    friend struct PassContext;
+
+    struct Logical {
+        std::string name;
+        ImageDesc desc;
+        bool imported = false;
+        VkImage image = VK_NULL_HANDLE;
+        VkImageView view = VK_NULL_HANDLE;
+        ImportOptions importOptions;
+        int slot = -1;
+    };
+    struct PoolImage {
+        std::string key;
+        std::unique_ptr<Image> image;
+        ImageState state;
+        bool usedThisFrame = false;
+    };
+
+    void add_dump_passes();
+    void plan_slots();
+    ImageState& state_of(uint32_t logical);
+    void record_barriers(VkCommandBuffer cmd, const PassDecl& pass, std::vector<bool>& seen);
+    void record_pass(VkCommandBuffer cmd, const PassDecl& pass, uint32_t index);
+    VkRenderPass render_pass_for(const PassDecl& pass);
+    VkFramebuffer framebuffer_for(VkRenderPass renderPass, const PassDecl& pass, VkExtent2D extent);
+
+    Context& context_;
+    std::vector<Logical> images_;
+    std::vector<PassDecl> passes_;
+    std::vector<PoolImage> pool_;
+    std::map<VkImage, ImageState> importedStates_;
+    std::map<std::string, RenderPassHandle> renderPasses_;
+    std::map<std::string, FramebufferHandle> framebuffers_;
+    DescriptorPoolHandle descriptorPool_;
+    QueryPoolHandle queries_;
+    uint32_t queryCapacity_ = 0;
+    uint32_t recordedPasses_ = 0;
+    bool dump_ = false;
+    struct Dump {
+        std::string file;
+        ImageDesc desc;
+        std::unique_ptr<Buffer> buffer;
+    };
+    std::vector<Dump> dumps_;
+};
+
+}  // namespace medusa

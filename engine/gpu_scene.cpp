@@ -1,0 +1,280 @@
+#include "gpu_scene.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "vk_check.h"
+
+namespace medusa {
+
+namespace {
+
+constexpr int kSkyFaceSize = 256;
+
+// Direction through texel (x, y) of cube face `face`, in Vulkan's cube-map convention.
+glm::vec3 cube_direction(int face, int x, int y, int size)
+{
+    const float u = 2.0f * (x + 0.5f) / size - 1.0f;
+    const float v = 2.0f * (y + 0.5f) / size - 1.0f;
+    switch (face) {
+        case 0: return glm::normalize(glm::vec3(1.0f, -v, -u));
+        case 1: return glm::normalize(glm::vec3(-1.0f, -v, u));
+        case 2: return glm::normalize(glm::vec3(u, 1.0f, v));
+        case 3: return glm::normalize(glm::vec3(u, -1.0f, -v));
+        case 4: return glm::normalize(glm::vec3(u, -v, 1.0f));
+        default: return glm::normalize(glm::vec3(-u, -v, -1.0f));
+    }
+}
+
+glm::vec3 sky_radiance(const Environment& env, glm::vec3 d)
+{
+    glm::vec3 color;
+    if (d.y >= 0.0f) color = glm::mix(env.horizonColor, env.zenithColor, std::pow(d.y, 0.45f));
+    else color = glm::mix(env.horizonColor, env.groundColor, std::min(1.0f, -d.y * 4.0f));
+    const float sun = std::max(0.0f, glm::dot(d, env.sunDirection));
+    color += glm::vec3(1.0f, 0.92f, 0.8f) * (env.sunIntensity * std::pow(sun, 2000.0f) + 0.4f * std::pow(sun, 16.0f));
+    return color * env.intensity;
+}
+
+glm::vec3 equirect_radiance(const ImageData& image, glm::vec3 d)
+{
+    const float u = 0.5f + std::atan2(d.x, -d.z) / (2.0f * float(M_PI));
+    const float v = std::acos(std::clamp(d.y, -1.0f, 1.0f)) / float(M_PI);
+    const int x = std::clamp(int(u * image.width), 0, image.width - 1);
+    const int y = std::clamp(int(v * image.height), 0, image.height - 1);
+    const float* p = &image.pixels[(size_t(y) * image.width + x) * image.channels];
+    return image.channels >= 3 ? glm::vec3(p[0], p[1], p[2]) : glm::vec3(p[0]);
+}
+
+ImageData solid(const std::string& name, glm::vec4 value)
+{
+    ImageData image;
+    image.name = name;
+    image.width = image.height = 4;
+    image.channels = 4;
+    for (int i = 0; i < 16; ++i) image.pixels.insert(image.pixels.end(), {value.r, value.g, value.b, value.a});
+    return image;
+}
+
+}  // namespace
+
+GpuScene::GpuScene(Context& context, const Scene& scene) : context_(context), scene_(scene)
+{
+    for (int kind = 0; kind <= static_cast<int>(SamplerKind::ShadowCompare); ++kind)
+        samplers_.push_back(create_sampler(context, static_cast<SamplerKind>(kind)));
+    create_layouts();
+    white_ = upload_texture(context, solid("white", glm::vec4(1.0f)), VK_FORMAT_R8G8B8A8_UNORM, false);
+    flatNormal_ = upload_texture(context, solid("flat-normal", glm::vec4(0.5f, 0.5f, 1.0f, 1.0f)), VK_FORMAT_R8G8B8A8_UNORM, false);
+    flatHeight_ = upload_texture(context, solid("flat-height", glm::vec4(0.0f)), VK_FORMAT_R16_UNORM, false);
+    upload_environment();
+    create_dummy_depth();
+
+    const VkDeviceSize alignment = context.properties().limits.minUniformBufferOffsetAlignment;
+    const VkDeviceSize stride = (sizeof(ObjectUniforms) + alignment - 1) / alignment * alignment;
+    objectBuffer_ = Buffer(context, std::max<VkDeviceSize>(1, scene.objects.size()) * stride,
+                           VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+    frameBuffer_ = Buffer(context, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& object = scene.objects[i];
+        auto found = meshOf_.find(object.mesh.get());
+        if (found == meshOf_.end()) {
+            auto mesh = std::make_unique<GpuMesh>();
+            const MeshData& data = *object.mesh;
+            mesh->vertices = Buffer(context, data.vertices.size() * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, true);
+            mesh->vertices.write(data.vertices.data(), data.vertices.size() * sizeof(Vertex));
+            mesh->indices = Buffer(context, data.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, true);
+            mesh->indices.write(data.indices.data(), data.indices.size() * sizeof(uint32_t));
+            mesh->indexCount = static_cast<uint32_t>(data.indices.size());
+            found = meshOf_.emplace(object.mesh.get(), mesh.get()).first;
+            meshes_.push_back(std::move(mesh));
+        }
+        ObjectUniforms u{};
+        u.model = object.transform;
+        u.normalMatrix = glm::mat4(glm::inverseTranspose(glm::mat3(object.transform)));
+        u.baseColor = glm::vec4(object.material.baseColor, object.material.roughness);
+        u.material = glm::vec4(object.material.specular, float(object.material.displacementTextures.size()),
+                               object.material.normalTexture ? 1.0f : 0.0f, 0.0f);
+        const uint32_t offset = static_cast<uint32_t>(i * stride);
+        objectBuffer_.write(&u, sizeof u, offset);
+
+        GpuObject gpu;
+        gpu.object = &object;
+        gpu.mesh = found->second;
+        gpu.uniformOffset = offset;
+        gpu.materialSet = create_material_set(object, offset);
+        gpu.bounds = world_bounding_sphere(object);
+        objects_.push_back(gpu);
+        lo = glm::min(lo, gpu.bounds.center - glm::vec3(gpu.bounds.radius));
+        hi = glm::max(hi, gpu.bounds.center + glm::vec3(gpu.bounds.radius));
+    }
+    if (!objects_.empty()) bounds_ = Sphere{(lo + hi) * 0.5f, glm::length(hi - lo) * 0.5f};
+}
+
+void GpuScene::create_layouts()
+{
+    constexpr VkShaderStageFlags all = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
+    frameLayout_ = create_set_layout(context_, {uniform_binding(0, all), sampler_binding(1, all), sampler_binding(2, all),
+                                                sampler_binding(3, all)});
+    materialLayout_ = create_set_layout(context_, {uniform_binding(0, all), sampler_binding(1, all), sampler_binding(2, all),
+                                                   sampler_binding(3, all), sampler_binding(4, all)});
+    const uint32_t sets = static_cast<uint32_t>(std::max<size_t>(1, scene_.objects.size()));
+    const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets},
+                                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets * 4}};
+    VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    info.maxSets = sets;
+    info.poolSizeCount = 2;
+    info.pPoolSizes = sizes;
+    VkDescriptorPool pool;
+    VK_CHECK(vkCreateDescriptorPool(context_.device(), &info, nullptr, &pool));
+    materialPool_ = DescriptorPoolHandle(context_.device(), pool);
+}
+
+void GpuScene::upload_environment()
+{
+    const Environment& env = scene_.environment;
+    if (env.kind == EnvironmentKind::CubeFaces) {
+        std::array<const ImageData*, 6> faces{};
+        for (int f = 0; f < 6; ++f) faces[f] = env.faces[f].get();
+        environment_ = upload_cube(context_, faces);
+        return;
+    }
+    std::array<ImageData, 6> faces;
+    for (int f = 0; f < 6; ++f) {
+        ImageData& face = faces[f];
+        face.name = "environment face " + std::to_string(f);
+        face.width = face.height = kSkyFaceSize;
+        face.channels = 4;
+        face.pixels.reserve(size_t(kSkyFaceSize) * kSkyFaceSize * 4);
+        for (int y = 0; y < kSkyFaceSize; ++y)
+            for (int x = 0; x < kSkyFaceSize; ++x) {
+                const glm::vec3 d = cube_direction(f, x, y, kSkyFaceSize);
+                const glm::vec3 c = env.kind == EnvironmentKind::Sky ? sky_radiance(env, d)
+                                                                     : equirect_radiance(*env.equirect, d) * env.intensity;
+                face.pixels.insert(face.pixels.end(), {c.r, c.g, c.b, 1.0f});
+            }
+    }
+    environment_ = upload_cube(context_, {&faces[0], &faces[1], &faces[2], &faces[3], &faces[4], &faces[5]});
+}
+
+const Image& GpuScene::texture_for(const ImageData* data, VkFormat format, const Image& fallback)
+{
+    if (!data) return fallback;
+    auto found = textureOf_.find(data);
+    if (found != textureOf_.end()) return *found->second;
+    return add_texture(*data, format, true);
+}
+
+const Image& GpuScene::add_texture(const ImageData& pixels, VkFormat format, bool mipmapped)
+{
+    textures_.push_back(std::make_unique<Image>(upload_texture(context_, pixels, format, mipmapped)));
+    textureOf_[&pixels] = textures_.back().get();
+    return *textures_.back();
+}
+
+VkDescriptorSet GpuScene::create_material_set(const Object& object, uint32_t uniformOffset)
+{
+    const Material& m = object.material;
+    const Image& base = texture_for(m.baseColorTexture.get(), VK_FORMAT_R8G8B8A8_SRGB, white_);
+    const Image& normal = texture_for(m.normalTexture.get(), VK_FORMAT_R8G8B8A8_UNORM, flatNormal_);
+    const ImageData* d0 = m.displacementTextures.size() > 0 ? m.displacementTextures[0].get() : nullptr;
+    const ImageData* d1 = m.displacementTextures.size() > 1 ? m.displacementTextures[1].get() : nullptr;
+    const Image& disp0 = texture_for(d0, VK_FORMAT_R16_UNORM, flatHeight_);
+    const Image& disp1 = texture_for(d1, VK_FORMAT_R16_UNORM, flatHeight_);
+
+    VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    info.descriptorPool = materialPool_;
+    info.descriptorSetCount = 1;
+    VkDescriptorSetLayout layout = materialLayout_;
+    info.pSetLayouts = &layout;
+    VkDescriptorSet set;
+    VK_CHECK(vkAllocateDescriptorSets(context_.device(), &info, &set));
+    const VkSampler aniso = sampler(SamplerKind::TrilinearAnisoRepeat);
+    DescriptorWriter(set)
+        .buffer(0, objectBuffer_.get(), uniformOffset, sizeof(ObjectUniforms))
+        .image(1, base.view(), aniso)
+        .image(2, normal.view(), aniso)
+        .image(3, disp0.view(), aniso)
+        .image(4, disp1.view(), aniso)
+        .update(context_.device());
+    return set;
+}
+
+std::vector<const GpuObject*> GpuScene::objects_of(MaterialType type) const
+{
+    std::vector<const GpuObject*> out;
+    for (const GpuObject& o : objects_)
+        if (o.object->material.type == type) out.push_back(&o);
+    return out;
+}
+
+VkDescriptorSet GpuScene::frame_set(const PassContext& ctx, ImageRef shadowMap) const
+{
+    const VkDescriptorSet set = ctx.allocate_set(frameLayout_);
+    DescriptorWriter(set)
+        .buffer(0, frameBuffer_.get(), 0, sizeof(FrameUniforms))
+        .image(1, ctx.view(shadowMap), sampler(SamplerKind::ShadowCompare))
+        .image(2, environment_.view(), sampler(SamplerKind::LinearClamp))
+        .image(3, ctx.view(shadowMap), sampler(SamplerKind::NearestClamp))
+        .update(context_.device());
+    return set;
+}
+
+VkDescriptorSet GpuScene::frame_set_without_shadow(const PassContext& ctx) const
+{
+    const VkDescriptorSet set = ctx.allocate_set(frameLayout_);
+    DescriptorWriter(set)
+        .buffer(0, frameBuffer_.get(), 0, sizeof(FrameUniforms))
+        .image(1, dummyDepth_.view(), sampler(SamplerKind::ShadowCompare))
+        .image(2, environment_.view(), sampler(SamplerKind::LinearClamp))
+        .image(3, dummyDepth_.view(), sampler(SamplerKind::NearestClamp))
+        .update(context_.device());
+    return set;
+}
+
+void GpuScene::create_dummy_depth()
+{
+    ImageDesc desc;
+    desc.format = VK_FORMAT_D32_SFLOAT;
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    dummyDepth_ = Image(context_, desc, "dummy-depth");
+    context_.submit_and_wait([&](VkCommandBuffer cmd) {
+        VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+        b.dstStageMask = VK_PIPELINE_STAGE_2_CLEAR_BIT;
+        b.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        b.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+        b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+        b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        b.image = dummyDepth_.get();
+        b.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+        dep.imageMemoryBarrierCount = 1;
+        dep.pImageMemoryBarriers = &b;
+        vkCmdPipelineBarrier2(cmd, &dep);
+        const VkClearDepthStencilValue one{1.0f, 0};
+        vkCmdClearDepthStencilImage(cmd, dummyDepth_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &one, 1,
+                                    &b.subresourceRange);
+        b.srcStageMask = VK_PIPELINE_STAGE_2_CLEAR_BIT;
+        b.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        b.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+        b.dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
+        b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+        b.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+        vkCmdPipelineBarrier2(cmd, &dep);
+    });
+}
+
+void GpuScene::draw(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayout layout, uint32_t materialSet) const
+{
+    const VkDeviceSize offset = 0;
+    const VkBuffer vertices = object.mesh->vertices.get();
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
+    vkCmdBindIndexBuffer(cmd, object.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, materialSet, 1, &object.materialSet, 0, nullptr);
+    vkCmdDrawIndexed(cmd, object.mesh->indexCount, 1, 0, 0, 0);
+}
+
+}  // namespace medusa

@@ -1,0 +1,117 @@
+// The scene on the GPU: meshes, material textures and descriptor sets, the environment cube map,
+// per-object uniforms, and the per-frame uniforms and descriptor set (set 0) every pass shares.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "camera.h"
+#include "context.h"
+#include "frame_graph.h"
+#include "pipeline.h"
+#include "resources.h"
+#include "scene.h"
+
+namespace medusa {
+
+struct GpuMesh {
+    Buffer vertices;
+    Buffer indices;
+    uint32_t indexCount = 0;
+};
+
+// Matches `Object` in glsl/common.glsl.
+struct ObjectUniforms {
+    glm::mat4 model;
+    glm::mat4 normalMatrix;
+    glm::vec4 baseColor;   // rgb, w = roughness
+    glm::vec4 material;    // x = specular F0, y = displacement texture count, z = normal map present
+};
+
+struct GpuObject {
+    const Object* object = nullptr;
+    GpuMesh* mesh = nullptr;
+    uint32_t uniformOffset = 0;
+    VkDescriptorSet materialSet = VK_NULL_HANDLE;
+    Sphere bounds;
+};
+
+// Matches `Frame` in glsl/common.glsl.
+constexpr int kMaxLights = 4;
+struct GpuLight {
+    glm::vec4 positionType;   // xyz position (spot), w: 0 directional, 1 spot
+    glm::vec4 directionCos;   // xyz direction light travels, w: cos(cone half-angle)
+    glm::vec4 color;          // rgb * intensity, w: 1 if this is the shadowed key light
+};
+struct FrameUniforms {
+    glm::mat4 view;
+    glm::mat4 proj;
+    glm::mat4 viewProj;
+    glm::mat4 invViewProj;
+    glm::mat4 shadowViewProj;
+    glm::vec4 cameraPosition;
+    glm::vec4 viewport;        // width, height, 1/width, 1/height
+    glm::vec4 shadowInfo;      // x 1/size, y shadow present, z key light index, w depth range (world units)
+    glm::vec4 environmentInfo; // x intensity, y mip levels
+    glm::ivec4 lightCount;
+    GpuLight lights[kMaxLights];
+};
+
+class GpuScene {
+public:
+    GpuScene(Context& context, const Scene& scene);
+    GpuScene(const GpuScene&) = delete;
+    GpuScene& operator=(const GpuScene&) = delete;
+
+    const Scene& scene() const { return scene_; }
+    const std::vector<GpuObject>& objects() const { return objects_; }
+    std::vector<const GpuObject*> objects_of(MaterialType type) const;
+    Sphere bounds() const { return bounds_; }
+
+    VkDescriptorSetLayout frame_layout() const { return frameLayout_; }
+    VkDescriptorSetLayout material_layout() const { return materialLayout_; }
+    const Image& environment() const { return environment_; }
+    VkSampler sampler(SamplerKind kind) const { return samplers_[static_cast<int>(kind)]; }
+
+    // Per-frame uniforms: written by the renderer before recording.
+    void write_frame(const FrameUniforms& uniforms) { frameBuffer_.write(&uniforms, sizeof uniforms); }
+    // Set 0 for this frame; `shadowMap` must be declared as sampled by the calling pass.
+    VkDescriptorSet frame_set(const PassContext& ctx, ImageRef shadowMap) const;
+    // Set 0 with a 1x1 stand-in for the shadow map, for passes that run before it is written.
+    VkDescriptorSet frame_set_without_shadow(const PassContext& ctx) const;
+
+    // Binds the object's buffers and material set (at `materialSet`) and draws it.
+    void draw(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayout layout, uint32_t materialSet = 1) const;
+
+    // Uploads an extra texture owned by the scene (techniques use this for lookup tables).
+    const Image& add_texture(const ImageData& pixels, VkFormat format, bool mipmapped);
+
+private:
+    void create_layouts();
+    void upload_environment();
+    void create_dummy_depth();
+    VkDescriptorSet create_material_set(const Object& object, uint32_t uniformOffset);
+    const Image& texture_for(const ImageData* data, VkFormat format, const Image& fallback);
+
+    Context& context_;
+    const Scene& scene_;
+    std::vector<SamplerHandle> samplers_;
+    DescriptorSetLayoutHandle frameLayout_;
+    DescriptorSetLayoutHandle materialLayout_;
+    DescriptorPoolHandle materialPool_;
+    std::vector<std::unique_ptr<GpuMesh>> meshes_;
+    std::map<const MeshData*, GpuMesh*> meshOf_;
+    std::vector<std::unique_ptr<Image>> textures_;
+    std::map<const ImageData*, const Image*> textureOf_;
+    Image white_, flatNormal_, flatHeight_, dummyDepth_;
+    Image environment_;
+    Buffer objectBuffer_;
+    Buffer frameBuffer_;
+    std::vector<GpuObject> objects_;
+    Sphere bounds_;
+};
+
+}  // namespace medusa

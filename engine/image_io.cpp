@@ -1,0 +1,127 @@
+// Image files through OpenImageIO: linear float pixels in, PNG (8-bit) or EXR (half) out.
+#include "image_io.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <system_error>
+
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+namespace medusa {
+namespace {
+
+namespace fs = std::filesystem;
+
+float srgb_to_linear(float c) {
+    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+std::string lower_extension(const fs::path& file) {
+    std::string ext = file.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
+    return ext;
+}
+
+// Removes `tmp` (if it was created) and throws.
+[[noreturn]] void fail_write(const fs::path& file, const fs::path& tmp, const std::string& why) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw InputError(file.string() + ": cannot write image: " + why);
+}
+
+}  // namespace
+
+std::shared_ptr<ImageData> load_image(const fs::path& file, bool srgb) {
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) {
+        throw InputError(file.string() + ": image file not found");
+    }
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);  // keep straight alpha as stored, no premultiplying
+    auto in = OIIO::ImageInput::open(file.string(), &config);
+    if (!in) {
+        throw InputError(file.string() + ": not a readable image (" + OIIO::geterror() + ")");
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
+        throw InputError(file.string() + ": image has no pixels");
+    }
+    auto image = std::make_shared<ImageData>();
+    image->name = file.string();
+    image->width = spec.width;
+    image->height = spec.height;
+    image->channels = std::min(spec.nchannels, 4);
+    image->pixels.resize(size_t(spec.width) * size_t(spec.height) * size_t(image->channels));
+    if (!in->read_image(0, 0, 0, image->channels, OIIO::TypeDesc::FLOAT, image->pixels.data())) {
+        std::string why = in->geterror();
+        throw InputError(file.string() + ": cannot read image pixels (" + why + ")");
+    }
+    in->close();
+
+    // Only integer files carry sRGB-encoded values; float files (EXR, HDR) are linear already.
+    const bool integer = spec.format.basetype == OIIO::TypeDesc::UINT8 ||
+                         spec.format.basetype == OIIO::TypeDesc::UINT16;
+    if (srgb && integer) {
+        const int colourChannels = std::min(image->channels, 3);  // alpha stays linear
+        for (size_t i = 0; i < image->pixels.size(); ++i) {
+            if (int(i % size_t(image->channels)) < colourChannels) {
+                image->pixels[i] = srgb_to_linear(image->pixels[i]);
+            }
+        }
+        image->srgb = true;
+    }
+    return image;
+}
+
+void write_image(const fs::path& file, const ImageData& image) {
+    const std::string ext = lower_extension(file);
+    const bool png = ext == ".png";
+    if (!png && ext != ".exr") {
+        throw InputError(file.string() + ": cannot write image: unknown extension '" + ext +
+                         "' (expected .png or .exr)");
+    }
+    if (image.width <= 0 || image.height <= 0 || image.channels < 1 || image.channels > 4 ||
+        image.pixels.size() != size_t(image.width) * size_t(image.height) * size_t(image.channels)) {
+        throw InputError(file.string() + ": cannot write image: inconsistent size or channel count");
+    }
+
+    // Same directory, same extension (OpenImageIO picks the format by it), unique per process.
+    const fs::path tmp = file.parent_path() /
+        ("." + file.stem().string() + ".tmp" + std::to_string(::getpid()) + ext);
+
+    auto out = OIIO::ImageOutput::create(tmp.string());
+    if (!out) fail_write(file, tmp, OIIO::geterror());
+    OIIO::ImageSpec spec(image.width, image.height, image.channels,
+                         png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF);
+    spec.attribute("oiio:UnassociatedAlpha", 1);  // our alpha is straight, not premultiplied
+    if (!out->open(tmp.string(), spec)) fail_write(file, tmp, out->geterror());
+
+    bool ok = false;
+    if (png) {
+        std::vector<uint8_t> bytes(image.pixels.size());
+        for (size_t i = 0; i < bytes.size(); ++i) {
+            float v = std::isfinite(image.pixels[i]) ? std::clamp(image.pixels[i], 0.0f, 1.0f) : 0.0f;
+            bytes[i] = uint8_t(std::lround(v * 255.0f));
+        }
+        ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+    } else {
+        ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
+    }
+    if (!ok) {
+        std::string why = out->geterror();
+        out->close();
+        fail_write(file, tmp, why);
+    }
+    if (!out->close()) fail_write(file, tmp, out->geterror());
+    out.reset();
+
+    std::error_code ec;
+    fs::rename(tmp, file, ec);
+    if (ec) fail_write(file, tmp, "rename from " + tmp.string() + " failed: " + ec.message());
+}
+
+}  // namespace medusa

@@ -1,0 +1,20 @@
+// Reading and writing images through OpenImageIO.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+
+#include "scene.h"
+
+namespace medusa {
+
+// Loads an image as linear float pixels. `srgb` decodes 8-bit colour from sRGB.
+// Throws InputError naming the file when it is missing or is not an image.
+std::shared_ptr<ImageData> load_image(const std::filesystem::path& file, bool srgb);
+
+// Writes an image; the format comes from the extension (.png: 8-bit, values are already encoded;
+// .exr: half float). Writes to a temporary file beside `file` and renames it, so no half-written
+// file is ever left. Throws InputError on failure.
+void write_image(const std::filesystem::path& file, const ImageData& image);
+
+}  // namespace medusa

@@ -1,0 +1,186 @@
+#include "pipeline.h"
+
+#include <cstddef>
+
+#include "scene.h"
+#include "shader.h"
+#include "vk_check.h"
+
+namespace medusa {
+
+PipelineHandle create_graphics_pipeline(Context& context, const GraphicsPipelineDesc& desc)
+{
+    ShaderModuleHandle vs = load_shader(context, desc.vertexShader, desc.defines);
+    ShaderModuleHandle fs = load_shader(context, desc.fragmentShader, desc.defines);
+    VkPipelineShaderStageCreateInfo stages[2]{};
+    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main"};
+    stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main"};
+
+    const VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
+    const VkVertexInputAttributeDescription attributes[] = {
+        {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
+        {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
+        {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)},
+        {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, tangent)},
+    };
+    VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    if (desc.meshVertices) {
+        vertexInput.vertexBindingDescriptionCount = 1;
+        vertexInput.pVertexBindingDescriptions = &binding;
+        vertexInput.vertexAttributeDescriptionCount = desc.positionOnly ? 1 : 4;
+        vertexInput.pVertexAttributeDescriptions = attributes;
+    }
+    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    viewport.viewportCount = 1;
+    viewport.scissorCount = 1;
+    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    raster.polygonMode = VK_POLYGON_MODE_FILL;
+    raster.cullMode = desc.cull;
+    raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    raster.lineWidth = 1.0f;
+    raster.depthClampEnable = desc.depthClamp;
+    raster.depthBiasEnable = desc.depthBias;
+    raster.depthBiasConstantFactor = 1.5f;
+    raster.depthBiasSlopeFactor = 2.0f;
+    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    depth.depthTestEnable = desc.depthTest;
+    depth.depthWriteEnable = desc.depthWrite;
+    depth.depthCompareOp = desc.depthCompare;
+    std::vector<VkPipelineColorBlendAttachmentState> blends(desc.colorAttachments);
+    for (auto& b : blends) {
+        b = {};
+        b.colorWriteMask = 0xF;
+        if (desc.additiveBlend || desc.alphaBlend) {
+            b.blendEnable = VK_TRUE;
+            b.srcColorBlendFactor = desc.additiveBlend ? VK_BLEND_FACTOR_ONE : VK_BLEND_FACTOR_SRC_ALPHA;
+            b.dstColorBlendFactor = desc.additiveBlend ? VK_BLEND_FACTOR_ONE : VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+            b.colorBlendOp = VK_BLEND_OP_ADD;
+            b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+            b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+            b.alphaBlendOp = VK_BLEND_OP_ADD;
+        }
+    }
+    VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    blend.attachmentCount = desc.colorAttachments;
+    blend.pAttachments = blends.data();
+    const VkDynamicState dynamics[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dynamic.dynamicStateCount = 2;
+    dynamic.pDynamicStates = dynamics;
+
+    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+    info.stageCount = 2;
+    info.pStages = stages;
+    info.pVertexInputState = &vertexInput;
+    info.pInputAssemblyState = &assembly;
+    info.pViewportState = &viewport;
+    info.pRasterizationState = &raster;
+    info.pMultisampleState = &multisample;
+    info.pDepthStencilState = &depth;
+    info.pColorBlendState = &blend;
+    info.pDynamicState = &dynamic;
+    info.layout = desc.layout;
+    info.renderPass = desc.renderPass;
+    VkPipeline pipeline;
+    VK_CHECK(vkCreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    return PipelineHandle(context.device(), pipeline);
+}
+
+PipelineHandle create_compute_pipeline(Context& context, const std::string& shader, VkPipelineLayout layout,
+                                       const std::vector<std::string>& defines)
+{
+    ShaderModuleHandle cs = load_shader(context, shader, defines);
+    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, cs, "main"};
+    info.layout = layout;
+    VkPipeline pipeline;
+    VK_CHECK(vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    return PipelineHandle(context.device(), pipeline);
+}
+
+DescriptorSetLayoutHandle create_set_layout(Context& context, const std::vector<VkDescriptorSetLayoutBinding>& bindings)
+{
+    VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    info.bindingCount = static_cast<uint32_t>(bindings.size());
+    info.pBindings = bindings.data();
+    VkDescriptorSetLayout layout;
+    VK_CHECK(vkCreateDescriptorSetLayout(context.device(), &info, nullptr, &layout));
+    return DescriptorSetLayoutHandle(context.device(), layout);
+}
+
+PipelineLayoutHandle create_pipeline_layout(Context& context, const std::vector<VkDescriptorSetLayout>& sets,
+                                            uint32_t pushConstantBytes)
+{
+    const VkPushConstantRange range{VK_SHADER_STAGE_ALL, 0, pushConstantBytes};
+    VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    info.setLayoutCount = static_cast<uint32_t>(sets.size());
+    info.pSetLayouts = sets.data();
+    info.pushConstantRangeCount = pushConstantBytes ? 1 : 0;
+    info.pPushConstantRanges = &range;
+    VkPipelineLayout layout;
+    VK_CHECK(vkCreatePipelineLayout(context.device(), &info, nullptr, &layout));
+    return PipelineLayoutHandle(context.device(), layout);
+}
+
+VkDescriptorSetLayoutBinding sampler_binding(uint32_t binding, VkShaderStageFlags stages)
+{
+    return {binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, stages, nullptr};
+}
+
+VkDescriptorSetLayoutBinding uniform_binding(uint32_t binding, VkShaderStageFlags stages, bool dynamic)
+{
+    return {binding, dynamic ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages,
+            nullptr};
+}
+
+VkDescriptorSetLayoutBinding storage_image_binding(uint32_t binding, VkShaderStageFlags stages)
+{
+    return {binding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, stages, nullptr};
+}
+
+DescriptorWriter& DescriptorWriter::image(uint32_t binding, VkImageView view, VkSampler sampler, VkImageLayout layout)
+{
+    images_.push_back({sampler, view, layout});
+    pending_.push_back({binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, images_.size() - 1});
+    return *this;
+}
+
+DescriptorWriter& DescriptorWriter::storage_image(uint32_t binding, VkImageView view)
+{
+    images_.push_back({VK_NULL_HANDLE, view, VK_IMAGE_LAYOUT_GENERAL});
+    pending_.push_back({binding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, images_.size() - 1});
+    return *this;
+}
+
+DescriptorWriter& DescriptorWriter::buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize range,
+                                           bool dynamic)
+{
+    buffers_.push_back({buffer, offset, range});
+    pending_.push_back({binding, dynamic ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                        buffers_.size() - 1});
+    return *this;
+}
+
+void DescriptorWriter::update(VkDevice device)
+{
+    std::vector<VkWriteDescriptorSet> writes;
+    for (const Pending& p : pending_) {
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstSet = set_;
+        w.dstBinding = p.binding;
+        w.descriptorCount = 1;
+        w.descriptorType = p.type;
+        if (p.type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER || p.type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC)
+            w.pBufferInfo = &buffers_[p.index];
+        else
+            w.pImageInfo = &images_[p.index];
+        writes.push_back(w);
+    }
+    vkUpdateDescriptorSets(device, static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
+}
+
+}  // namespace medusa

@@ -1,0 +1,69 @@
+// Small direct helpers for pipelines and descriptor sets.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "context.h"
+#include "handle.h"
+
+namespace medusa {
+
+struct GraphicsPipelineDesc {
+    std::string vertexShader;    // under glsl/
+    std::string fragmentShader;
+    std::vector<std::string> defines;
+    bool meshVertices = true;    // false: no vertex input (full-screen triangle)
+    bool positionOnly = false;   // only attribute 0 (depth-only passes)
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VkRenderPass renderPass = VK_NULL_HANDLE;
+    uint32_t colorAttachments = 1;
+    bool depthTest = true;
+    bool depthWrite = true;
+    VkCompareOp depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
+    VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
+    bool depthBias = false;      // slope-scaled bias, for shadow maps
+    bool depthClamp = false;
+    bool additiveBlend = false;
+    bool alphaBlend = false;
+};
+
+PipelineHandle create_graphics_pipeline(Context& context, const GraphicsPipelineDesc& desc);
+PipelineHandle create_compute_pipeline(Context& context, const std::string& shader, VkPipelineLayout layout,
+                                       const std::vector<std::string>& defines = {});
+
+DescriptorSetLayoutHandle create_set_layout(Context& context, const std::vector<VkDescriptorSetLayoutBinding>& bindings);
+PipelineLayoutHandle create_pipeline_layout(Context& context, const std::vector<VkDescriptorSetLayout>& sets,
+                                            uint32_t pushConstantBytes = 0);
+
+// Binding helpers: a sampler binding visible to `stages`, a uniform buffer, a storage image.
+VkDescriptorSetLayoutBinding sampler_binding(uint32_t binding, VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT);
+VkDescriptorSetLayoutBinding uniform_binding(uint32_t binding, VkShaderStageFlags stages, bool dynamic = false);
+VkDescriptorSetLayoutBinding storage_image_binding(uint32_t binding, VkShaderStageFlags stages = VK_SHADER_STAGE_COMPUTE_BIT);
+
+// Collects descriptor writes for one set and applies them in one vkUpdateDescriptorSets.
+class DescriptorWriter {
+public:
+    explicit DescriptorWriter(VkDescriptorSet set) : set_(set) {}
+    DescriptorWriter& image(uint32_t binding, VkImageView view, VkSampler sampler,
+                            VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    DescriptorWriter& storage_image(uint32_t binding, VkImageView view);
+    DescriptorWriter& buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize range,
+                             bool dynamic = false);
+    void update(VkDevice device);
+
+private:
+    VkDescriptorSet set_;
+    std::vector<VkDescriptorImageInfo> images_;
+    std::vector<VkDescriptorBufferInfo> buffers_;
+    struct Pending {
+        uint32_t binding;
+        VkDescriptorType type;
+        size_t index;
+    };
+    std::vector<Pending> pending_;
+};
+
+}  // namespace medusa

@@ -1,0 +1,46 @@
+// Chains the frame's passes: shadow, forward, the technique passes, sky and tonemap. One core for
+// the three entry points; they differ only in the output image and what they do with it.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "frame_view.h"
+
+namespace medusa {
+
+class ShadowPass;
+class ForwardPass;
+class SkyPass;
+class TonemapPass;
+
+struct FrameOptions {
+    std::optional<float> detailScale;  // overrides the shot's or the automatic skinDetailScale
+    std::optional<float> shotDetailScale;
+};
+
+class Renderer {
+public:
+    Renderer(Context& context, FrameGraph& graph, GpuScene& scene, VkFormat outputFormat);
+    ~Renderer();
+
+    // Declares every pass of one frame, ending with the tonemap into `output`. The FrameView it
+    // builds stays valid until the next call.
+    void build_frame(FrameGraph& graph, const Camera& camera, uint32_t width, uint32_t height, ImageRef output,
+                     const FrameOptions& options);
+
+    const FrameView& frame() const { return *frame_; }
+
+private:
+    FrameUniforms frame_uniforms(const Camera& camera, uint32_t width, uint32_t height) const;
+
+    Context& context_;
+    GpuScene& scene_;
+    std::unique_ptr<ShadowPass> shadow_;
+    std::unique_ptr<ForwardPass> forward_;
+    std::unique_ptr<SkyPass> sky_;
+    std::unique_ptr<TonemapPass> tonemap_;
+    std::unique_ptr<FrameView> frame_;
+};
+
+}  // namespace medusa

@@ -1,0 +1,452 @@
+// Scene files (JSON, format in scenes/README.md) and glTF files turned into a Scene.
+// The parser is strict: unknown keys, missing required keys and wrong types are errors that name
+// the file and the key path (e.g. "objects[2].material.type").
+#include "scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "image_io.h"
+#include "procedural.h"
+
+namespace medusa {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+std::string at(const std::string& path, size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+std::string list(const std::vector<std::string>& items) {
+    std::string out;
+    for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+    return out;
+}
+
+bool is_gltf_file(const fs::path& file) {
+    std::string ext = file.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext == ".gltf" || ext == ".glb";
+}
+
+class SceneParser {
+public:
+    explicit SceneParser(fs::path file) : file_(std::move(file)), dir_(file_.parent_path()) {}
+
+    Scene parse(const std::string& text) {
+        Scene scene;
+        scene.file = file_;
+        const json root = parse_json(text);
+        keys(root, "", {"shots", "lights", "environment", "objects"});
+        const json& shots = array(root, "shots", "", true);
+        if (shots.empty()) fail("shots", "needs at least one shot");
+        std::set<std::string> names;
+        for (size_t i = 0; i < shots.size(); ++i) {
+            scene.shots.push_back(shot(shots[i], at("shots", i)));
+            if (!names.insert(scene.shots.back().name).second)
+                fail(at("shots", i) + ".name", "duplicate shot name '" + scene.shots.back().name + "'");
+        }
+        const json& lights = array(root, "lights", "", false);
+        for (size_t i = 0; i < lights.size(); ++i) scene.lights.push_back(light(lights[i], at("lights", i)));
+        if (root.contains("environment")) scene.environment = environment(root["environment"], "environment");
+        const json& objects = array(root, "objects", "", false);
+        names.clear();
+        for (size_t i = 0; i < objects.size(); ++i) {
+            const std::string path = at("objects", i);
+            std::vector<Object> made = object(objects[i], path);
+            if (!made.empty() && !names.insert(objects[i]["name"].get<std::string>()).second)
+                fail(path + ".name", "duplicate object name '" + objects[i]["name"].get<std::string>() + "'");
+            for (auto& o : made) scene.objects.push_back(std::move(o));
+        }
+        return scene;
+    }
+
+private:
+    // --- errors and JSON access ------------------------------------------------------------
+
+    [[noreturn]] void fail(const std::string& path, const std::string& why) const {
+        throw InputError(file_.string() + ": " + (path.empty() ? "" : path + ": ") + why);
+    }
+
+    json parse_json(const std::string& text) const {
+        try {
+            return json::parse(text, nullptr, true, /*ignore_comments=*/true);
+        } catch (const json::parse_error& e) {
+            // nlohmann reports a 1-based byte offset of the last character read.
+            const size_t offset = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+            const size_t line = 1 + size_t(std::count(text.begin(), text.begin() + long(offset), '\n'));
+            const size_t lineStart = text.rfind('\n', offset == 0 ? 0 : offset - 1);
+            const size_t column = offset == 0 ? 1 : offset - (lineStart == std::string::npos ? 0 : lineStart + 1) + 1;
+            std::string detail = e.what();
+            if (auto p = detail.find(": "); p != std::string::npos) detail = detail.substr(p + 2);
+            throw InputError(file_.string() + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                             ": JSON syntax error at line " + std::to_string(line) + ", column " +
+                             std::to_string(column) + ": " + detail);
+        }
+    }
+
+    // Checks that `j` is an object holding only `allowed` keys.
+    void keys(const json& j, const std::string& path, const std::vector<std::string>& allowed) const {
+        if (!j.is_object()) fail(path, std::string("expected an object, got ") + j.type_name());
+        for (const auto& [key, value] : j.items())
+            if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+                fail(join(path, key), "unknown key (expected one of: " + list(allowed) + ")");
+    }
+
+    const json* find(const json& j, const std::string& key, const std::string& path, bool required) const {
+        auto it = j.find(key);
+        if (it == j.end()) {
+            if (required) fail(join(path, key), "missing required key");
+            return nullptr;
+        }
+        return &*it;
+    }
+
+    const json& array(const json& j, const std::string& key, const std::string& path, bool required) const {
+        static const json empty = json::array();
+        const json* v = find(j, key, path, required);
+        if (!v) return empty;
+        if (!v->is_array()) fail(join(path, key), std::string("expected an array, got ") + v->type_name());
+        return *v;
+    }
+
+    double number(const json& j, const std::string& key, const std::string& path, std::optional<double> fallback,
+                  double lo = -1e30, double hi = 1e30) const {
+        const json* v = find(j, key, path, !fallback);
+        if (!v) return *fallback;
+        if (!v->is_number()) fail(join(path, key), std::string("expected a number, got ") + v->type_name());
+        double x = v->get<double>();
+        if (!(x >= lo && x <= hi)) fail(join(path, key), "value " + v->dump() + " out of range [" + json(lo).dump() + ", " + json(hi).dump() + "]");
+        return x;
+    }
+
+    glm::vec3 vec3(const json& j, const std::string& key, const std::string& path, std::optional<glm::vec3> fallback,
+                   float lo = -1e30f) const {
+        const json* v = find(j, key, path, !fallback);
+        if (!v) return *fallback;
+        if (!v->is_array() || v->size() != 3 || !std::all_of(v->begin(), v->end(), [](const json& e) { return e.is_number(); }))
+            fail(join(path, key), "expected an array of 3 numbers, got " + v->dump());
+        glm::vec3 r((*v)[0].get<float>(), (*v)[1].get<float>(), (*v)[2].get<float>());
+        if (r.x < lo || r.y < lo || r.z < lo) fail(join(path, key), "components must be >= " + json(lo).dump());
+        return r;
+    }
+
+    glm::vec3 direction(const json& j, const std::string& key, const std::string& path, std::optional<glm::vec3> fallback) const {
+        glm::vec3 d = vec3(j, key, path, fallback);
+        if (glm::length(d) < 1e-8f) fail(join(path, key), "direction must not be zero");
+        return glm::normalize(d);
+    }
+
+    bool boolean(const json& j, const std::string& key, const std::string& path, bool fallback) const {
+        const json* v = find(j, key, path, false);
+        if (!v) return fallback;
+        if (!v->is_boolean()) fail(join(path, key), std::string("expected true or false, got ") + v->type_name());
+        return v->get<bool>();
+    }
+
+    std::string string(const json& j, const std::string& key, const std::string& path) const {
+        const json* v = find(j, key, path, true);
+        if (!v->is_string()) fail(join(path, key), std::string("expected a string, got ") + v->type_name());
+        if (v->get<std::string>().empty()) fail(join(path, key), "must not be empty");
+        return v->get<std::string>();
+    }
+
+    std::string choice(const json& j, const std::string& key, const std::string& path, const std::string& what,
+                       const std::vector<std::string>& allowed) const {
+        std::string s = string(j, key, path);
+        if (std::find(allowed.begin(), allowed.end(), s) == allowed.end())
+            fail(join(path, key), "unknown " + what + " '" + s + "' (expected " + list(allowed) + ")");
+        return s;
+    }
+
+    // A path relative to the scene file's directory that must name an existing file.
+    fs::path existing_file(const json& j, const std::string& key, const std::string& path) const {
+        fs::path p = dir_ / string(j, key, path);
+        std::error_code ec;
+        if (!fs::is_regular_file(p, ec)) fail(join(path, key), "file not found: " + p.string());
+        return p;
+    }
+
+    // --- sections ----------------------------------------------------------------------------
+
+    Shot shot(const json& j, const std::string& path) const {
+        keys(j, path, {"name", "position", "target", "fov", "skinDetailScale"});
+        Shot s;
+        s.name = string(j, "name", path);
+        s.position = vec3(j, "position", path, std::nullopt);
+        s.target = vec3(j, "target", path, std::nullopt);
+        if (glm::length(s.target - s.position) < 1e-6f) fail(join(path, "target"), "must differ from position");
+        s.fovYDegrees = float(number(j, "fov", path, 40.0, 1e-3, 179.0));
+        if (j.contains("skinDetailScale")) {
+            double k = number(j, "skinDetailScale", path, std::nullopt);
+            if (!(k > 0.0 && k <= 1.0)) fail(join(path, "skinDetailScale"), "must be in (0, 1], got " + j["skinDetailScale"].dump());
+            s.skinDetailScale = float(k);
+        }
+        return s;
+    }
+
+    Light light(const json& j, const std::string& path) const {
+        if (!j.is_object()) fail(path, std::string("expected an object, got ") + j.type_name());
+        Light l;
+        const std::string type = choice(j, "type", path, "light type", {"directional", "spot"});
+        if (type == "directional") {
+            keys(j, path, {"type", "direction", "color", "intensity", "shadow"});
+        } else {
+            keys(j, path, {"type", "position", "direction", "cone", "color", "intensity", "shadow"});
+            l.type = LightType::Spot;
+            l.position = vec3(j, "position", path, std::nullopt);
+            l.coneDegrees = float(number(j, "cone", path, 30.0, 0.01, 89.9));
+        }
+        l.direction = direction(j, "direction", path, std::nullopt);
+        l.color = vec3(j, "color", path, glm::vec3(1.0f), 0.0f);
+        l.intensity = float(number(j, "intensity", path, 3.0, 0.0));
+        l.castsShadow = boolean(j, "shadow", path, false);
+        return l;
+    }
+
+    Environment environment(const json& j, const std::string& path) {
+        if (!j.is_object()) fail(path, std::string("expected an object, got ") + j.type_name());
+        Environment e;
+        const std::string type = choice(j, "type", path, "environment type", {"sky", "cube", "equirect"});
+        if (type == "sky") {
+            keys(j, path, {"type", "zenith", "horizon", "ground", "sunDirection", "sunIntensity", "intensity"});
+            e.zenithColor = vec3(j, "zenith", path, e.zenithColor, 0.0f);
+            e.horizonColor = vec3(j, "horizon", path, e.horizonColor, 0.0f);
+            e.groundColor = vec3(j, "ground", path, e.groundColor, 0.0f);
+            e.sunDirection = direction(j, "sunDirection", path, e.sunDirection);
+            e.sunIntensity = float(number(j, "sunIntensity", path, e.sunIntensity, 0.0));
+        } else if (type == "cube") {
+            keys(j, path, {"type", "faces", "intensity"});
+            e.kind = EnvironmentKind::CubeFaces;
+            const json& faces = array(j, "faces", path, true);
+            if (faces.size() != 6) fail(join(path, "faces"), "expected 6 images (+X, -X, +Y, -Y, +Z, -Z), got " + std::to_string(faces.size()));
+            for (size_t i = 0; i < 6; ++i) e.faces[i] = image_file(faces[i], at(join(path, "faces"), i), true);
+        } else {
+            keys(j, path, {"type", "image", "intensity"});
+            e.kind = EnvironmentKind::Equirect;
+            e.equirect = image_file(*find(j, "image", path, true), join(path, "image"), true);
+        }
+        e.intensity = float(number(j, "intensity", path, 1.0, 0.0));
+        return e;
+    }
+
+    std::vector<Object> object(const json& j, const std::string& path) {
+        keys(j, path, {"name", "mesh", "transform", "castsShadow", "material"});
+        const std::string name = string(j, "name", path);
+        const glm::mat4 transform = j.contains("transform") ? parse_transform(j["transform"], join(path, "transform")) : glm::mat4(1.0f);
+        const bool castsShadow = boolean(j, "castsShadow", path, true);
+        const std::string meshPath = join(path, "mesh");
+        const json& mesh = *find(j, "mesh", path, true);
+        keys(mesh, meshPath, {"generator", "params", "gltf"});
+
+        std::vector<Object> objects;
+        if (mesh.contains("gltf")) {
+            if (mesh.contains("generator") || mesh.contains("params")) fail(meshPath, "give either 'gltf' or 'generator' (with optional 'params'), not both");
+            const fs::path file = existing_file(mesh, "gltf", meshPath);
+            auto& cached = gltfs_[file.string()];
+            if (cached.empty()) cached = nested(join(meshPath, "gltf"), [&] { return load_gltf(file); });
+            for (Object o : cached) {
+                o.name = name + "/" + o.name;
+                o.transform = transform * o.transform;
+                objects.push_back(std::move(o));
+            }
+        } else {
+            const std::string generator = string(mesh, "generator", meshPath);
+            const json params = mesh.contains("params") ? mesh["params"] : json::object();
+            auto& cached = meshes_[generator + "|" + params.dump()];
+            if (!cached) cached = generate_mesh(generator, params, file_.string() + ": " + meshPath);
+            Object o;
+            o.name = name;
+            o.mesh = cached;
+            o.transform = transform;
+            objects.push_back(std::move(o));
+        }
+        for (Object& o : objects) {
+            o.castsShadow = castsShadow;
+            if (j.contains("material")) o.material = material(j["material"], join(path, "material"), o.material);
+        }
+        return objects;
+    }
+
+    // T * Rz * Ry * Rx * S: scaled, rotated about X, then Y, then Z (degrees), then translated.
+    glm::mat4 parse_transform(const json& j, const std::string& path) const {
+        keys(j, path, {"translation", "rotation", "scale"});
+        const glm::vec3 t = vec3(j, "translation", path, glm::vec3(0.0f));
+        const glm::vec3 r = glm::radians(vec3(j, "rotation", path, glm::vec3(0.0f)));
+        glm::vec3 s(1.0f);
+        if (j.contains("scale")) {
+            s = j["scale"].is_number() ? glm::vec3(float(number(j, "scale", path, std::nullopt))) : vec3(j, "scale", path, std::nullopt);
+            if (std::abs(s.x * s.y * s.z) < 1e-12f) fail(join(path, "scale"), "must not be zero");
+        }
+        glm::mat4 m = glm::translate(glm::mat4(1.0f), t);
+        m = glm::rotate(m, r.z, glm::vec3(0, 0, 1));
+        m = glm::rotate(m, r.y, glm::vec3(0, 1, 0));
+        m = glm::rotate(m, r.x, glm::vec3(1, 0, 0));
+        return glm::scale(m, s);
+    }
+
+    // `base` is the glTF's material (or the default); the scene's keys override it.
+    Material material(const json& j, const std::string& path, Material base) {
+        if (!j.is_object()) fail(path, std::string("expected an object, got ") + j.type_name());
+        static const std::vector<std::string> common = {"type", "baseColor", "roughness", "specular",
+                                                        "baseColorTexture", "normalTexture", "displacement"};
+        Material m = std::move(base);
+        const std::string type = choice(j, "type", path, "material type", {"standard", "skin", "boa", "crystal"});
+        m.type = type == "skin" ? MaterialType::Skin : type == "boa" ? MaterialType::Boa
+               : type == "crystal" ? MaterialType::Crystal : MaterialType::Standard;
+        if (m.type == MaterialType::Standard) keys(j, path, common);  // no technique parameters to carry
+        m.baseColor = vec3(j, "baseColor", path, m.baseColor, 0.0f);
+        m.roughness = float(number(j, "roughness", path, m.roughness, 0.0, 1.0));
+        m.specular = float(number(j, "specular", path, m.specular, 0.0, 1.0));
+        if (j.contains("baseColorTexture")) m.baseColorTexture = texture(j["baseColorTexture"], join(path, "baseColorTexture"), true, false);
+        if (j.contains("normalTexture")) m.normalTexture = texture(j["normalTexture"], join(path, "normalTexture"), false, false);
+        if (j.contains("displacement")) {
+            const json& list = array(j, "displacement", path, true);
+            m.displacementTextures.clear();
+            for (size_t i = 0; i < list.size(); ++i)
+                m.displacementTextures.push_back(texture(list[i], at(join(path, "displacement"), i), false, true));
+        }
+        m.params = json::object();
+        for (const auto& [key, value] : j.items())
+            if (std::find(common.begin(), common.end(), key) == common.end()) m.params[key] = value;
+        if (j.contains("roughness")) m.params["roughness"] = j["roughness"];  // skin and boa read it too
+        return m;
+    }
+
+    // A file name (relative to the scene) or {"generator": name, "params": {...}}.
+    std::shared_ptr<ImageData> texture(const json& j, const std::string& path, bool srgb, bool oneChannel) {
+        std::shared_ptr<ImageData> image;
+        std::string key;
+        if (j.is_string()) {
+            image = image_file(j, path, srgb);
+            key = "file|" + image->name + "|" + std::to_string(srgb);
+        } else if (j.is_object()) {
+            keys(j, path, {"generator", "params"});
+            const std::string generator = string(j, "generator", path);
+            const json params = j.contains("params") ? j["params"] : json::object();
+            key = "gen|" + generator + "|" + params.dump();
+            auto& cached = textures_[key];
+            if (!cached) cached = generate_texture(generator, params, file_.string() + ": " + path);
+            image = cached;
+        } else {
+            fail(path, std::string("expected a file name or {\"generator\": ...}, got ") + j.type_name());
+        }
+        if (!oneChannel || image->channels == 1) return image;
+        auto& single = textures_[key + "|first-channel"];
+        if (!single) {
+            single = std::make_shared<ImageData>(*image);
+            single->channels = 1;
+            single->pixels.resize(size_t(image->width) * size_t(image->height));
+            for (size_t i = 0; i < single->pixels.size(); ++i) single->pixels[i] = image->pixels[i * size_t(image->channels)];
+        }
+        return single;
+    }
+
+    std::shared_ptr<ImageData> image_file(const json& j, const std::string& path, bool srgb) {
+        if (!j.is_string()) fail(path, std::string("expected a file name, got ") + j.type_name());
+        const fs::path file = dir_ / j.get<std::string>();
+        std::error_code ec;
+        if (!fs::is_regular_file(file, ec)) fail(path, "file not found: " + file.string());
+        auto& cached = images_[{file.string(), srgb}];
+        if (!cached) cached = nested(path, [&] { return load_image(file, srgb); });
+        return cached;
+    }
+
+    // Runs a loader of another file; its error (which names that file) gets our key path in front.
+    template <typename F>
+    auto nested(const std::string& path, F&& load) const -> decltype(load()) {
+        try {
+            return load();
+        } catch (const InputError& e) {
+            fail(path, e.what());
+        }
+    }
+
+    fs::path file_, dir_;
+    std::map<std::string, std::shared_ptr<MeshData>> meshes_;
+    std::map<std::string, std::shared_ptr<ImageData>> textures_;
+    std::map<std::pair<std::string, bool>, std::shared_ptr<ImageData>> images_;
+    std::map<std::string, std::vector<Object>> gltfs_;
+};
+
+// A glTF file on its own: framed by one shot, lit by a key light from the upper front left.
+Scene scene_from_gltf(const fs::path& file) {
+    Scene scene;
+    scene.file = file;
+    scene.objects = load_gltf(file);
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (const Object& o : scene.objects) {
+        Sphere s = world_bounding_sphere(o);
+        lo = glm::min(lo, s.center - s.radius);
+        hi = glm::max(hi, s.center + s.radius);
+    }
+    Sphere all{glm::vec3(0.0f), 1.0f};
+    if (!scene.objects.empty()) {
+        all.center = 0.5f * (lo + hi);
+        all.radius = 0.0f;
+        for (const Object& o : scene.objects) {
+            Sphere s = world_bounding_sphere(o);
+            all.radius = std::max(all.radius, glm::length(s.center - all.center) + s.radius);
+        }
+        all.radius = std::max(all.radius, 1e-4f);
+    }
+    Shot shot;
+    shot.name = "default";
+    shot.fovYDegrees = 30.0f;
+    shot.target = all.center;
+    shot.position = all.center + glm::vec3(0.0f, 0.0f, all.radius / std::sin(glm::radians(15.0f)));
+    scene.shots.push_back(shot);
+    Light key;
+    key.type = LightType::Directional;
+    key.direction = glm::normalize(glm::vec3(1.0f, -1.0f, -1.0f));  // travels from (-1, 1, 1)
+    key.castsShadow = true;
+    scene.lights.push_back(key);
+    return scene;
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::filesystem::path& file) { return SceneParser(file).parse(text); }
+
+Scene load_scene(const std::filesystem::path& file) {
+    if (is_gltf_file(file)) return scene_from_gltf(file);
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) throw InputError(file.string() + ": scene file not found");
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    if (!in && !in.eof()) throw InputError(file.string() + ": cannot read scene file");
+    return parse_scene(text.str(), file);
+}
+
+size_t find_shot(const Scene& scene, const std::string& nameOrIndex) {
+    for (size_t i = 0; i < scene.shots.size(); ++i)
+        if (scene.shots[i].name == nameOrIndex) return i;
+    if (!nameOrIndex.empty() && nameOrIndex.size() < 10 &&
+        std::all_of(nameOrIndex.begin(), nameOrIndex.end(), [](unsigned char c) { return std::isdigit(c); })) {
+        size_t index = std::stoul(nameOrIndex);
+        if (index < scene.shots.size()) return index;
+    }
+    std::vector<std::string> names;
+    for (const Shot& s : scene.shots) names.push_back("'" + s.name + "'");
+    throw InputError(scene.file.string() + ": no shot '" + nameOrIndex + "' (shots: " + list(names) +
+                     "; or an index 0.." + std::to_string(scene.shots.empty() ? 0 : scene.shots.size() - 1) + ")");
+}
+
+Sphere world_bounding_sphere(const Object& object) {
+    if (!object.mesh) return {glm::vec3(object.transform[3]), 0.0f};
+    const glm::vec3 centre = 0.5f * (object.mesh->boundsMin + object.mesh->boundsMax);
+    const float halfDiagonal = 0.5f * glm::length(object.mesh->boundsMax - object.mesh->boundsMin);
+    const float scale = std::max({glm::length(glm::vec3(object.transform[0])), glm::length(glm::vec3(object.transform[1])),
+                                  glm::length(glm::vec3(object.transform[2]))});
+    return {glm::vec3(object.transform * glm::vec4(centre, 1.0f)), halfDiagonal * scale};
+}
+
+}  // namespace medusa

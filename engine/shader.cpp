@@ -1,0 +1,203 @@
+#include "shader.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <mutex>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include <glslang/Public/ResourceLimits.h>
+#include <glslang/Public/ShaderLang.h>
+#include <glslang/SPIRV/GlslangToSpv.h>
+
+#include "vk_check.h"
+
+namespace medusa {
+
+namespace {
+
+std::string read_text(const std::filesystem::path& file)
+{
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw ShaderError(file.string() + ": cannot open shader source");
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+EShLanguage stage_of(const std::string& name)
+{
+    const std::string ext = std::filesystem::path(name).extension().string();
+    if (ext == ".vert") return EShLangVertex;
+    if (ext == ".frag") return EShLangFragment;
+    if (ext == ".comp") return EShLangCompute;
+    throw ShaderError(name + ": unknown shader stage (expected .vert, .frag or .comp)");
+}
+
+class Includer : public glslang::TShader::Includer {
+public:
+    explicit Includer(std::filesystem::path dir) : dir_(std::move(dir)) {}
+    IncludeResult* includeLocal(const char* header, const char*, size_t) override { return include(header); }
+    IncludeResult* includeSystem(const char* header, const char*, size_t) override { return include(header); }
+    void releaseInclude(IncludeResult* result) override
+    {
+        if (!result) return;
+        delete static_cast<std::string*>(result->userData);
+        delete result;
+    }
+
+private:
+    IncludeResult* include(const char* header)
+    {
+        const std::filesystem::path file = dir_ / header;
+        std::ifstream in(file, std::ios::binary);
+        if (!in) return nullptr;  // glslang reports "could not process include directive"
+        std::stringstream s;
+        s << in.rdbuf();
+        auto* text = new std::string(s.str());
+        return new IncludeResult(file.string(), text->data(), text->size(), text);
+    }
+    std::filesystem::path dir_;
+};
+
+// Every source file a shader pulls in through #include, for the cache key.
+void collect_sources(const std::filesystem::path& dir, const std::string& name, std::set<std::string>& seen,
+                     std::string& all)
+{
+    if (!seen.insert(name).second) return;
+    std::ifstream in(dir / name, std::ios::binary);
+    if (!in) return;
+    std::stringstream s;
+    s << in.rdbuf();
+    const std::string text = s.str();
+    all += name + '\n' + text;
+    static const std::regex include(R"(#\s*include\s*"([^"]+)\")");
+    for (std::sregex_iterator it(text.begin(), text.end(), include), end; it != end; ++it)
+        collect_sources(dir, (*it)[1].str(), seen, all);
+}
+
+uint64_t fnv1a(const std::string& text)
+{
+    uint64_t h = 1469598103934665603ull;
+    for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+    return h;
+}
+
+std::filesystem::path cache_directory()
+{
+    if (const char* dir = std::getenv("MEDUSA_SHADER_CACHE")) return dir;
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME")) return std::filesystem::path(xdg) / "medusa" / "spirv";
+    if (const char* home = std::getenv("HOME")) return std::filesystem::path(home) / ".cache" / "medusa" / "spirv";
+    return {};
+}
+
+bool read_cached(const std::filesystem::path& file, std::vector<uint32_t>& spirv)
+{
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return false;
+    in.seekg(0, std::ios::end);
+    const auto size = static_cast<size_t>(in.tellg());
+    if (size == 0 || size % 4 != 0) return false;
+    spirv.resize(size / 4);
+    in.seekg(0);
+    in.read(reinterpret_cast<char*>(spirv.data()), static_cast<std::streamsize>(size));
+    return in.good() && spirv[0] == 0x07230203u;
+}
+
+void write_cached(const std::filesystem::path& file, const std::vector<uint32_t>& spirv)
+{
+    std::error_code ec;
+    std::filesystem::create_directories(file.parent_path(), ec);
+    if (ec) return;  // the cache is an optimisation; an unwritable cache is not an error
+    const std::filesystem::path temp = file.string() + ".tmp" + std::to_string(std::rand());
+    {
+        std::ofstream out(temp, std::ios::binary);
+        out.write(reinterpret_cast<const char*>(spirv.data()), static_cast<std::streamsize>(spirv.size() * 4));
+        if (!out) {
+            std::filesystem::remove(temp, ec);
+            return;
+        }
+    }
+    std::filesystem::rename(temp, file, ec);
+    if (ec) std::filesystem::remove(temp, ec);
+}
+
+std::vector<uint32_t> compile_source(const std::filesystem::path& file, const std::string& source,
+                                     const std::string& preamble, EShLanguage stage)
+{
+    static std::once_flag once;
+    std::call_once(once, [] { glslang::InitializeProcess(); });
+
+    glslang::TShader shader(stage);
+    const char* text = source.c_str();
+    const std::string fileName = file.string();
+    const char* name = fileName.c_str();
+    shader.setStringsWithLengthsAndNames(&text, nullptr, &name, 1);
+    shader.setPreamble(preamble.c_str());
+    shader.setEnvInput(glslang::EShSourceGlsl, stage, glslang::EShClientVulkan, 100);
+    shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_3);
+    shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_6);
+    Includer includer(file.parent_path());
+    const EShMessages messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
+    if (!shader.parse(GetDefaultResources(), 460, false, messages, includer))
+        throw ShaderError(std::string(shader.getInfoLog()) + "(compiling " + fileName + ")");
+    glslang::TProgram program;
+    program.addShader(&shader);
+    if (!program.link(messages)) throw ShaderError(std::string(program.getInfoLog()) + "(linking " + fileName + ")");
+    std::vector<uint32_t> spirv;
+    glslang::SpvOptions options;
+    options.generateDebugInfo = false;
+    glslang::GlslangToSpv(*program.getIntermediate(stage), spirv, &options);
+    return spirv;
+}
+
+}  // namespace
+
+std::filesystem::path shader_directory()
+{
+    if (const char* dir = std::getenv("MEDUSA_GLSL_DIR")) return dir;
+    return MEDUSA_GLSL_DIR;
+}
+
+std::vector<uint32_t> compile_glsl(const std::string& name, const std::vector<std::string>& defines)
+{
+    const std::filesystem::path dir = shader_directory();
+    const std::filesystem::path file = dir / name;
+    const EShLanguage stage = stage_of(name);
+    const std::string source = read_text(file);
+    std::string preamble = "#extension GL_GOOGLE_include_directive : require\n";
+    for (const std::string& d : defines) {
+        const size_t eq = d.find('=');
+        preamble += "#define " + (eq == std::string::npos ? d : d.substr(0, eq) + " " + d.substr(eq + 1)) + "\n";
+    }
+
+    std::set<std::string> seen;
+    std::string all = preamble;
+    collect_sources(dir, name, seen, all);
+    const std::filesystem::path cacheDir = cache_directory();
+    std::filesystem::path cached;
+    if (!cacheDir.empty()) {
+        char key[17];
+        std::snprintf(key, sizeof key, "%016llx", static_cast<unsigned long long>(fnv1a(all)));
+        cached = cacheDir / (std::string(key) + ".spv");
+        std::vector<uint32_t> spirv;
+        if (read_cached(cached, spirv)) return spirv;
+    }
+    std::vector<uint32_t> spirv = compile_source(file, source, preamble, stage);
+    if (!cached.empty()) write_cached(cached, spirv);
+    return spirv;
+}
+
+ShaderModuleHandle load_shader(Context& context, const std::string& name, const std::vector<std::string>& defines)
+{
+    const std::vector<uint32_t> spirv = compile_glsl(name, defines);
+    VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    info.codeSize = spirv.size() * sizeof(uint32_t);
+    info.pCode = spirv.data();
+    VkShaderModule module;
+    VK_CHECK(vkCreateShaderModule(context.device(), &info, nullptr, &module));
+    return ShaderModuleHandle(context.device(), module);
+}
+
+}  // namespace medusa

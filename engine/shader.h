@@ -1,0 +1,31 @@
+// GLSL -> SPIR-V through the glslang library at run time, with #include "file" resolved against
+// the shader directory, and an on-disk SPIR-V cache keyed by a hash of every source involved.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "context.h"
+#include "handle.h"
+#include "scene.h"
+
+namespace medusa {
+
+// A shader failed to compile; what() is "file:line: error ..." for every error glslang reported.
+struct ShaderError : InputError {
+    using InputError::InputError;
+};
+
+// The directory shaders are read from: MEDUSA_GLSL_DIR from the environment when set, else the
+// repository's glsl/ (compiled in).
+std::filesystem::path shader_directory();
+
+// Compiles `name` (a path under the shader directory; the stage comes from .vert/.frag/.comp).
+// `defines` are "NAME" or "NAME=VALUE" lines added after #version.
+std::vector<uint32_t> compile_glsl(const std::string& name, const std::vector<std::string>& defines = {});
+
+ShaderModuleHandle load_shader(Context& context, const std::string& name, const std::vector<std::string>& defines = {});
+
+}  // namespace medusa

@@ -1,0 +1,18 @@
+#version 460
+// HDR scene radiance to display: exposure and a filmic curve (Narkowicz's ACES fit). The output
+// attachment is an sRGB format, so the hardware applies the sRGB encoding.
+layout(set = 0, binding = 0) uniform sampler2D hdr;
+layout(push_constant) uniform Params { float exposure; } params;
+layout(location = 0) in vec2 uv;
+layout(location = 0) out vec4 outColor;
+
+vec3 aces(vec3 x)
+{
+    return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+}
+
+void main()
+{
+    vec3 color = texture(hdr, uv).rgb * params.exposure;
+    outColor = vec4(aces(color), 1.0);
+}

@@ -1,0 +1,36 @@
+#include "tonemap_pass.h"
+
+namespace medusa {
+
+TonemapPass::TonemapPass(Context& context, FrameGraph& graph, const GpuScene& scene, VkFormat outputFormat)
+    : context_(context), scene_(scene)
+{
+    setLayout_ = create_set_layout(context, {sampler_binding(0)});
+    layout_ = create_pipeline_layout(context, {setLayout_}, sizeof(float));
+    GraphicsPipelineDesc desc;
+    desc.vertexShader = "fullscreen.vert";
+    desc.fragmentShader = "tonemap.frag";
+    desc.meshVertices = false;
+    desc.layout = layout_;
+    desc.renderPass = graph.compatible_render_pass({outputFormat}, VK_FORMAT_UNDEFINED);
+    desc.depthTest = desc.depthWrite = false;
+    desc.cull = VK_CULL_MODE_NONE;
+    pipeline_ = create_graphics_pipeline(context, desc);
+}
+
+void TonemapPass::add(FrameGraph& graph, const FrameView& frame, ImageRef output)
+{
+    graph.add_pass("tonemap")
+        .sample(frame.hdr)
+        .color(output, LoadOp::DontCare)
+        .record([this, &frame](PassContext& ctx) {
+            const VkDescriptorSet set = ctx.allocate_set(setLayout_);
+            DescriptorWriter(set).image(0, ctx.view(frame.hdr), scene_.sampler(SamplerKind::NearestClamp)).update(context_.device());
+            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+            vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set, 0, nullptr);
+            vkCmdPushConstants(ctx.cmd, layout_, VK_SHADER_STAGE_ALL, 0, sizeof(float), &exposure);
+            vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
+        });
+}
+
+}  // namespace medusa

@@ -1,0 +1,139 @@
+// Image reading and writing: round trips, failures that leave nothing behind, sRGB decoding.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
+
+#include "image_io.h"
+
+namespace fs = std::filesystem;
+using namespace medusa;
+
+namespace {
+
+// A fresh, empty directory for one test, removed at the end of it.
+struct TempDir {
+    fs::path path;
+    explicit TempDir(const std::string& name)
+        : path(fs::temp_directory_path() / ("medusa-image-io-" + name + "-" + std::to_string(::getpid()))) {
+        fs::remove_all(path);
+        fs::create_directories(path);
+    }
+    ~TempDir() {
+        std::error_code ec;
+        fs::remove_all(path, ec);
+    }
+};
+
+ImageData gradient(int w, int h, int channels) {
+    ImageData image;
+    image.name = "gradient";
+    image.width = w;
+    image.height = h;
+    image.channels = channels;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < channels; ++c)
+                image.pixels.push_back(float(x + y * w + c) / float(w * h + channels));
+    return image;
+}
+
+std::string message_of(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no InputError thrown)";
+}
+
+}  // namespace
+
+TEST_CASE("png round trip is exact to 8-bit quantization") {
+    TempDir dir("png");
+    ImageData image = gradient(7, 5, 3);
+    const fs::path file = dir.path / "g.png";
+    write_image(file, image);
+    REQUIRE(fs::exists(file));
+    auto back = load_image(file, false);
+    CHECK(back->width == 7);
+    CHECK(back->height == 5);
+    CHECK(back->channels == 3);
+    CHECK_FALSE(back->srgb);
+    REQUIRE(back->pixels.size() == image.pixels.size());
+    for (size_t i = 0; i < image.pixels.size(); ++i)
+        CHECK(std::abs(back->pixels[i] - image.pixels[i]) <= 0.5f / 255.0f + 1e-6f);
+    // Only g.png is left: the temporary file was renamed.
+    CHECK(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()) == 1);
+}
+
+TEST_CASE("png clamps out-of-range values") {
+    TempDir dir("clamp");
+    ImageData image = gradient(2, 1, 1);
+    image.pixels = {-0.5f, 3.0f};
+    write_image(dir.path / "c.png", image);
+    auto back = load_image(dir.path / "c.png", false);
+    CHECK(back->pixels[0] == 0.0f);
+    CHECK(back->pixels[1] == 1.0f);
+}
+
+TEST_CASE("exr round trip keeps half-float precision and values above 1") {
+    TempDir dir("exr");
+    ImageData image = gradient(6, 4, 4);
+    for (auto& v : image.pixels) v = v * 40.0f - 3.0f;
+    const fs::path file = dir.path / "g.exr";
+    write_image(file, image);
+    auto back = load_image(file, true);  // float data is never sRGB-decoded
+    CHECK_FALSE(back->srgb);
+    REQUIRE(back->pixels.size() == image.pixels.size());
+    for (size_t i = 0; i < image.pixels.size(); ++i)
+        CHECK(std::abs(back->pixels[i] - image.pixels[i]) <= std::abs(image.pixels[i]) * 1e-3f + 1e-3f);
+}
+
+TEST_CASE("sRGB decode of 8-bit 128 gives 0.2158") {
+    TempDir dir("srgb");
+    ImageData image = gradient(1, 1, 4);
+    image.pixels = {128.0f / 255.0f, 0.0f, 1.0f, 128.0f / 255.0f};
+    write_image(dir.path / "s.png", image);
+    auto back = load_image(dir.path / "s.png", true);
+    CHECK(back->srgb);
+    CHECK(back->pixels[0] == doctest::Approx(0.2158).epsilon(0.001));
+    CHECK(back->pixels[1] == 0.0f);
+    CHECK(back->pixels[2] == doctest::Approx(1.0f));
+    CHECK(back->pixels[3] == doctest::Approx(128.0 / 255.0));  // alpha stays linear
+    auto raw = load_image(dir.path / "s.png", false);
+    CHECK(raw->pixels[0] == doctest::Approx(128.0 / 255.0));
+}
+
+TEST_CASE("writing into a missing directory throws and leaves no file") {
+    TempDir dir("missing");
+    const fs::path file = dir.path / "no-such-dir" / "x.png";
+    const std::string msg = message_of([&] { write_image(file, gradient(2, 2, 3)); });
+    CHECK(msg.find("x.png") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir.path / "no-such-dir"));
+    CHECK(fs::is_empty(dir.path));
+}
+
+TEST_CASE("unknown extension and bad sizes are errors") {
+    TempDir dir("ext");
+    CHECK(message_of([&] { write_image(dir.path / "x.bmpx", gradient(2, 2, 3)); }).find("unknown extension") != std::string::npos);
+    ImageData bad = gradient(2, 2, 3);
+    bad.pixels.pop_back();
+    CHECK_THROWS_AS(write_image(dir.path / "x.png", bad), InputError);
+    CHECK(fs::is_empty(dir.path));
+}
+
+TEST_CASE("reading a text file or a missing file names the file") {
+    TempDir dir("text");
+    const fs::path text = dir.path / "notes.png";
+    std::ofstream(text) << "this is not an image\n";
+    CHECK(message_of([&] { load_image(text, true); }).find(text.string()) != std::string::npos);
+    const fs::path missing = dir.path / "missing.png";
+    const std::string msg = message_of([&] { load_image(missing, false); });
+    CHECK(msg.find(missing.string()) != std::string::npos);
+    CHECK(msg.find("not found") != std::string::npos);
+}
