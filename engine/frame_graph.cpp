@@ -279,7 +279,13 @@ void FrameGraph::plan_slots()
     std::vector<Lifetime> toAssign;
     for (size_t i = 0; i < images_.size(); ++i) {
         if (images_[i].imported || first[i] < 0) continue;  // unused transients get no memory
-        images_[i].desc.usage = usage[i];
+        // A canonical usage per format class, so that images used in different ways can still
+        // share: only storage use (not allowed on every format) makes a separate shape.
+        const VkImageUsageFlags common = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+        images_[i].desc.usage = is_depth_format(images_[i].desc.format)
+                                    ? common | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT
+                                    : common | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                                          (usage[i] & VK_IMAGE_USAGE_STORAGE_BIT);
         transient.push_back(i);
         toAssign.push_back({shape_key(images_[i].desc), first[i], last[i]});
     }
@@ -520,6 +526,7 @@ std::vector<PassTiming> FrameGraph::read_timings()
 
 namespace {
 float srgb_to_linear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
+}  // namespace
 
 ImageData decode_texels(const void* data, const ImageDesc& desc, const std::string& name)
 {
@@ -584,7 +591,6 @@ ImageData decode_texels(const void* data, const ImageDesc& desc, const std::stri
     }
     return out;
 }
-}  // namespace
 
 void FrameGraph::write_dumps(const std::filesystem::path& directory)
 {

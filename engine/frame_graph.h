@@ -33,6 +33,10 @@ struct ImageRef {
 
 class FrameGraph;
 
+// Tightly packed texels of mip 0 (as copied to a buffer) to linear float pixels; sRGB formats are
+// decoded. Supports the formats the passes render to.
+ImageData decode_texels(const void* data, const ImageDesc& desc, const std::string& name);
+
 // What a pass's record function gets.
 struct PassContext {
     VkCommandBuffer cmd = VK_NULL_HANDLE;

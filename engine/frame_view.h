@@ -12,6 +12,17 @@ namespace medusa {
 constexpr VkFormat kHdrFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
+// The three bump-mapping forms that can be compared in one run.
+enum class BumpForm { ScreenSpace, SurfaceGradient, NormalMap };
+
+// Run-time switches shared by the entry points (set from the command line or by the bench).
+struct FrameOptions {
+    std::optional<float> detailScale;      // --detail-scale S; unset = the shot's or automatic
+    std::optional<float> shotDetailScale;  // the shot's fixed value, if the scene gives one
+    BumpForm bumpForm = BumpForm::ScreenSpace;
+    bool exactFresnel = false;             // crystals: exact dielectric Fresnel instead of Schlick
+};
+
 struct FrameView {
     GpuScene& scene;
     Camera camera;
@@ -20,7 +31,8 @@ struct FrameView {
     ImageRef shadowMap;  // the key light's depth map
     ImageRef hdr;        // scene radiance, kHdrFormat
     ImageRef depth;      // scene depth, kDepthFormat
-    float skinDetailScale = 1.0f;
+    FrameOptions options;
+    float skinDetailScale = 1.0f;  // chosen by the renderer for this frame
 };
 
 }  // namespace medusa

@@ -2,7 +2,10 @@
 
 #include <cmath>
 
+#include "passes/boa_pass.h"
+#include "passes/crystal_pass.h"
 #include "passes/forward_pass.h"
+#include "passes/skin_passes.h"
 #include "passes/shadow_pass.h"
 #include "passes/sky_pass.h"
 #include "passes/tonemap_pass.h"
@@ -14,6 +17,9 @@ Renderer::Renderer(Context& context, FrameGraph& graph, GpuScene& scene, VkForma
 {
     shadow_ = std::make_unique<ShadowPass>(context, graph, scene);
     forward_ = std::make_unique<ForwardPass>(context, graph, scene);
+    skin_ = std::make_unique<SkinPasses>(context, graph, scene);
+    boa_ = std::make_unique<BoaPass>(context, graph, scene);
+    crystal_ = std::make_unique<CrystalPass>(context, graph, scene);
     sky_ = std::make_unique<SkyPass>(context, graph, scene);
     tonemap_ = std::make_unique<TonemapPass>(context, graph, scene, outputFormat);
 }
@@ -70,10 +76,14 @@ void Renderer::build_frame(FrameGraph& graph, const Camera& camera, uint32_t wid
     frame_->shadowMap = graph.create("shadow-map", shadowDesc);
     frame_->hdr = graph.create("hdr", hdrDesc);
     frame_->depth = graph.create("depth", depthDesc);
+    frame_->options = options;
     frame_->skinDetailScale = options.detailScale.value_or(options.shotDetailScale.value_or(1.0f));
 
     shadow_->add(graph, *frame_);
     forward_->add(graph, *frame_);
+    skin_->add(graph, *frame_);      // every skin surface in turn, sharing one set of targets
+    boa_->add(graph, *frame_);
+    crystal_->add(graph, *frame_);
     sky_->add(graph, *frame_);
     tonemap_->add(graph, *frame_, output);
 }

@@ -13,11 +13,9 @@ class ShadowPass;
 class ForwardPass;
 class SkyPass;
 class TonemapPass;
-
-struct FrameOptions {
-    std::optional<float> detailScale;  // overrides the shot's or the automatic skinDetailScale
-    std::optional<float> shotDetailScale;
-};
+class SkinPasses;
+class BoaPass;
+class CrystalPass;
 
 class Renderer {
 public:
@@ -39,6 +37,9 @@ private:
     std::unique_ptr<ShadowPass> shadow_;
     std::unique_ptr<ForwardPass> forward_;
     std::unique_ptr<SkyPass> sky_;
+    std::unique_ptr<SkinPasses> skin_;
+    std::unique_ptr<BoaPass> boa_;
+    std::unique_ptr<CrystalPass> crystal_;
     std::unique_ptr<TonemapPass> tonemap_;
     std::unique_ptr<FrameView> frame_;
 };

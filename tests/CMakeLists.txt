@@ -8,3 +8,18 @@ target_compile_definitions(unit_tests PRIVATE
   MEDUSA_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 add_test(NAME unit_tests COMMAND unit_tests)
 set_tests_properties(unit_tests PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg")
+
+# GPU tests: one doctest binary from tests/gpu/, run on the Vulkan device with validation.
+file(GLOB GPU_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp)
+add_executable(gpu_tests ${GPU_TEST_SOURCES})
+target_compile_options(gpu_tests PRIVATE ${MEDUSA_WARNINGS})
+target_link_libraries(gpu_tests PRIVATE medusa_core doctest::doctest)
+target_compile_definitions(gpu_tests PRIVATE
+  MEDUSA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  MEDUSA_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+add_test(NAME gpu_tests COMMAND gpu_tests)
+set_tests_properties(gpu_tests PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg")
+
+# A private XDG_RUNTIME_DIR: without one every Vulkan program prints an error line.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/xdg)
+file(CHMOD ${CMAKE_BINARY_DIR}/xdg DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)

@@ -1,1 +1,327 @@
+// glTF loading: small files written here (JSON with a base64 buffer, or .glb), good and broken.
 #include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
+
+#include "image_io.h"
+#include "scene.h"
+
+namespace fs = std::filesystem;
+using namespace medusa;
+using nlohmann::json;
+
+namespace {
+
+struct TempDir {
+    fs::path path;
+    explicit TempDir(const std::string& name)
+        : path(fs::temp_directory_path() / ("medusa-gltf-" + name + "-" + std::to_string(::getpid()))) {
+        fs::remove_all(path);
+        fs::create_directories(path);
+    }
+    ~TempDir() {
+        std::error_code ec;
+        fs::remove_all(path, ec);
+    }
+};
+
+std::string base64(const std::vector<uint8_t>& data) {
+    static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (size_t i = 0; i < data.size(); i += 3) {
+        uint32_t n = uint32_t(data[i]) << 16;
+        if (i + 1 < data.size()) n |= uint32_t(data[i + 1]) << 8;
+        if (i + 2 < data.size()) n |= data[i + 2];
+        out += table[(n >> 18) & 63];
+        out += table[(n >> 12) & 63];
+        out += i + 1 < data.size() ? table[(n >> 6) & 63] : '=';
+        out += i + 2 < data.size() ? table[n & 63] : '=';
+    }
+    return out;
+}
+
+std::vector<uint8_t> read_bytes(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+constexpr int kFloat = 5126, kUShort = 5123;
+
+// Builds a glTF document with one binary buffer.
+struct GltfBuilder {
+    std::vector<uint8_t> bin;
+    json doc = {{"asset", {{"version", "2.0"}}}, {"bufferViews", json::array()}, {"accessors", json::array()}};
+
+    template <typename T>
+    int view(const std::vector<T>& data, int stride = 0) {
+        while (bin.size() % 4) bin.push_back(0);
+        json v = {{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", data.size() * sizeof(T)}};
+        if (stride) v["byteStride"] = stride;
+        const auto* bytes = reinterpret_cast<const uint8_t*>(data.data());
+        bin.insert(bin.end(), bytes, bytes + data.size() * sizeof(T));
+        doc["bufferViews"].push_back(v);
+        return int(doc["bufferViews"].size()) - 1;
+    }
+    int accessor(int view, int componentType, int count, const char* type, size_t offset = 0, bool normalized = false) {
+        json a = {{"bufferView", view}, {"componentType", componentType}, {"count", count}, {"type", type}, {"byteOffset", offset}};
+        if (normalized) a["normalized"] = true;
+        doc["accessors"].push_back(a);
+        return int(doc["accessors"].size()) - 1;
+    }
+    // One mesh with one primitive, on one node.
+    void mesh(const json& attributes, int indices, const json& node = json::object()) {
+        json prim = {{"attributes", attributes}, {"mode", 4}};
+        if (indices >= 0) prim["indices"] = indices;
+        if (doc.contains("materials")) prim["material"] = 0;
+        doc["meshes"] = json::array({{{"name", "tri"}, {"primitives", json::array({prim})}}});
+        json n = node;
+        n["mesh"] = 0;
+        doc["nodes"] = json::array({n});
+        doc["scenes"] = json::array({{{"nodes", json::array({0})}}});
+        doc["scene"] = 0;
+    }
+    std::string gltf() const {
+        json d = doc;
+        d["buffers"] = json::array({{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}});
+        return d.dump(1);
+    }
+    std::vector<uint8_t> glb() const {
+        json d = doc;
+        d["buffers"] = json::array({{{"byteLength", bin.size()}}});
+        std::string text = d.dump();
+        while (text.size() % 4) text += ' ';
+        std::vector<uint8_t> body = bin;
+        while (body.size() % 4) body.push_back(0);
+        std::vector<uint8_t> out;
+        auto u32 = [&](uint32_t v) { for (int i = 0; i < 4; ++i) out.push_back(uint8_t(v >> (8 * i))); };
+        u32(0x46546C67);  // "glTF"
+        u32(2);
+        u32(uint32_t(12 + 8 + text.size() + 8 + body.size()));
+        u32(uint32_t(text.size()));
+        u32(0x4E4F534A);  // "JSON"
+        out.insert(out.end(), text.begin(), text.end());
+        u32(uint32_t(body.size()));
+        u32(0x004E4942);  // "BIN"
+        out.insert(out.end(), body.begin(), body.end());
+        return out;
+    }
+};
+
+// A right triangle in the XY plane facing +Z, UVs laid like an image (v down).
+GltfBuilder triangle(bool normals = true, bool uvs = true) {
+    GltfBuilder b;
+    json attributes;
+    int p = b.view(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
+    attributes["POSITION"] = b.accessor(p, kFloat, 3, "VEC3");
+    b.doc["accessors"][0]["min"] = {0, 0, 0};
+    b.doc["accessors"][0]["max"] = {1, 1, 0};
+    if (normals) attributes["NORMAL"] = b.accessor(b.view(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1}), kFloat, 3, "VEC3");
+    if (uvs) attributes["TEXCOORD_0"] = b.accessor(b.view(std::vector<float>{0, 1, 1, 1, 0, 0}), kFloat, 3, "VEC2");
+    int indices = b.accessor(b.view(std::vector<uint16_t>{0, 1, 2}), kUShort, 3, "SCALAR");
+    b.mesh(attributes, indices);
+    return b;
+}
+
+fs::path write_text(const fs::path& file, const std::string& text) {
+    std::ofstream(file, std::ios::binary) << text;
+    return file;
+}
+
+std::string message_of(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no InputError thrown)";
+}
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("a triangle with normals and UVs loads, tangents generated") {
+    TempDir dir("triangle");
+    GltfBuilder b = triangle();
+    b.doc["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorFactor", {0.5, 0.25, 1.0, 1.0}}, {"roughnessFactor", 0.3}}}}});
+    b.mesh(b.doc["meshes"][0]["primitives"][0]["attributes"], 3);
+    auto objects = load_gltf(write_text(dir.path / "tri.gltf", b.gltf()));
+    REQUIRE(objects.size() == 1);
+    const Object& o = objects[0];
+    CHECK(o.name == "tri");
+    REQUIRE(o.mesh);
+    REQUIRE(o.mesh->vertices.size() == 3);
+    CHECK(o.mesh->indices == std::vector<uint32_t>{0, 1, 2});
+    CHECK(o.mesh->vertices[1].position == glm::vec3(1, 0, 0));
+    CHECK(o.mesh->vertices[2].normal == glm::vec3(0, 0, 1));
+    CHECK(o.mesh->vertices[0].uv == glm::vec2(0, 1));  // kept as glTF gives it, not flipped
+    CHECK(o.mesh->vertices[2].uv == glm::vec2(0, 0));
+    for (const Vertex& v : o.mesh->vertices) {
+        CHECK(v.tangent.x == doctest::Approx(1.0f));
+        CHECK(v.tangent.y == doctest::Approx(0.0f).epsilon(1e-6));
+        CHECK(v.tangent.w == 1.0f);
+    }
+    CHECK(o.mesh->boundsMax == glm::vec3(1, 1, 0));
+    CHECK(o.transform == glm::mat4(1.0f));
+    CHECK(o.material.baseColor == glm::vec3(0.5f, 0.25f, 1.0f));
+    CHECK(o.material.roughness == doctest::Approx(0.3f));
+    CHECK_FALSE(o.material.baseColorTexture);
+}
+
+TEST_CASE("interleaved attributes (byteStride), normalized UVs, no indices, given tangents") {
+    TempDir dir("interleaved");
+    GltfBuilder b;
+    // position xyz + normal xyz per vertex, 24-byte stride
+    int pn = b.view(std::vector<float>{0, 0, 0, 0, 0, 1, 2, 0, 0, 0, 0, 1, 0, 2, 0, 0, 0, 1}, 24);
+    int uv = b.view(std::vector<uint16_t>{0, 65535, 65535, 65535, 0, 0});
+    int tangent = b.view(std::vector<float>{0, 1, 0, -1, 0, 1, 0, -1, 0, 1, 0, -1});
+    json attributes = {{"POSITION", b.accessor(pn, kFloat, 3, "VEC3", 0)}, {"NORMAL", b.accessor(pn, kFloat, 3, "VEC3", 12)},
+                       {"TEXCOORD_0", b.accessor(uv, kUShort, 3, "VEC2", 0, true)}, {"TANGENT", b.accessor(tangent, kFloat, 3, "VEC4")}};
+    b.mesh(attributes, -1);
+    auto objects = load_gltf(write_text(dir.path / "i.gltf", b.gltf()));
+    REQUIRE(objects.size() == 1);
+    const MeshData& m = *objects[0].mesh;
+    CHECK(m.indices == std::vector<uint32_t>{0, 1, 2});
+    CHECK(m.vertices[1].position == glm::vec3(2, 0, 0));
+    CHECK(m.vertices[2].position == glm::vec3(0, 2, 0));
+    CHECK(m.vertices[1].normal == glm::vec3(0, 0, 1));
+    CHECK(m.vertices[1].uv == glm::vec2(1, 1));
+    CHECK(m.vertices[0].tangent == glm::vec4(0, 1, 0, -1));  // given tangents are kept
+}
+
+TEST_CASE("node transforms are applied down the hierarchy") {
+    TempDir dir("nodes");
+    GltfBuilder b = triangle();
+    b.doc["nodes"] = json::array({{{"translation", {1, 2, 3}}, {"scale", {2, 2, 2}}, {"children", {1}}},
+                                  {{"mesh", 0}, {"rotation", {0, 0.7071068, 0, 0.7071068}}}});
+    auto objects = load_gltf(write_text(dir.path / "n.gltf", b.gltf()));
+    REQUIRE(objects.size() == 1);
+    // (1,0,0) rotated 90 degrees about Y -> (0,0,-1), scaled by 2, moved by (1,2,3).
+    glm::vec4 p = objects[0].transform * glm::vec4(1, 0, 0, 1);
+    CHECK(p.x == doctest::Approx(1.0f));
+    CHECK(p.y == doctest::Approx(2.0f));
+    CHECK(p.z == doctest::Approx(1.0f));
+    Sphere s = world_bounding_sphere(objects[0]);
+    CHECK(s.radius == doctest::Approx(std::sqrt(2.0f)));  // half diagonal sqrt(2)/2, scale 2
+}
+
+TEST_CASE("a primitive without NORMAL or TEXCOORD_0 fails naming the file and the attribute") {
+    TempDir dir("missing-attributes");
+    const fs::path noNormal = write_text(dir.path / "no-normal.gltf", triangle(false, true).gltf());
+    std::string msg = message_of([&] { load_gltf(noNormal); });
+    CHECK(contains(msg, noNormal.string()));
+    CHECK(contains(msg, "mesh 'tri' primitive 0 has no NORMAL attribute (required)"));
+    const fs::path noUv = write_text(dir.path / "no-uv.gltf", triangle(true, false).gltf());
+    msg = message_of([&] { load_gltf(noUv); });
+    CHECK(contains(msg, noUv.string()));
+    CHECK(contains(msg, "TEXCOORD_0"));
+}
+
+TEST_CASE("a .glb loads; a truncated one fails naming the file") {
+    TempDir dir("glb");
+    std::vector<uint8_t> glb = triangle().glb();
+    const fs::path good = dir.path / "tri.glb";
+    std::ofstream(good, std::ios::binary).write(reinterpret_cast<const char*>(glb.data()), long(glb.size()));
+    auto objects = load_gltf(good);
+    REQUIRE(objects.size() == 1);
+    CHECK(objects[0].mesh->vertices.size() == 3);
+    const fs::path cut = dir.path / "cut.glb";
+    std::ofstream(cut, std::ios::binary).write(reinterpret_cast<const char*>(glb.data()), long(glb.size() / 2));
+    std::string msg = message_of([&] { load_gltf(cut); });
+    CHECK(contains(msg, cut.string()));
+    const fs::path missing = dir.path / "missing.glb";
+    msg = message_of([&] { load_gltf(missing); });
+    CHECK(contains(msg, missing.string()));
+    CHECK(contains(msg, "not found"));
+}
+
+TEST_CASE("textures: embedded PNG decoded as sRGB, a text file or a missing file as texture fails naming it") {
+    TempDir dir("textures");
+    // A 2x1 PNG: sRGB 128 and 255.
+    ImageData png;
+    png.width = 2;
+    png.height = 1;
+    png.channels = 3;
+    png.pixels = {128 / 255.0f, 128 / 255.0f, 128 / 255.0f, 1, 1, 1};
+    write_image(dir.path / "t.png", png);
+    GltfBuilder b = triangle();
+    b.doc["images"] = json::array({{{"uri", "data:image/png;base64," + base64(read_bytes(dir.path / "t.png"))}}});
+    b.doc["textures"] = json::array({{{"source", 0}}});
+    b.doc["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}, {"normalTexture", {{"index", 0}}}}});
+    b.mesh(b.doc["meshes"][0]["primitives"][0]["attributes"], 3);
+    auto objects = load_gltf(write_text(dir.path / "embedded.gltf", b.gltf()));
+    REQUIRE(objects.size() == 1);
+    auto colour = objects[0].material.baseColorTexture;
+    auto normal = objects[0].material.normalTexture;
+    REQUIRE(colour);
+    REQUIRE(normal);
+    CHECK(colour->width == 2);
+    CHECK(colour->srgb);
+    CHECK(colour->pixels[0] == doctest::Approx(0.2158).epsilon(0.001));
+    CHECK_FALSE(normal->srgb);
+    CHECK(normal->pixels[0] == doctest::Approx(128 / 255.0));
+
+    // The same image by uri loads too.
+    b.doc["images"] = json::array({{{"uri", "t.png"}}});
+    objects = load_gltf(write_text(dir.path / "by-uri.gltf", b.gltf()));
+    REQUIRE(objects[0].material.baseColorTexture);
+    CHECK(objects[0].material.baseColorTexture->pixels[3] == doctest::Approx(1.0f));
+
+    write_text(dir.path / "notes.png", "not an image at all\n");
+    b.doc["images"] = json::array({{{"uri", "notes.png"}}});
+    const fs::path bad = write_text(dir.path / "text-texture.gltf", b.gltf());
+    std::string msg = message_of([&] { load_gltf(bad); });
+    CHECK(contains(msg, "notes.png"));
+
+    b.doc["images"] = json::array({{{"uri", "gone.png"}}});
+    const fs::path gone = write_text(dir.path / "missing-texture.gltf", b.gltf());
+    msg = message_of([&] { load_gltf(gone); });
+    CHECK(contains(msg, (dir.path / "gone.png").string()));
+}
+
+TEST_CASE("KHR_materials_ior and KHR_materials_volume go into params") {
+    TempDir dir("ior");
+    GltfBuilder b = triangle();
+    b.doc["extensionsUsed"] = {"KHR_materials_ior", "KHR_materials_volume"};
+    b.doc["materials"] = json::array({{{"extensions", {{"KHR_materials_ior", {{"ior", 2.4}}},
+                                                       {"KHR_materials_volume", {{"attenuationColor", {0.5, 0.8, 1.0}}, {"attenuationDistance", 0.25}}}}}}});
+    b.mesh(b.doc["meshes"][0]["primitives"][0]["attributes"], 3);
+    auto objects = load_gltf(write_text(dir.path / "ior.gltf", b.gltf()));
+    const json& params = objects[0].material.params;
+    CHECK(params["ior"].get<double>() == doctest::Approx(2.4));
+    CHECK(params["attenuationColor"][1].get<double>() == doctest::Approx(0.8));
+    CHECK(params["attenuationDistance"].get<double>() == doctest::Approx(0.25));
+}
+
+TEST_CASE("non-triangle primitives are rejected") {
+    TempDir dir("lines");
+    GltfBuilder b = triangle();
+    b.doc["meshes"][0]["primitives"][0]["mode"] = 1;
+    std::string msg = message_of([&] { load_gltf(write_text(dir.path / "lines.gltf", b.gltf())); });
+    CHECK(contains(msg, "only triangles"));
+}
+
+TEST_CASE("LeePerrySmith.glb loads") {
+    const fs::path file = fs::path(MEDUSA_SHARED_DIR) / "assets/lee-perry-smith/LeePerrySmith.glb";
+    if (!fs::exists(file)) {
+        MESSAGE("skipped: " << file.string() << " is not present on this machine");
+        return;
+    }
+    auto objects = load_gltf(file);
+    REQUIRE(!objects.empty());
+    size_t vertices = 0, triangles = 0;
+    for (const Object& o : objects) {
+        vertices += o.mesh->vertices.size();
+        triangles += o.mesh->indices.size() / 3;
+        for (const Vertex& v : o.mesh->vertices) REQUIRE(std::abs(glm::length(glm::vec3(v.tangent)) - 1.0f) < 1e-3f);
+    }
+    MESSAGE("LeePerrySmith.glb: " << objects.size() << " primitives, " << vertices << " vertices, " << triangles << " triangles");
+    CHECK(vertices == 9279);
+    CHECK(triangles == 17684);
+}

@@ -1,0 +1,14 @@
+// PLACEHOLDER until its technique lands: declares no pass.
+#pragma once
+
+#include "frame_view.h"
+
+namespace medusa {
+
+class SkinPasses {
+public:
+    SkinPasses(Context&, FrameGraph&, const GpuScene&) {}
+    void add(FrameGraph&, const FrameView&) {}
+};
+
+}  // namespace medusa

@@ -1,0 +1,69 @@
+// The scheduler on the real driver: clears land, aliasing shares images, and a frame with
+// derived barriers passes synchronization validation.
+#include "harness.h"
+
+using namespace medusa;
+using namespace medusa::test;
+
+namespace {
+ImageDesc color_desc(uint32_t size)
+{
+    ImageDesc d;
+    d.format = VK_FORMAT_R16G16B16A16_SFLOAT;
+    d.width = d.height = size;
+    return d;
+}
+}  // namespace
+
+TEST_CASE("frame graph: a cleared attachment reads back its clear colour")
+{
+    FrameGraph graph(gpu());
+    const auto images = run_frame(graph, [](FrameGraph& g) {
+        const ImageRef target = g.create("target", color_desc(16));
+        g.add_pass("clear").color(target, LoadOp::Clear, glm::vec4(0.25f, 0.5f, 1.0f, 1.0f));
+        return std::vector<ImageRef>{target};
+    });
+    CHECK(texel(images[0], 3, 7, 0) == doctest::Approx(0.25f));
+    CHECK(texel(images[0], 3, 7, 1) == doctest::Approx(0.5f));
+    CHECK(texel(images[0], 15, 15, 2) == doctest::Approx(1.0f));
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("frame graph: transients of one shape with disjoint lifetimes share one image")
+{
+    FrameGraph graph(gpu());
+    std::vector<std::vector<std::string>> report;
+    run_frame(graph, [](FrameGraph& g) {
+        const ImageRef a = g.create("a", color_desc(32));
+        const ImageRef b = g.create("b", color_desc(32));
+        const ImageRef c = g.create("c", color_desc(32));
+        const ImageRef out = g.create("out", color_desc(8));
+        g.add_pass("write-a").color(a, LoadOp::Clear, glm::vec4(1.0f));
+        g.add_pass("a-to-b").sample(a).color(b, LoadOp::Clear);  // a and b overlap here
+        g.add_pass("b-to-out").sample(b).color(out, LoadOp::Clear);
+        g.add_pass("write-c").color(c, LoadOp::Clear);           // a is dead: c may take its image
+        return std::vector<ImageRef>{c};
+    });
+    report = graph.aliasing_report();
+    size_t shared = 0;
+    for (const auto& names : report)
+        if (names.size() == 2) {
+            ++shared;
+            CHECK(names[0] == "a");
+            CHECK(names[1] == "c");
+        }
+    CHECK(shared == 1);
+    CHECK(graph.transient_images() == 3);  // {a, c}, b, out
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("frame graph: a read of an image nothing wrote is an error")
+{
+    FrameGraph graph(gpu());
+    graph.begin_frame();
+    const ImageRef a = graph.create("never-written", color_desc(8));
+    const ImageRef out = graph.create("out", color_desc(8));
+    graph.add_pass("reader").sample(a).color(out, LoadOp::Clear);
+    CHECK_THROWS_WITH_AS(gpu().submit_and_wait([&](VkCommandBuffer cmd) { graph.execute(cmd); }),
+                         doctest::Contains("never-written"), std::logic_error);
+}
