@@ -188,6 +188,25 @@ PassBuilder FrameGraph::add_pass(const std::string& name)
     return PassBuilder(*this, passes_.size() - 1);
 }
 
+ImageRef FrameGraph::find(const std::string& name) const
+{
+    for (uint32_t i = 0; i < images_.size(); ++i)
+        if (images_[i].name == name) return ImageRef{i};
+    return ImageRef{};
+}
+
+std::vector<std::string> FrameGraph::written_image_names() const
+{
+    std::vector<bool> written(images_.size(), false);
+    for (const PassDecl& pass : passes_)
+        for (const ImageUse& use : pass.uses)
+            if (is_write(use.use)) written[use.image.index] = true;
+    std::vector<std::string> names;
+    for (uint32_t i = 0; i < images_.size(); ++i)
+        if (written[i] && !images_[i].imported) names.push_back(images_[i].name);
+    return names;
+}
+
 VkRenderPass FrameGraph::compatible_render_pass(const std::vector<VkFormat>& colors, VkFormat depth)
 {
     PassDecl probe;

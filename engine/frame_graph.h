@@ -112,6 +112,10 @@ public:
                     const ImportOptions& options = {});
     ImageRef import(const Image& image, const ImportOptions& options = {});
     PassBuilder add_pass(const std::string& name);
+    // The image of this frame with this name (created or imported), or an invalid ref.
+    ImageRef find(const std::string& name) const;
+    // Names of this frame's images that some pass writes, in creation order.
+    std::vector<std::string> written_image_names() const;
 
     // Plans the frame (aliasing, barriers) and records it. Throws std::logic_error on a read of
     // an image nothing wrote.

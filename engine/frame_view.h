@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string>
 
 #include "camera.h"
 #include "frame_graph.h"
@@ -21,6 +23,7 @@ struct FrameOptions {
     std::optional<float> shotDetailScale;  // the shot's fixed value, if the scene gives one
     BumpForm bumpForm = BumpForm::ScreenSpace;
     bool exactFresnel = false;             // crystals: exact dielectric Fresnel instead of Schlick
+    std::string showImage;                 // demo: show this graph image instead of the tonemapped frame
 };
 
 struct FrameView {

@@ -85,7 +85,7 @@ void Renderer::build_frame(FrameGraph& graph, const Camera& camera, uint32_t wid
     boa_->add(graph, *frame_);
     crystal_->add(graph, *frame_);
     sky_->add(graph, *frame_);
-    tonemap_->add(graph, *frame_, output);
+    tonemap_->add(graph, *frame_, output, options.showImage.empty() ? ImageRef{} : graph.find(options.showImage));
 }
 
 }  // namespace medusa

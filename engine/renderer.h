@@ -28,6 +28,7 @@ public:
                      const FrameOptions& options);
 
     const FrameView& frame() const { return *frame_; }
+    bool frame_count() const { return frame_ != nullptr; }
 
 private:
     FrameUniforms frame_uniforms(const Camera& camera, uint32_t width, uint32_t height) const;

@@ -2,7 +2,7 @@
 // HDR scene radiance to display: exposure and a filmic curve (Narkowicz's ACES fit). The output
 // attachment is an sRGB format, so the hardware applies the sRGB encoding.
 layout(set = 0, binding = 0) uniform sampler2D hdr;
-layout(push_constant) uniform Params { float exposure; } params;
+layout(push_constant) uniform Params { float exposure; float raw; } params;
 layout(location = 0) in vec2 uv;
 layout(location = 0) out vec4 outColor;
 
@@ -13,6 +13,10 @@ vec3 aces(vec3 x)
 
 void main()
 {
-    vec3 color = texture(hdr, uv).rgb * params.exposure;
-    outColor = vec4(aces(color), 1.0);
+    vec4 value = texture(hdr, uv);
+    if (params.raw > 0.5) {  // an intermediate image, shown as it is
+        outColor = vec4(clamp(abs(value.rgb), 0.0, 1.0), 1.0);
+        return;
+    }
+    outColor = vec4(aces(value.rgb * params.exposure), 1.0);
 }

@@ -1,4 +1,5 @@
-// HDR radiance to the display image (an sRGB format): exposure and a filmic curve.
+// HDR radiance to the display image (an sRGB format): exposure and a filmic curve. It can also
+// show any other image of the frame unchanged (the demo's image viewer).
 #pragma once
 
 #include "frame_view.h"
@@ -8,7 +9,8 @@ namespace medusa {
 class TonemapPass {
 public:
     TonemapPass(Context& context, FrameGraph& graph, const GpuScene& scene, VkFormat outputFormat);
-    void add(FrameGraph& graph, const FrameView& frame, ImageRef output);
+    // Shows `source` instead of frame.hdr when it is valid.
+    void add(FrameGraph& graph, const FrameView& frame, ImageRef output, ImageRef source = {});
     float exposure = 1.0f;
 
 private:
