@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <mutex>
 
 #include "vk_check.h"
 
@@ -11,6 +12,8 @@ namespace medusa {
 namespace {
 
 std::atomic<uint32_t> g_validationMessages{0};
+std::mutex g_messageMutex;
+std::vector<std::string> g_messageTexts;
 
 VKAPI_ATTR VkBool32 VKAPI_CALL on_validation_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                      VkDebugUtilsMessageTypeFlagsEXT,
@@ -18,6 +21,10 @@ VKAPI_ATTR VkBool32 VKAPI_CALL on_validation_message(VkDebugUtilsMessageSeverity
 {
     const char* level = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning";
     ++g_validationMessages;
+    {
+        std::lock_guard<std::mutex> lock(g_messageMutex);
+        g_messageTexts.emplace_back(data->pMessage ? data->pMessage : "");
+    }
     std::fprintf(stderr, "validation %s: %s\n", level, data->pMessage);
     return VK_FALSE;
 }
@@ -42,6 +49,12 @@ int device_rank(VkPhysicalDeviceType type)
 }  // namespace
 
 uint32_t Context::validation_messages() { return g_validationMessages.load(); }
+
+std::vector<std::string> Context::validation_message_texts()
+{
+    std::lock_guard<std::mutex> lock(g_messageMutex);
+    return g_messageTexts;
+}
 
 Context::Context(const ContextOptions& options)
 {

@@ -48,6 +48,8 @@ public:
 
     // Number of validation messages (warnings and errors) reported so far.
     static uint32_t validation_messages();
+    // The text of every validation message so far (for tests that expect one).
+    static std::vector<std::string> validation_message_texts();
 
 private:
     void create_instance(const ContextOptions& options);

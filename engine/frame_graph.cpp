@@ -377,7 +377,7 @@ void FrameGraph::record_barriers(VkCommandBuffer cmd, const PassDecl& pass, std:
         vb.subresourceRange = {aspect_of(image.desc.format), 0, VK_REMAINING_MIP_LEVELS, 0, VK_REMAINING_ARRAY_LAYERS};
         barriers.push_back(vb);
     }
-    if (barriers.empty()) return;
+    if (barriers.empty() || pass.name == missingBarrierPass_) return;
     VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
     dep.imageMemoryBarrierCount = static_cast<uint32_t>(barriers.size());
     dep.pImageMemoryBarriers = barriers.data();

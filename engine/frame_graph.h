@@ -145,6 +145,10 @@ public:
 
     const std::vector<PassDecl>& passes() const { return passes_; }
 
+    // Fault injection for the test that proves validation catches hazards: the barriers that
+    // should precede the named pass are not recorded.
+    void inject_missing_barrier(const std::string& passName) { missingBarrierPass_ = passName; }
+
 private:
     friend class PassBuilder;
     friend struct PassContext;
@@ -185,6 +189,7 @@ private:
     uint32_t queryCapacity_ = 0;
     uint32_t recordedPasses_ = 0;
     bool dump_ = false;
+    std::string missingBarrierPass_;
     struct Dump {
         std::string file;
         ImageDesc desc;

@@ -90,8 +90,12 @@ void write_image(const fs::path& file, const ImageData& image) {
     }
 
     // Same directory, same extension (OpenImageIO picks the format by it), unique per process.
-    const fs::path tmp = file.parent_path() /
-        ("." + file.stem().string() + ".tmp" + std::to_string(::getpid()) + ext);
+    std::string tmpName(1, '.');  // appended piecewise: GCC 12's -Wrestrict misfires on "." + string
+    tmpName += file.stem().string();
+    tmpName += ".tmp";
+    tmpName += std::to_string(::getpid());
+    tmpName += ext;
+    const fs::path tmp = file.parent_path() / tmpName;
 
     auto out = OIIO::ImageOutput::create(tmp.string());
     if (!out) fail_write(file, tmp, OIIO::geterror());
