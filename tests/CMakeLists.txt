@@ -23,3 +23,9 @@ set_tests_properties(gpu_tests PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_B
 # A private XDG_RUNTIME_DIR: without one every Vulkan program prints an error line.
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/xdg)
 file(CHMOD ${CMAKE_BINARY_DIR}/xdg DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
+
+# Proof that synchronization validation sees a missing barrier between render passes.
+add_executable(validation_catch ${CMAKE_CURRENT_SOURCE_DIR}/validation/test_missing_barrier.cpp)
+target_link_libraries(validation_catch PRIVATE medusa_core doctest::doctest)
+add_test(NAME validation_catches_missing_barrier COMMAND validation_catch)
+set_tests_properties(validation_catches_missing_barrier PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg")

@@ -1,0 +1,336 @@
+// Crystals against the closed forms of techniques.md section 4: the white furnace of a smooth
+// sphere, the absorbing sphere, total internal reflection at the exit, and exact Fresnel against
+// Schlick. Renders go through the Renderer into a uniform white cube map; the boundary terms are
+// evaluated by glsl/crystal.glsl itself through a compute probe.
+#include <cmath>
+
+#include "harness.h"
+
+#include "engine/procedural.h"
+#include "engine/renderer.h"
+#include "passes/crystal_pass.h"
+
+using namespace medusa;
+using namespace medusa::test;
+
+namespace {
+
+constexpr uint32_t kSize = 128;
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kHalfTolerance = 1e-3;  // RGBA16F rounding near 1 (ulp 9.8e-4 above 1) and float error
+
+double f0_of(double n) { return std::pow((1.0 - n) / (1.0 + n), 2.0); }
+
+double schlick(double cosOutside, double n)
+{
+    const double f0 = f0_of(n);
+    return f0 + (1.0 - f0) * std::pow(1.0 - cosOutside, 5.0);
+}
+
+double exact_fresnel(double cosOutside, double n)
+{
+    const double cosInside = std::sqrt(1.0 - (1.0 - cosOutside * cosOutside) / (n * n));
+    const double rs = (cosOutside - n * cosInside) / (cosOutside + n * cosInside);
+    const double rp = (n * cosOutside - cosInside) / (n * cosOutside + cosInside);
+    return 0.5 * (rs * rs + rp * rp);
+}
+
+double reflectance(double theta, double n, bool exact)
+{
+    return exact ? exact_fresnel(std::cos(theta), n) : schlick(std::cos(theta), n);
+}
+
+std::shared_ptr<ImageData> white_face()
+{
+    auto face = std::make_shared<ImageData>();
+    face->name = "white";
+    face->width = face->height = 4;
+    face->pixels.assign(4 * 4 * 4, 1.0f);
+    return face;
+}
+
+// A unit sphere crystal at the origin in a uniform white environment, no lights.
+Scene sphere_scene(const nlohmann::json& params)
+{
+    Scene scene;
+    scene.shots.push_back(Shot{});
+    scene.environment.kind = EnvironmentKind::CubeFaces;
+    for (auto& face : scene.environment.faces) face = white_face();
+    scene.environment.intensity = 1.0f;
+    Object crystal;
+    crystal.name = "test-crystal";
+    crystal.mesh = generate_mesh("sphere", {{"radius", 1.0}, {"segments", 256}, {"rings", 128}}, "test");
+    crystal.material.type = MaterialType::Crystal;
+    crystal.material.params = params;
+    scene.objects.push_back(crystal);
+    return scene;
+}
+
+Camera test_camera()
+{
+    Camera camera;
+    camera.position = glm::vec3(0.0f, 0.0f, 3.0f);
+    camera.fovYDegrees = 42.0f;
+    return camera;
+}
+
+ImageData render_hdr(const Scene& scene, bool exactFresnel)
+{
+    GpuScene gpuScene(gpu(), scene);
+    FrameGraph graph(gpu());
+    Renderer renderer(gpu(), graph, gpuScene, VK_FORMAT_R8G8B8A8_SRGB);
+    FrameOptions options;
+    options.exactFresnel = exactFresnel;
+    return run_frame(graph, [&](FrameGraph& g) {
+        ImageDesc desc;
+        desc.format = VK_FORMAT_R8G8B8A8_SRGB;
+        desc.width = desc.height = kSize;
+        const ImageRef output = g.create("output", desc);
+        renderer.build_frame(g, test_camera(), kSize, kSize, output, options);
+        return std::vector<ImageRef>{renderer.frame().hdr};
+    })[0];
+}
+
+// Angle of incidence on the unit sphere of the ray through pixel (x, y)'s centre; < 0 on a miss.
+double incidence(int x, int y)
+{
+    const Camera camera = test_camera();
+    const double t = std::tan(camera.fovYDegrees * 0.5 * kDeg);
+    const double u = ((x + 0.5) / kSize * 2.0 - 1.0) * t, v = ((y + 0.5) / kSize * 2.0 - 1.0) * t;
+    const glm::dvec3 d = glm::normalize(glm::dvec3(u, v, -1.0));
+    const glm::dvec3 o(camera.position);
+    const double b = glm::dot(o, d), c = glm::dot(o, o) - 1.0;
+    if (b * b - c < 0.0) return -1.0;
+    const glm::dvec3 p = o + (-b - std::sqrt(b * b - c)) * d;
+    return std::acos(std::clamp(-glm::dot(d, p), -1.0, 1.0));
+}
+
+// Energy returned by a non-absorbing smooth sphere hit at theta after N segments.
+double furnace(double theta, double n, int segments, bool exact)
+{
+    const double R = reflectance(theta, n, exact);
+    return 1.0 - (1.0 - R) * std::pow(R, segments);
+}
+
+// R + (1 - R)^2 tau sum_{k<N} (R tau)^k for a sphere of radius 1 hit at theta.
+double absorbing(double theta, double n, double a, int segments)
+{
+    const double R = schlick(std::cos(theta), n);
+    const double cosInside = std::sqrt(1.0 - std::pow(std::sin(theta) / n, 2.0));
+    const double tau = std::exp(-a * 2.0 * cosInside);
+    double sum = 0.0;
+    for (int k = 0; k < segments; ++k) sum += std::pow(R * tau, k);
+    return R + (1.0 - R) * (1.0 - R) * tau * sum;
+}
+
+// Runs glsl/crystal_probe.comp: `width` angles from 0 to 90 degrees, row 0 Schlick, row 1 exact.
+ImageData probe(float ior, int segments, uint32_t width = 901)
+{
+    Context& context = gpu();
+    DescriptorSetLayoutHandle setLayout = create_set_layout(context, {storage_image_binding(0)});
+    PipelineLayoutHandle layout = create_pipeline_layout(context, {setLayout}, 8);
+    PipelineHandle pipeline = create_compute_pipeline(context, "crystal_probe.comp", layout);
+    FrameGraph graph(context);
+    return run_frame(graph, [&](FrameGraph& g) {
+        ImageDesc desc;
+        desc.format = VK_FORMAT_R32G32B32A32_SFLOAT;
+        desc.width = width;
+        desc.height = 2;
+        const ImageRef image = g.create("probe", desc);
+        // storage_write keeps contents (LoadOp::Load), so a fresh image needs a writer first.
+        g.add_pass("crystal-probe-clear").color(image, LoadOp::Clear);
+        g.add_pass("crystal-probe").storage_write(image).record([&](PassContext& ctx) {
+            const VkDescriptorSet set = ctx.allocate_set(setLayout);
+            DescriptorWriter(set).storage_image(0, ctx.view(image)).update(context.device());
+            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+            vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
+            const struct { float ior; int32_t segments; } push{ior, segments};
+            vkCmdPushConstants(ctx.cmd, layout, VK_SHADER_STAGE_ALL, 0, sizeof push, &push);
+            vkCmdDispatch(ctx.cmd, (width + 63) / 64, 2, 1);
+        });
+        return std::vector<ImageRef>{image};
+    })[0];
+}
+
+double probe_angle(const ImageData& image, int x) { return 90.0 * x / (image.width - 1); }
+
+// Every crystal pixel of a white-furnace render matches 1 - (1 - R) R^N at its angle.
+void check_furnace(int segments, bool exact)
+{
+    const double n = 1.5;
+    const ImageData hdr = render_hdr(sphere_scene({{"ior", n}, {"bounces", segments}, {"facetSize", 0}}), exact);
+    int checked = 0, failed = 0;
+    double worst = 0.0;
+    for (int y = 0; y < int(kSize); ++y)
+        for (int x = 0; x < int(kSize); ++x) {
+            const double theta = incidence(x, y);
+            if (theta < 0.0 || theta > 80.0 * kDeg) continue;
+            // The tessellated sphere's normals and positions are within a fraction of a degree.
+            const double lo = furnace(std::max(0.0, theta - 0.3 * kDeg), n, segments, exact);
+            const double hi = furnace(theta + 0.3 * kDeg, n, segments, exact);
+            const double expected = furnace(theta, n, segments, exact);
+            const double tolerance = std::abs(hi - lo) * 0.5 + kHalfTolerance;
+            for (int c = 0; c < 3; ++c) {
+                const double error = std::abs(texel(hdr, x, y, c) - expected);
+                worst = std::max(worst, error - tolerance);
+                if (error > tolerance) ++failed;
+            }
+            ++checked;
+        }
+    INFO("segments " << segments << (exact ? " exact" : " Schlick") << ", worst excess " << worst);
+    CHECK(checked > 8000);  // the disc covers most of the 128x128 frame
+    CHECK(failed == 0);
+}
+
+}  // namespace
+
+TEST_CASE("crystal: a smooth non-absorbing sphere in a white furnace returns 1 - (1 - R) R^N")
+{
+    for (int segments : {1, 2, 6}) check_furnace(segments, false);
+    check_furnace(1, true);
+    check_furnace(6, true);
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("crystal: the absorbing sphere follows R + (1 - R)^2 tau sum (R tau)^k at the centre")
+{
+    // Per channel a = 0.5 (the techniques.md case, limit 0.3841), 1.0 and 0.25 per unit.
+    const glm::dvec3 a(0.5, 1.0, 0.25);
+    const int cx = kSize / 2, cy = kSize / 2;
+    const double theta = incidence(cx, cy);
+    CHECK(absorbing(0.0, 1.5, 0.5, 100) == doctest::Approx(0.3841).epsilon(1e-4));
+    for (int segments : {1, 2, 6}) {
+        const ImageData hdr = render_hdr(
+            sphere_scene({{"ior", 1.5}, {"bounces", segments}, {"absorption", {a.r, a.g, a.b}}}), false);
+        for (int c = 0; c < 3; ++c) {
+            INFO("segments " << segments << " channel " << c);
+            CHECK(std::abs(texel(hdr, cx, cy, c) - absorbing(theta, 1.5, a[c], segments)) < kHalfTolerance);
+        }
+    }
+    // glTF's KHR_materials_volume form of a = 0.5: colour e^-1 left after 2 units.
+    const double c = std::exp(-1.0);
+    const ImageData hdr = render_hdr(
+        sphere_scene({{"bounces", 6}, {"attenuationColor", {c, c, c}}, {"attenuationDistance", 2.0}}), false);
+    CHECK(std::abs(texel(hdr, cx, cy, 0) - 0.3841) < kHalfTolerance);
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("crystal: beyond the critical angle the exit transmits nothing and all continues inside")
+{
+    const float n = 2.42f;  // diamond: critical angle 24.41 degrees
+    const double critical = std::asin(1.0 / n) / kDeg;
+    const ImageData p = probe(n, 1);
+    int tir = 0;
+    for (int row = 0; row < 2; ++row)
+        for (int x = 0; x < p.width; ++x) {
+            const double angle = probe_angle(p, x);
+            const float transmitted = texel(p, x, row, 1), continuing = texel(p, x, row, 2);
+            INFO("row " << row << " inside angle " << angle);
+            if (angle > critical + 0.05) {
+                CHECK(transmitted == 0.0f);
+                CHECK(continuing == 1.0f);
+                ++tir;
+            } else if (angle < critical - 0.05) {
+                CHECK(transmitted > 0.0f);
+                CHECK(transmitted + continuing == doctest::Approx(1.0).epsilon(1e-6));
+            }
+        }
+    CHECK(tir > 1000);
+    // 23.9 degrees inside (78.6 outside): exact 0.3996, Schlick with the outside angle 0.449; with
+    // the inside cosine Schlick would give 0.172.
+    const int x239 = 239;
+    REQUIRE(probe_angle(p, x239) == doctest::Approx(23.9));
+    const double outside = std::asin(n * std::sin(23.9 * kDeg));
+    CHECK(texel(p, x239, 1, 2) == doctest::Approx(exact_fresnel(std::cos(outside), n)).epsilon(1e-4));
+    CHECK(texel(p, x239, 1, 2) == doctest::Approx(0.3996).epsilon(1e-3));
+    CHECK(texel(p, x239, 0, 2) == doctest::Approx(schlick(std::cos(outside), n)).epsilon(1e-4));
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("crystal: exact minus Schlick entering from air reaches the techniques.md maxima")
+{
+    struct Case {
+        float n;
+        double maxDifference, atDegrees;
+    };
+    // Near grazing Schlick is above exact; techniques.md gives the size of the difference.
+    for (const Case& k : {Case{1.5f, 0.036, 85.0}, Case{2.42f, 0.076, 84.5}, Case{1.33f, 0.060, 83.8}}) {
+        const ImageData p = probe(k.n, 1);
+        double worst = 0.0, at = 0.0;
+        for (int x = 0; x < p.width; ++x) {
+            const double angle = probe_angle(p, x);
+            const double schlickF = texel(p, x, 0, 0), exactF = texel(p, x, 1, 0);
+            if (angle < 89.9) {
+                INFO("n " << k.n << " angle " << angle);
+                CHECK(schlickF == doctest::Approx(schlick(std::cos(angle * kDeg), k.n)).epsilon(1e-4));
+                CHECK(exactF == doctest::Approx(exact_fresnel(std::cos(angle * kDeg), k.n)).epsilon(1e-4));
+            }
+            if (std::abs(exactF - schlickF) > std::abs(worst)) {
+                worst = exactF - schlickF;
+                at = angle;
+            }
+        }
+        INFO("n " << k.n << ": exact - Schlick " << worst << " at " << at << " degrees");
+        CHECK(worst < 0.0);
+        CHECK(std::abs(worst) == doctest::Approx(k.maxDifference).epsilon(0.02));
+        CHECK(std::abs(at - k.atDegrees) < 0.5);
+    }
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("crystal: the traced loop keeps 1 - (1 - R) R^N of a white furnace at every angle")
+{
+    for (int segments : {1, 6}) {
+        const ImageData p = probe(1.5f, segments, 91);
+        for (int row = 0; row < 2; ++row)
+            for (int x = 0; x < 89; ++x) {
+                const double angle = probe_angle(p, x);
+                INFO("segments " << segments << " row " << row << " angle " << angle);
+                CHECK(texel(p, x, row, 3) == doctest::Approx(furnace(angle * kDeg, 1.5, segments, row == 1)).epsilon(1e-5));
+            }
+    }
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("crystal: bad material parameters name the object and the key")
+{
+    const std::vector<std::pair<nlohmann::json, std::string>> bad = {
+        {{{"ior", 0.5}}, "ior"},
+        {{{"ior", "glass"}}, "ior"},
+        {{{"bounces", 7}}, "bounces"},
+        {{{"bounces", 2.5}}, "bounces"},
+        {{{"absorption", {-1.0, 0.0, 0.0}}}, "absorption"},
+        {{{"absorption", {1.0, 0.0}}}, "absorption"},
+        {{{"facetSize", -2.0}}, "facetSize"},
+        {{{"sphereRadius", 0.0}}, "sphereRadius"},
+        {{{"attenuationColor", {0.0, 0.5, 0.5}}}, "attenuationColor"},
+        {{{"attenuationDistance", -1.0}}, "attenuationDistance"},
+        {{{"absorption", {1.0, 1.0, 1.0}}, {"attenuationColor", {0.5, 0.5, 0.5}}}, "absorption"},
+        {{{"iorr", 1.5}}, "iorr"},
+    };
+    for (const auto& [params, key] : bad) {
+        const Scene scene = sphere_scene(params);
+        INFO(params.dump());
+        std::string message;
+        try {
+            crystal_params(scene.objects[0], "scene");
+        } catch (const InputError& e) {
+            message = e.what();
+        }
+        CHECK(message.find("'test-crystal'") != std::string::npos);
+        CHECK(message.find("'" + key + "'") != std::string::npos);
+    }
+    // The pass validates every crystal when it is created.
+    const Scene scene = sphere_scene({{"ior", -1.0}});
+    GpuScene gpuScene(gpu(), scene);
+    FrameGraph graph(gpu());
+    CHECK_THROWS_AS(CrystalPass(gpu(), graph, gpuScene), InputError);
+
+    const double c = std::exp(-1.0);
+    const CrystalParams p =
+        crystal_params(sphere_scene({{"attenuationColor", {c, 1.0, c * c}}, {"attenuationDistance", 2.0}}).objects[0], "s");
+    CHECK(p.absorption.r == doctest::Approx(0.5));
+    CHECK(p.absorption.g == doctest::Approx(0.0));
+    CHECK(p.absorption.b == doctest::Approx(1.0));
+    EXPECT_NO_VALIDATION();
+}
