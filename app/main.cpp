@@ -12,12 +12,39 @@ using namespace medusa::app;
 
 namespace {
 
+// --detail-scale takes 'auto' or a number in (0, 1]; anything else is a usage error.
+const CLI::Validator kDetailScale(
+    [](std::string& value) -> std::string {
+        try {
+            parse_detail_scale(value);
+        } catch (const InputError& e) {
+            return e.what();
+        }
+        return {};
+    },
+    "auto|(0,1]");
+
+CLI::Validator extension_validator(std::vector<std::string> allowed)
+{
+    std::string names;
+    for (const std::string& e : allowed) names += (names.empty() ? "" : " or ") + e;
+    return CLI::Validator(
+        [allowed, names](std::string& value) -> std::string {
+            const std::string ext = std::filesystem::path(value).extension().string();
+            for (const std::string& e : allowed)
+                if (ext == e) return {};
+            return "'" + value + "' must end in " + names;
+        },
+        names);
+}
+
 void add_common(CLI::App& command, CommonOptions& options)
 {
     command.add_option("--scene", options.scene, "scene file (.json) or a glTF file (.gltf/.glb)");
     command.add_option("--shot", options.shot, "shot name or index");
     command.add_option("--device", options.device, "use the Vulkan device whose name contains this");
-    command.add_option("--detail-scale", options.detailScale, "skinDetailScale: 'auto' or a number in (0, 1]");
+    command.add_option("--detail-scale", options.detailScale, "skinDetailScale: 'auto' or a number in (0, 1]")
+        ->check(kDetailScale);
     command.add_flag("--validation", options.validation,
                      "Khronos validation with synchronization validation; any message makes the exit code 3");
 }
@@ -36,7 +63,7 @@ int main(int argc, char** argv)
     add_common(*render, renderOptions);
     render->add_option("--width", width, "image width")->check(CLI::Range(16u, 8192u));
     render->add_option("--height", height, "image height")->check(CLI::Range(16u, 8192u));
-    render->add_option("--out", out, "output image (.png or .exr)");
+    render->add_option("--out", out, "output image (.png or .exr)")->check(extension_validator({".png", ".exr"}));
     render->add_option("--dump-passes", dumpDir, "also write every image each pass wrote, as EXR, into this folder");
 
     uint32_t benchWidth = 1280, benchHeight = 720;
@@ -48,14 +75,15 @@ int main(int argc, char** argv)
     bench->add_option("--height", benchHeight, "frame height")->check(CLI::Range(16u, 8192u));
     bench->add_option("--frames", frames, "measured frames")->check(CLI::Range(1, 100000));
     bench->add_option("--warmup", warmup, "frames rendered before measuring")->check(CLI::Range(0, 100000));
-    bench->add_option("--json", json, "also write the results as JSON to this file");
+    bench->add_option("--json", json, "also write the results as JSON to this file")->check(extension_validator({".json"}));
 
     int demoFrames = 0;
     std::string screenshot;
     CLI::App* demo = cli.add_subcommand("demo", "open a window and render the scene interactively");
     add_common(*demo, demoOptions);
     demo->add_option("--frames", demoFrames, "exit after this many frames (0: run until closed)")->check(CLI::Range(0, 1000000));
-    demo->add_option("--screenshot", screenshot, "write the last frame to this image (.png) on exit");
+    demo->add_option("--screenshot", screenshot, "write the last frame to this image (.png) on exit")
+        ->check(extension_validator({".png"}));
 
     try {
         cli.parse(argc, argv);

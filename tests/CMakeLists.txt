@@ -29,3 +29,20 @@ add_executable(validation_catch ${CMAKE_CURRENT_SOURCE_DIR}/validation/test_miss
 target_link_libraries(validation_catch PRIVATE medusa_core doctest::doctest)
 add_test(NAME validation_catches_missing_barrier COMMAND validation_catch)
 set_tests_properties(validation_catches_missing_barrier PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg")
+
+# Whole-program tests: the entry points, golden frames and bad input, driven by tests/cli/*.sh.
+add_executable(imgdiff ${CMAKE_CURRENT_SOURCE_DIR}/imgdiff.cpp)
+target_link_libraries(imgdiff PRIVATE medusa_core)
+set(CLI_TEST_ENV
+  "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg"
+  "MEDUSA=$<TARGET_FILE:medusa>"
+  "IMGDIFF=$<TARGET_FILE:imgdiff>"
+  "MEDUSA_SOURCE=${CMAKE_SOURCE_DIR}"
+  "MEDUSA_SHARED=${CMAKE_SOURCE_DIR}/../shared"
+  "MEDUSA_SHADER_CACHE=${CMAKE_BINARY_DIR}/spirv-cache")
+file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(script ${CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli_${name} COMMAND bash ${script})
+  set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT "${CLI_TEST_ENV}" SKIP_RETURN_CODE 77)
+endforeach()

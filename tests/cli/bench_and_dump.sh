@@ -1,0 +1,22 @@
+# The bench prints a row per pass and writes the JSON it promises; --dump-passes writes every
+# image each pass wrote, named NN-<pass>-<image>.exr in execution order.
+. "$(dirname "$0")/lib.bash"
+"$MEDUSA" bench --validation --width 160 --height 90 --frames 2 --warmup 0 --json "$WORK/bench.json" > "$WORK/bench.txt" \
+    || fail "bench exited $?"
+grep -q "forward" "$WORK/bench.txt" || fail "bench table lacks the forward pass"
+python3 - "$WORK/bench.json" <<'PY' || fail "bench JSON is malformed"
+import json, sys
+b = json.load(open(sys.argv[1]))
+for key in ("device", "width", "height", "frames", "passes", "frame_ms_median"):
+    assert key in b, key
+assert b["width"] == 160 and b["frames"] == 2
+names = [p["name"] for p in b["passes"]]
+assert "shadow" in names and "forward" in names and "tonemap" in names, names
+for p in b["passes"]:
+    assert p["gpu_ms_median"] >= 0 and p["gpu_ms_p95"] >= p["gpu_ms_median"] - 1e-9, p
+PY
+"$MEDUSA" render --validation --width 96 --height 54 --out "$WORK/f.png" --dump-passes "$WORK/dump" || fail "dump exited $?"
+ls "$WORK/dump" | grep -qE '^[0-9]{2}-shadow-shadow-map\.exr$' || fail "no shadow map dump: $(ls "$WORK/dump")"
+ls "$WORK/dump" | grep -qE '^[0-9]{2}-forward-hdr\.exr$' || fail "no forward hdr dump"
+ls "$WORK/dump" | grep -qE '^[0-9]{2}-tonemap-output\.exr$' || fail "no tonemap output dump"
+finish

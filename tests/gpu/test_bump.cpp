@@ -1,0 +1,188 @@
+// Bump mapping on the GPU against the closed forms of techniques.md section 2: a plane facing an
+// orthographic camera, uv = xy / L with L = 1, each pixel's bumped world normal read back.
+#include <cmath>
+
+#include <glm/gtc/constants.hpp>
+
+#include "engine/procedural.h"
+#include "harness.h"
+#include "passes/bump_probe_pass.h"
+
+using namespace medusa;
+using namespace medusa::test;
+
+namespace {
+
+constexpr BumpForm kForms[] = {BumpForm::ScreenSpace, BumpForm::SurfaceGradient, BumpForm::NormalMap};
+
+std::string form_name(BumpForm form)
+{
+    return form == BumpForm::ScreenSpace ? std::string("screen-space") : form == BumpForm::SurfaceGradient ? "surface-gradient"
+                                                                                             : "normal-map";
+}
+
+std::shared_ptr<ImageData> height_map(int width, int height, const std::function<float(float u, float v)>& h)
+{
+    auto image = std::make_shared<ImageData>();
+    image->name = "test-height";
+    image->width = width;
+    image->height = height;
+    image->channels = 1;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) image->pixels.push_back(h((x + 0.5f) / width, (y + 0.5f) / height));
+    return image;
+}
+
+// A unit plane in z = 0 facing +z: u = x + 0.5 (or 0.5 - x when mirrored), v = 0.5 - y.
+Scene plane_scene(std::vector<std::shared_ptr<ImageData>> heights, std::vector<float> bumpHeights, bool mirrored = false)
+{
+    Scene scene;
+    scene.file = "bump-test";
+    scene.shots.push_back(Shot{});
+    Object object;
+    object.name = "plane";
+    auto mesh = generate_mesh("plane", {{"facing", "z"}}, "bump-test");
+    if (mirrored) {
+        for (Vertex& v : mesh->vertices) v.uv.x = 1.0f - v.uv.x;
+        compute_tangents(*mesh);
+    }
+    object.mesh = mesh;
+    object.material.displacementTextures = std::move(heights);
+    object.material.params["bumpHeight"] = bumpHeights;
+    scene.objects.push_back(object);
+    return scene;
+}
+
+// Renders the plane over the whole `size` x `size` target and returns the world normals.
+ImageData probe(const Scene& scene, BumpForm form, uint32_t size)
+{
+    GpuScene gpuScene(gpu(), scene);
+    FrameGraph graph(gpu());
+    BumpProbePass pass(gpu(), graph, gpuScene, 0.0f);
+    FrameUniforms u{};
+    u.viewProj = glm::mat4(1.0f);
+    u.viewProj[0][0] = 2.0f;   // x in [-0.5, 0.5] -> [-1, 1]
+    u.viewProj[1][1] = -2.0f;  // y up -> Vulkan's y down
+    u.viewProj[2][2] = 0.0f;
+    u.viewProj[3][2] = 0.5f;
+    u.cameraPosition = glm::vec4(0.0f, 0.0f, 5.0f, 1.0f);
+    u.viewport = glm::vec4(float(size), float(size), 1.0f / size, 1.0f / size);
+    gpuScene.write_frame(u);
+    return run_frame(graph, [&](FrameGraph& g) { return std::vector<ImageRef>{pass.add(g, gpuScene, form, size, size)}; })[0];
+}
+
+glm::vec3 normal_at(const ImageData& image, int x, int y)
+{
+    return glm::vec3(texel(image, x, y, 0), texel(image, x, y, 1), texel(image, x, y, 2));
+}
+
+double angle_degrees(glm::vec3 a, glm::vec3 b)
+{
+    const double c = glm::dot(glm::normalize(a), glm::normalize(b));
+    return glm::degrees(std::acos(std::clamp(c, -1.0, 1.0)));
+}
+
+// Largest angle between the probe's normals and `expected` over pixels at least `border` from the edge.
+double max_angle(const ImageData& image, glm::vec3 expected, int border)
+{
+    double worst = 0.0;
+    for (int y = border; y < image.height - border; ++y)
+        for (int x = border; x < image.width - border; ++x)
+            worst = std::max(worst, angle_degrees(normal_at(image, x, y), expected));
+    return worst;
+}
+
+}  // namespace
+
+TEST_CASE("bump: a constant height gives exactly the unperturbed normal")
+{
+    const Scene scene = plane_scene({height_map(64, 64, [](float, float) { return 0.5f; })}, {0.3f});
+    for (BumpForm form : kForms) {
+        CAPTURE(form_name(form));
+        const ImageData n = probe(scene, form, 32);
+        for (int y = 0; y < 32; ++y)
+            for (int x = 0; x < 32; ++x) {
+                CHECK(texel(n, x, y, 0) == 0.0f);
+                CHECK(texel(n, x, y, 1) == 0.0f);
+                CHECK(texel(n, x, y, 2) == doctest::Approx(1.0f).epsilon(1e-6));
+            }
+    }
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("bump: a linear ramp gives normalize(-s/L, 0, 1)")
+{
+    const float s = 0.3f;
+    const Scene scene = plane_scene({height_map(256, 256, [](float u, float) { return u; })}, {s});
+    const glm::vec3 expected = glm::normalize(glm::vec3(-s, 0.0f, 1.0f));
+    for (BumpForm form : kForms) {
+        CAPTURE(form_name(form));
+        // The 8-bit normal map quantizes each component to 1/127: 0.5 degree there.
+        const double tolerance = form == BumpForm::NormalMap ? 0.5 : 0.1;
+        CHECK(max_angle(probe(scene, form, 64), expected, 4) < tolerance);
+    }
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("bump: two displacement maps add (ramps along u and v)")
+{
+    const float s0 = 0.2f, s1 = 0.35f;
+    const Scene scene = plane_scene({height_map(256, 256, [](float u, float) { return u; }),
+                                     height_map(256, 256, [](float, float v) { return v; })},
+                                    {s0, s1});
+    // v runs down the screen (world -y), so the second ramp tilts the normal towards +y.
+    const glm::vec3 expected = glm::normalize(glm::vec3(-s0, s1, 1.0f));
+    for (BumpForm form : kForms) {
+        CAPTURE(form_name(form));
+        CHECK(max_angle(probe(scene, form, 64), expected, 4) < (form == BumpForm::NormalMap ? 0.5 : 0.1));
+    }
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("bump: a mirrored UV island is not inverted")
+{
+    const float s = 0.3f;
+    const Scene scene = plane_scene({height_map(256, 256, [](float u, float) { return u; })}, {s}, true);
+    // u = 0.5 - x: the height falls along +x, so the normal leans towards +x.
+    const glm::vec3 expected = glm::normalize(glm::vec3(s, 0.0f, 1.0f));
+    for (BumpForm form : kForms) {
+        CAPTURE(form_name(form));
+        const ImageData n = probe(scene, form, 64);
+        CHECK(normal_at(n, 32, 32).z > 0.9f);
+        CHECK(max_angle(n, expected, 4) < (form == BumpForm::NormalMap ? 0.5 : 0.1));
+    }
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("bump: a sine height matches the three-tap closed form (box-filtered slope, half-pixel shift)")
+{
+    // h = 0.5 + 0.5 sin(2 pi f u) on a 128-texel map seen at one texel per pixel (LOD 0, taps on
+    // texel centres): the taps see h itself, so the estimate must be
+    // pi f cos(2 pi f (u + D/2)) sinc(pi f D) with D = 1/128. f = 4 (32 texels a period) because
+    // lavapipe's anisotropic filter blurs by about 0.65 texel even at LOD 0 (12% at 8 texels a
+    // period, 0.8% here); the half-pixel shift (10% of the peak) is what tells the forms apart.
+    const int size = 128;
+    const float f = 4.0f, D = 1.0f / size, pi = glm::pi<float>();
+    const float s = 0.5f / (pi * f);  // peak world slope 0.5
+    const Scene scene = plane_scene({height_map(size, size, [&](float u, float) { return 0.5f + 0.5f * std::sin(2.0f * pi * f * u); })},
+                                    {s});
+    const float sinc = std::sin(pi * f * D) / (pi * f * D);
+    const float peak = s * pi * f;
+    for (BumpForm form : {BumpForm::ScreenSpace, BumpForm::SurfaceGradient}) {
+        CAPTURE(form_name(form));
+        const ImageData n = probe(scene, form, size);
+        float worst = 0.0f, worstNaive = 0.0f;
+        for (int x = 0; x < size; ++x) {
+            const float u = (x + 0.5f) * D;
+            const glm::vec3 normal = normal_at(n, x, size / 2);
+            const float slope = -normal.x / normal.z;  // world dh/dx
+            const float expected = s * pi * f * std::cos(2.0f * pi * f * (u + 0.5f * D)) * sinc;
+            const float naive = s * pi * f * std::cos(2.0f * pi * f * u);  // the exact derivative
+            worst = std::max(worst, std::abs(slope - expected) / peak);
+            worstNaive = std::max(worstNaive, std::abs(slope - naive) / peak);
+        }
+        CHECK(worst < 0.02f);
+        CHECK(worstNaive > 0.05f);  // the half-pixel shift is really there
+    }
+    EXPECT_NO_VALIDATION();
+}

@@ -1,0 +1,391 @@
+// Skin (texture-space diffusion): the blur chain against the profile's variances, the seam mask,
+// the stretch map of known mappings, the projected-sphere coverage, detail scales, energy, the
+// reuse of one set of targets, and whole frames of the demo scenes (techniques.md section 1).
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "harness.h"
+
+#include "engine/detail_scale.h"
+#include "engine/frame_view.h"
+#include "engine/skin_lut.h"
+#include "passes/forward_pass.h"
+#include "passes/shadow_pass.h"
+#include "passes/skin_blur_pass.h"
+#include "passes/skin_passes.h"
+
+using namespace medusa;
+using namespace medusa::test;
+
+namespace {
+
+const char* kSky = R"("environment": {"type": "sky", "zenith": [0,0,0], "horizon": [0,0,0], "ground": [0,0,0],
+                                      "sunIntensity": 0, "intensity": 0})";
+
+std::string scene_json(const std::string& objects, const std::string& lights)
+{
+    return std::string(R"({"shots": [{"name": "a", "position": [0, 0, 5], "target": [0, 0, 0], "fov": 40}], "lights": [)") +
+           lights + "], " + kSky + R"(, "objects": [)" + objects + "]}";
+}
+
+// The renderer's per-frame uniforms, for frames built from single passes.
+void write_uniforms(GpuScene& scene, const Camera& camera, uint32_t w, uint32_t h)
+{
+    const Scene& s = scene.scene();
+    FrameUniforms u{};
+    u.view = camera.view();
+    u.proj = camera.projection(float(w) / float(h));
+    u.viewProj = u.proj * u.view;
+    u.invViewProj = glm::inverse(u.viewProj);
+    u.cameraPosition = glm::vec4(camera.position, 1.0f);
+    u.viewport = glm::vec4(float(w), float(h), 1.0f / w, 1.0f / h);
+    u.environmentInfo = glm::vec4(1.0f, float(scene.environment().desc().mipLevels), 0.0f, 0.0f);
+    int key = -1;
+    const int count = std::min<int>(kMaxLights, int(s.lights.size()));
+    for (int i = 0; i < count; ++i) {
+        const Light& l = s.lights[i];
+        const bool isKey = l.castsShadow && key < 0;
+        if (isKey) key = i;
+        u.lights[i].positionType = glm::vec4(l.position, l.type == LightType::Spot ? 1.0f : 0.0f);
+        u.lights[i].directionCos = glm::vec4(glm::normalize(l.direction), std::cos(glm::radians(l.coneDegrees)));
+        u.lights[i].color = glm::vec4(l.color * l.intensity, isKey ? 1.0f : 0.0f);
+    }
+    u.lightCount = glm::ivec4(count, 0, 0, 0);
+    if (key >= 0) {
+        float range = 1.0f;
+        u.shadowViewProj = ShadowPass::light_matrix(s.lights[key], scene.bounds(), range);
+        u.shadowInfo = glm::vec4(1.0f / ShadowPass::kSize, 1.0f, float(key), range);
+    }
+    scene.write_frame(u);
+}
+
+// A scene on the GPU with the passes a skin frame needs: shadow, forward, skin.
+struct SkinFrame {
+    Scene scene;
+    std::unique_ptr<GpuScene> gpuScene;
+    std::unique_ptr<FrameGraph> graph;
+    std::unique_ptr<ShadowPass> shadow;
+    std::unique_ptr<ForwardPass> forward;
+    std::unique_ptr<SkinPasses> skin;
+    std::unique_ptr<FrameView> view;
+
+    explicit SkinFrame(Scene s, uint32_t textureSize) : scene(std::move(s))
+    {
+        gpuScene = std::make_unique<GpuScene>(gpu(), scene);
+        graph = std::make_unique<FrameGraph>(gpu());
+        shadow = std::make_unique<ShadowPass>(gpu(), *graph, *gpuScene);
+        forward = std::make_unique<ForwardPass>(gpu(), *graph, *gpuScene);
+        skin = std::make_unique<SkinPasses>(gpu(), *graph, *gpuScene);
+        skin->set_texture_size(textureSize);
+    }
+    // Renders one frame; returns hdr, depth, then `extra(surfaces)` images.
+    std::vector<ImageData> render(const Camera& camera, uint32_t w, uint32_t h, float detailScale,
+                                  const std::function<std::vector<ImageRef>(const SkinPasses&)>& extra = {})
+    {
+        write_uniforms(*gpuScene, camera, w, h);
+        return run_frame(*graph, [&](FrameGraph& g) {
+            view = std::make_unique<FrameView>(FrameView{*gpuScene, camera, w, h});
+            ImageDesc d;
+            d.format = kDepthFormat;
+            d.width = d.height = ShadowPass::kSize;
+            view->shadowMap = g.create("shadow-map", d);
+            d.format = kHdrFormat;
+            d.width = w;
+            d.height = h;
+            view->hdr = g.create("hdr", d);
+            d.format = kDepthFormat;
+            view->depth = g.create("depth", d);
+            view->skinDetailScale = detailScale;
+            shadow->add(g, *view);
+            forward->add(g, *view);
+            skin->add(g, *view);
+            std::vector<ImageRef> out{view->hdr, view->depth};
+            if (extra)
+                for (ImageRef r : extra(*skin)) out.push_back(r);
+            return out;
+        });
+    }
+};
+
+Scene parse(const std::string& json) { return parse_scene(json, "test-skin.json"); }
+
+// Clears a rectangle of the bound colour attachment inside the pass (no barrier: a draw-time op).
+void clear_rect(const PassContext& ctx, glm::ivec4 rect, glm::vec4 value)
+{
+    VkClearAttachment a{VK_IMAGE_ASPECT_COLOR_BIT, 0, {}};
+    std::memcpy(a.clearValue.color.float32, &value, sizeof value);
+    const VkClearRect r{{{rect.x, rect.y}, {uint32_t(rect.z), uint32_t(rect.w)}}, 0, 1};
+    vkCmdClearAttachments(ctx.cmd, 1, &a, 1, &r);
+}
+
+struct Spread {
+    double x = 0.0, y = 0.0;
+};
+// Standard deviation (texels) of channel 0 along x and y, from the second moments of the marginals.
+Spread spread(const ImageData& image, int texels)
+{
+    double sum = 0.0, mx = 0.0, my = 0.0;
+    for (int y = 0; y < texels; ++y)
+        for (int x = 0; x < texels; ++x) {
+            const double v = texel(image, x, y, 0);
+            sum += v;
+            mx += v * x;
+            my += v * y;
+        }
+    mx /= sum;
+    my /= sum;
+    double vx = 0.0, vy = 0.0;
+    for (int y = 0; y < texels; ++y)
+        for (int x = 0; x < texels; ++x) {
+            const double v = texel(image, x, y, 0);
+            vx += v * (x - mx) * (x - mx);
+            vy += v * (y - my) * (y - my);
+        }
+    return {std::sqrt(vx / sum), std::sqrt(vy / sum)};
+}
+
+// Runs the blur chain on an injected irradiance with a uniform stretch; returns the six blurs.
+std::vector<ImageData> blur_chain(GpuScene& scene, uint32_t size, uint32_t texels, float stretch, KernelKind kind,
+                                  const std::function<void(const PassContext&)>& inject)
+{
+    FrameGraph graph(gpu());
+    SkinBlurPass blur(gpu(), graph, scene);
+    return run_frame(graph, [&](FrameGraph& g) {
+        ImageDesc d;
+        d.width = d.height = size;
+        const ImageRef irradiance = g.create("skin/irradiance/test", d);
+        d.format = VK_FORMAT_R16G16_SFLOAT;
+        const ImageRef stretchMap = g.create("skin/stretch/test", d);
+        g.add_pass("inject").color(irradiance, LoadOp::Clear, glm::vec4(0.0f)).record(inject);
+        g.add_pass("stretch").color(stretchMap, LoadOp::Clear, glm::vec4(stretch, stretch, 0.0f, 0.0f));
+        const SkinBlurPass::Chain chain = blur.add(g, irradiance, stretchMap, "test", 1.0f, size, texels, kind);
+        return std::vector<ImageRef>(chain.blurs.begin(), chain.blurs.end());
+    });
+}
+
+const char* kPlaneSkin = R"({"name": "plane", "mesh": {"generator": "plane", "params": {"size": [2, 1], "facing": "z"}},
+    "material": {"type": "skin", "mmPerUnit": 1})";
+
+}  // namespace
+
+TEST_CASE("skin: the blur chain reproduces the profile's variances (point spread, both kernels, two scales)")
+{
+    Scene s = parse(scene_json(std::string(kPlaneSkin) + "}", ""));
+    GpuScene scene(gpu(), s);
+    constexpr uint32_t kSize = 512;
+    // Stretch 25/512 UV per mm (mmPerUnit 1) puts sigma_1 = 0.08 mm on exactly 2 texels at scale 1.
+    const float stretch = 25.0f / 512.0f;
+    for (KernelKind kind : {KernelKind::ExactGaussian, KernelKind::Reference7Tap})
+        for (uint32_t texels : {kSize, kSize / 2}) {
+            const int c = int(texels / 2);
+            const auto blurs = blur_chain(scene, kSize, texels, stretch, kind, [&](const PassContext& ctx) {
+                clear_rect(ctx, {0, 0, int(texels), int(texels)}, glm::vec4(0, 0, 0, 1));
+                clear_rect(ctx, {c, c, 1, 1}, glm::vec4(1000.0f, 1000.0f, 1000.0f, 1.0f));
+            });
+            const double texelsPerMm = stretch * texels;
+            for (int i = texels == kSize ? 0 : 1; i < 6; ++i) {
+                const Spread got = spread(blurs[i], int(texels));
+                const double want = std::sqrt(kSkinVariances[i]) * texelsPerMm;
+                INFO("kernel " << int(kind) << " texels " << texels << " blur " << i + 1 << ": sigma x " << got.x << " y "
+                               << got.y << " want " << want);
+                CHECK(std::abs(got.x / want - 1.0) < 0.03);
+                CHECK(std::abs(got.y / want - 1.0) < 0.03);
+            }
+        }
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("skin: a uniform irradiance stays uniform inside a chart; without the mask the edge darkens")
+{
+    Scene s = parse(scene_json(std::string(kPlaneSkin) + "}", ""));
+    GpuScene scene(gpu(), s);
+    constexpr uint32_t kSize = 256;
+    const auto blurs = blur_chain(scene, kSize, kSize, 10.0f / 256.0f, KernelKind::ExactGaussian, [&](const PassContext& ctx) {
+        clear_rect(ctx, {0, 32, 128, 192}, glm::vec4(1.0f));  // the chart: covered, irradiance 1
+    });
+    double worstMasked = 0.0, edgePlain = 1.0;
+    for (int y = 32; y < 224; ++y)
+        for (int x = 0; x < 128; ++x) {
+            const float a = texel(blurs[5], x, y, 3), r = texel(blurs[5], x, y, 0);
+            worstMasked = std::max(worstMasked, std::abs(r / a - 1.0));
+            if (x == 127 && y == 128) edgePlain = r;
+        }
+    CHECK(worstMasked < 0.01);
+    CHECK(edgePlain < 0.8);  // blurring the empty texels as black would darken the seam
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("skin: the stretch map of a 2:1 plane and of a sphere")
+{
+    constexpr uint32_t kSize = 128;
+    const std::string light = R"({"type": "directional", "direction": [0, 0, -1], "intensity": 1, "shadow": true})";
+    {
+        SkinFrame f(parse(scene_json(std::string(kPlaneSkin) + "}", light)), kSize);
+        const auto images = f.render(Camera{}, 32, 32, 1.0f, [](const SkinPasses& s) {
+            return std::vector<ImageRef>{s.surfaces()[0].stretch};
+        });
+        for (int y = 8; y < 120; y += 7)
+            for (int x = 8; x < 120; x += 7) {
+                CHECK(texel(images[2], x, y, 0) == doctest::Approx(0.5).epsilon(0.01));  // 1 / 2 world units
+                CHECK(texel(images[2], x, y, 1) == doctest::Approx(1.0).epsilon(0.01));
+            }
+    }
+    {
+        SkinFrame f(parse(scene_json(R"({"name": "ball", "mesh": {"generator": "sphere",
+            "params": {"radius": 1, "segments": 128, "rings": 128}}, "material": {"type": "skin", "mmPerUnit": 1}})",
+                                     light)),
+                    kSize);
+        const auto images = f.render(Camera{}, 32, 32, 1.0f, [](const SkinPasses& s) {
+            return std::vector<ImageRef>{s.surfaces()[0].stretch};
+        });
+        for (int y = 40; y < 88; y += 5)
+            for (int x = 4; x < 124; x += 9) {
+                const double v = (y + 0.5) / kSize;
+                CHECK(texel(images[2], x, y, 0) == doctest::Approx(1.0 / (2.0 * M_PI * std::sin(M_PI * v))).epsilon(0.03));
+                CHECK(texel(images[2], x, y, 1) == doctest::Approx(1.0 / M_PI).epsilon(0.03));
+            }
+    }
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("skin: a sphere's projected radius on screen matches the closed form within a pixel")
+{
+    Scene s = parse(scene_json(R"({"name": "ball", "mesh": {"generator": "sphere", "params": {"radius": 1, "segments": 256,
+        "rings": 128}}, "material": {"type": "standard"}})", ""));
+    SkinFrame f(std::move(s), 64);
+    for (float distance : {4.0f, 7.0f}) {
+        Camera camera;
+        camera.position = glm::vec3(0.0f, 0.0f, distance);
+        const auto images = f.render(camera, 256, 256, 1.0f);
+        double covered = 0.0;
+        for (float d : images[1].pixels) covered += d < 1.0f ? 1.0 : 0.0;
+        const double measured = std::sqrt(covered / M_PI);
+        const double expected = projected_sphere_radius_px(1.0f, distance, glm::radians(camera.fovYDegrees), 256);
+        INFO("distance " << distance << ": measured " << measured << " px, formula " << expected << " px");
+        CHECK(std::abs(measured - expected) < 1.0);
+    }
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("skin: a white non-absorbing skin under a uniform light returns no more light than it receives")
+{
+    // A plane facing +Z lit at normal incidence with irradiance 1; the exitance is the integral
+    // of the rendered radiance over view directions (it is isotropic in azimuth).
+    Scene s = parse(scene_json(R"({"name": "plane", "mesh": {"generator": "plane", "params": {"size": [8, 8], "facing": "z"}},
+        "material": {"type": "skin", "baseColor": [1, 1, 1], "mmPerUnit": 100, "rhoS": 0.18, "roughness": 0.3}})",
+                               R"({"type": "directional", "direction": [0, 0, -1], "intensity": 1, "shadow": true})"));
+    SkinFrame f(std::move(s), 64);
+    constexpr int kAngles = 12;
+    double exitance = 0.0, normalRadiance = 0.0;
+    for (int k = 0; k < kAngles; ++k) {
+        const double theta = (k + 0.5) * 0.5 * M_PI / kAngles;
+        Camera camera;
+        camera.position = glm::vec3(float(std::sin(theta)), 0.0f, float(std::cos(theta))) * 3.0f;
+        const auto images = f.render(camera, 16, 16, 1.0f);
+        const double L = texel(images[0], 8, 8, 0);
+        if (k == 0) normalRadiance = L;
+        exitance += 2.0 * M_PI * L * std::cos(theta) * std::sin(theta) * (0.5 * M_PI / kAngles);
+    }
+    INFO("exitance " << exitance << " for irradiance 1; radiance at normal view " << normalRadiance);
+    CHECK(exitance <= 1.0 + 0.01);
+    CHECK(exitance > 0.85);  // what is lost is the light the specular lobe sends back inside
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("skin: two skin surfaces use the same texture-space bytes as one")
+{
+    const std::string light = R"({"type": "directional", "direction": [0, -1, -1], "intensity": 1, "shadow": true})";
+    auto ball = [](const char* name, float x) {
+        return std::string(R"({"name": ")") + name + R"(", "mesh": {"generator": "sphere", "params": {"radius": 0.5}},
+            "transform": {"translation": [)" + std::to_string(x) + R"(, 0, 0]}, "material": {"type": "skin"}})";
+    };
+    SkinFrame one(parse(scene_json(ball("a", 0.0f), light)), 128);
+    one.render(Camera{}, 32, 32, 1.0f);
+    const VkDeviceSize bytesOne = texture_space_bytes(*one.graph);
+    SkinFrame two(parse(scene_json(ball("a", -1.0f) + "," + ball("b", 1.0f), light)), 128);
+    two.render(Camera{}, 32, 32, 1.0f);
+    const VkDeviceSize bytesTwo = texture_space_bytes(*two.graph);
+    CHECK(bytesOne > 0);
+    CHECK(bytesTwo == bytesOne);
+    // Every pool image holding surface a's targets also holds surface b's.
+    size_t shared = 0;
+    for (const auto& names : two.graph->aliasing_report()) {
+        bool a = false, b = false;
+        for (const std::string& n : names) {
+            a |= n.rfind("skin/", 0) == 0 && n.size() > 2 && n.substr(n.size() - 2) == "/a";
+            b |= n.rfind("skin/", 0) == 0 && n.size() > 2 && n.substr(n.size() - 2) == "/b";
+        }
+        CHECK(a == b);
+        shared += a && b ? 1 : 0;
+    }
+    CHECK(shared >= 9);
+    EXPECT_NO_VALIDATION();
+}
+
+namespace {
+
+// Mean of the covered (depth < 1) pixels' colour, and how many there are.
+glm::dvec3 covered_mean(const std::vector<ImageData>& images, size_t& count)
+{
+    glm::dvec3 sum(0.0);
+    count = 0;
+    for (size_t i = 0; i < images[1].pixels.size(); ++i)
+        if (images[1].pixels[i] < 1.0f) {
+            sum += glm::dvec3(images[0].pixels[i * 4], images[0].pixels[i * 4 + 1], images[0].pixels[i * 4 + 2]);
+            ++count;
+        }
+    return count ? sum / double(count) : sum;
+}
+
+Camera shot_camera(const Scene& scene, const std::string& name) { return Camera::from_shot(scene.shots[find_shot(scene, name)]); }
+
+}  // namespace
+
+TEST_CASE("skin: the skin demo bust renders skin-coloured, and scales 0.5 and 1 agree where it is small")
+{
+    SkinFrame f(load_scene(std::filesystem::path(MEDUSA_SOURCE_DIR) / "scenes/skin-demo.json"), 256);
+    const auto close = f.render(shot_camera(f.scene, "closeup"), 96, 64, 1.0f);
+    size_t count = 0;
+    const glm::dvec3 mean = covered_mean(close, count);
+    INFO("covered " << count << " px, mean " << mean.r << " " << mean.g << " " << mean.b);
+    CHECK(count > 96 * 64 / 4);
+    CHECK(mean.r > 0.02);
+    CHECK(mean.r > mean.g);
+    CHECK(mean.g > mean.b);
+
+    const Camera far = shot_camera(f.scene, "far");
+    const auto full = f.render(far, 160, 90, 1.0f);
+    const auto half = f.render(far, 160, 90, 0.5f);
+    double diff = 0.0, total = 0.0;
+    for (size_t i = 0; i < full[1].pixels.size(); ++i)
+        if (full[1].pixels[i] < 1.0f)
+            for (int c = 0; c < 3; ++c) {
+                diff += std::abs(full[0].pixels[i * 4 + c] - half[0].pixels[i * 4 + c]);
+                total += full[0].pixels[i * 4 + c];
+            }
+    INFO("mean relative difference between scales 1 and 0.5: " << diff / total);
+    CHECK(total > 0.0);
+    CHECK(diff / total < 0.03);
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("skin: the Lee Perry-Smith head renders skin-coloured")
+{
+    const std::filesystem::path asset = std::filesystem::path(MEDUSA_SHARED_DIR) / "assets/lee-perry-smith/LeePerrySmith.glb";
+    if (!std::filesystem::exists(asset)) {
+        MESSAGE("skipped: " << asset.string() << " is absent");
+        return;
+    }
+    SkinFrame f(load_scene(std::filesystem::path(MEDUSA_SOURCE_DIR) / "scenes/lee-perry-smith.json"), 256);
+    const auto images = f.render(shot_camera(f.scene, "front"), 96, 64, 1.0f);
+    size_t count = 0;
+    const glm::dvec3 mean = covered_mean(images, count);
+    INFO("covered " << count << " px, mean " << mean.r << " " << mean.g << " " << mean.b);
+    CHECK(count > 96 * 64 / 8);
+    CHECK(mean.r > 0.02);
+    CHECK(mean.r > mean.g);
+    CHECK(mean.r > mean.b);  // the blue fill light and sky tint the shadows: red dominates, not g > b
+    EXPECT_NO_VALIDATION();
+}
