@@ -1,5 +1,9 @@
 // medusa: render (headless frame dump), demo (window) and bench (per-pass GPU times).
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
@@ -49,10 +53,23 @@ void add_common(CLI::App& command, CommonOptions& options)
                      "Khronos validation with synchronization validation; any message makes the exit code 3");
 }
 
+// Vulkan's window-system code prints an error line when XDG_RUNTIME_DIR is unset (as in CI and
+// containers); give the process a private one instead.
+void ensure_runtime_dir()
+{
+    if (std::getenv("XDG_RUNTIME_DIR")) return;
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("medusa-runtime-" + std::to_string(getuid()));
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    std::filesystem::permissions(dir, std::filesystem::perms::owner_all, ec);
+    if (!ec) setenv("XDG_RUNTIME_DIR", dir.c_str(), 0);
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
 {
+    ensure_runtime_dir();
     CLI::App cli{"medusa: the techniques of NVIDIA's 2008 Medusa demo on Vulkan"};
     cli.require_subcommand(1);
 
