@@ -209,25 +209,19 @@ std::vector<std::string> FrameGraph::written_image_names() const
 
 VkRenderPass FrameGraph::compatible_render_pass(const std::vector<VkFormat>& colors, VkFormat depth)
 {
-    PassDecl probe;
-    probe.name = "compatible";
-    // Build a throwaway declaration with the formats; layouts and ops do not affect compatibility.
-    std::vector<Logical> saved = images_;
-    for (VkFormat format : colors) {
-        ImageDesc d;
-        d.format = format;
-        images_.push_back(Logical{"", d});
-        probe.uses.push_back({ImageRef{uint32_t(images_.size() - 1)}, Use::ColorAttachment, LoadOp::Clear, {}});
-    }
-    if (depth != VK_FORMAT_UNDEFINED) {
-        ImageDesc d;
-        d.format = depth;
-        images_.push_back(Logical{"", d});
-        probe.uses.push_back({ImageRef{uint32_t(images_.size() - 1)}, Use::DepthAttachment, LoadOp::Clear, {}});
-    }
-    VkRenderPass pass = render_pass_for(probe);
-    images_ = std::move(saved);
-    return pass;
+    // Load ops and layouts do not affect render pass compatibility; formats do.
+    std::vector<Attachment> attachments;
+    for (VkFormat format : colors) attachments.push_back({format, Use::ColorAttachment, LoadOp::Clear});
+    if (depth != VK_FORMAT_UNDEFINED) attachments.push_back({depth, Use::DepthAttachment, LoadOp::Clear});
+    return render_pass_for(attachments);
+}
+
+std::vector<FrameGraph::Attachment> FrameGraph::attachments_of(const PassDecl& pass) const
+{
+    std::vector<Attachment> attachments;
+    for (const ImageUse& use : pass.uses)
+        if (is_attachment(use.use)) attachments.push_back({images_[use.image.index].desc.format, use.use, use.load});
+    return attachments;
 }
 
 void FrameGraph::add_dump_passes()
@@ -384,17 +378,16 @@ void FrameGraph::record_barriers(VkCommandBuffer cmd, const PassDecl& pass, std:
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-VkRenderPass FrameGraph::render_pass_for(const PassDecl& pass)
+VkRenderPass FrameGraph::render_pass_for(const std::vector<Attachment>& uses)
 {
     std::vector<VkAttachmentDescription> attachments;
     std::vector<VkAttachmentReference> colorRefs;
     VkAttachmentReference depthRef{VK_ATTACHMENT_UNUSED, VK_IMAGE_LAYOUT_UNDEFINED};
     std::string key;
-    for (const ImageUse& use : pass.uses) {
-        if (!is_attachment(use.use)) continue;
+    for (const Attachment& use : uses) {
         const Access access = access_for(use.use);
         VkAttachmentDescription a{};
-        a.format = images_[use.image.index].desc.format;
+        a.format = use.format;
         a.samples = VK_SAMPLE_COUNT_1_BIT;
         a.loadOp = load_op(use.load);
         a.storeOp = use.use == Use::DepthRead ? VK_ATTACHMENT_STORE_OP_NONE : VK_ATTACHMENT_STORE_OP_STORE;
@@ -468,7 +461,7 @@ void FrameGraph::record_pass(VkCommandBuffer cmd, const PassDecl& pass, uint32_t
     }
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, queries_, 2 * index);
     if (!clears.empty()) {
-        ctx.renderPass = render_pass_for(pass);
+        ctx.renderPass = render_pass_for(attachments_of(pass));
         VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
         begin.renderPass = ctx.renderPass;
         begin.framebuffer = framebuffer_for(ctx.renderPass, pass, ctx.extent);

@@ -174,7 +174,13 @@ private:
     ImageState& state_of(uint32_t logical);
     void record_barriers(VkCommandBuffer cmd, const PassDecl& pass, std::vector<bool>& seen);
     void record_pass(VkCommandBuffer cmd, const PassDecl& pass, uint32_t index);
-    VkRenderPass render_pass_for(const PassDecl& pass);
+    struct Attachment {
+        VkFormat format;
+        Use use;
+        LoadOp load;
+    };
+    std::vector<Attachment> attachments_of(const PassDecl& pass) const;
+    VkRenderPass render_pass_for(const std::vector<Attachment>& attachments);
     VkFramebuffer framebuffer_for(VkRenderPass renderPass, const PassDecl& pass, VkExtent2D extent);
 
     Context& context_;
