@@ -192,7 +192,7 @@ VkDescriptorSet GpuScene::create_material_set(const Object& object, uint32_t uni
     info.pSetLayouts = &layout;
     VkDescriptorSet set;
     VK_CHECK(vkAllocateDescriptorSets(context_.device(), &info, &set));
-    const VkSampler aniso = sampler(SamplerKind::TrilinearAnisoRepeat);
+    const VkSampler aniso = sampler(SamplerKind::LinearRepeat);
     DescriptorWriter(set)
         .buffer(0, objectBuffer_.get(), uniformOffset, sizeof(ObjectUniforms))
         .image(1, base.view(), aniso)

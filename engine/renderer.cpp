@@ -77,7 +77,7 @@ void Renderer::build_frame(FrameGraph& graph, const Camera& camera, uint32_t wid
     frame_->hdr = graph.create("hdr", hdrDesc);
     frame_->depth = graph.create("depth", depthDesc);
     frame_->options = options;
-    frame_->skinDetailScale = options.detailScale.value_or(options.shotDetailScale.value_or(1.0f));
+    frame_->skinDetailScale = SkinPasses::choose_detail_scale(options, scene_, camera, height);
 
     shadow_->add(graph, *frame_);
     forward_->add(graph, *frame_);

@@ -22,10 +22,12 @@ int not_blank(const ImageData& image)
     const size_t count = size_t(image.width) * image.height;
     for (size_t i = 0; i < count; ++i) {
         double l = 0.0;
+        bool different = false;
         for (int c = 0; c < std::min(3, image.channels); ++c) {
             l += image.pixels[i * image.channels + c] / 3.0;
-            if (std::fabs(image.pixels[i * image.channels + c] - image.pixels[c]) > 4.0f / 255.0f) ++differ;
+            different = different || std::fabs(image.pixels[i * image.channels + c] - image.pixels[c]) > 4.0f / 255.0f;
         }
+        if (different) ++differ;
         sum += l;
         sum2 += l * l;
     }

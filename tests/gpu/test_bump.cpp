@@ -1,10 +1,14 @@
 // Bump mapping on the GPU against the closed forms of techniques.md section 2: a plane facing an
 // orthographic camera, uv = xy / L with L = 1, each pixel's bumped world normal read back.
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include <glm/gtc/constants.hpp>
 
+#include "engine/image_io.h"
 #include "engine/procedural.h"
+#include "engine/renderer.h"
 #include "harness.h"
 #include "passes/bump_probe_pass.h"
 
@@ -119,7 +123,9 @@ TEST_CASE("bump: a linear ramp gives normalize(-s/L, 0, 1)")
         CAPTURE(form_name(form));
         // The 8-bit normal map quantizes each component to 1/127: 0.5 degree there.
         const double tolerance = form == BumpForm::NormalMap ? 0.5 : 0.1;
-        CHECK(max_angle(probe(scene, form, 64), expected, 4) < tolerance);
+        const double angle = max_angle(probe(scene, form, 64), expected, 4);
+        MESSAGE(form_name(form), ": max angle ", angle, " degrees");
+        CHECK(angle < tolerance);
     }
     EXPECT_NO_VALIDATION();
 }
@@ -181,8 +187,56 @@ TEST_CASE("bump: a sine height matches the three-tap closed form (box-filtered s
             worst = std::max(worst, std::abs(slope - expected) / peak);
             worstNaive = std::max(worstNaive, std::abs(slope - naive) / peak);
         }
+        MESSAGE(form_name(form), ": error vs closed form ", worst, ", vs exact derivative ", worstNaive);
         CHECK(worst < 0.02f);
         CHECK(worstNaive > 0.05f);  // the half-pixel shift is really there
     }
+    EXPECT_NO_VALIDATION();
+}
+
+// The boa demo with each form through the whole renderer. The forms approximate one surface, so
+// the frames must agree on average; MEDUSA_DOC_IMAGES=dir also writes them (docs/images) and
+// prints the boa pass's median GPU time per form.
+TEST_CASE("bump: the three forms shade the boa demo alike")
+{
+    const char* docDir = std::getenv("MEDUSA_DOC_IMAGES");
+    const uint32_t width = docDir ? 640 : 160, height = docDir ? 360 : 90;
+    const Scene scene = load_scene(std::string(MEDUSA_SOURCE_DIR) + "/scenes/boa-demo.json");
+    GpuScene gpuScene(gpu(), scene);
+    FrameGraph graph(gpu());
+    Renderer renderer(gpu(), graph, gpuScene, VK_FORMAT_R8G8B8A8_SRGB);
+    const Camera camera = Camera::from_shot(scene.shots[find_shot(scene, "closeup")]);
+    std::vector<glm::dvec3> means;
+    for (BumpForm form : kForms) {
+        FrameOptions options;
+        options.bumpForm = form;
+        std::vector<double> boaMs;
+        ImageData image;
+        for (int frame = 0; frame < (docDir ? 7 : 1); ++frame) {
+            image = run_frame(graph, [&](FrameGraph& g) {
+                ImageDesc desc;
+                desc.format = VK_FORMAT_R8G8B8A8_SRGB;
+                desc.width = width;
+                desc.height = height;
+                const ImageRef output = g.create("output", desc);
+                renderer.build_frame(g, camera, width, height, output, options);
+                return std::vector<ImageRef>{output};
+            })[0];
+            for (const PassTiming& t : graph.read_timings())
+                if (t.name == "boa") boaMs.push_back(t.gpuMs);
+        }
+        glm::dvec3 mean(0.0);
+        for (size_t i = 0; i < image.pixels.size(); i += 4)
+            mean += glm::dvec3(image.pixels[i], image.pixels[i + 1], image.pixels[i + 2]);
+        means.push_back(mean / double(image.pixels.size() / 4));
+        if (docDir) {
+            std::sort(boaMs.begin(), boaMs.end());
+            MESSAGE(form_name(form), ": boa pass median ", boaMs[boaMs.size() / 2], " ms on ", gpu().device_name());
+            for (float& p : image.pixels) p = p <= 0.0031308f ? 12.92f * p : 1.055f * std::pow(p, 1.0f / 2.4f) - 0.055f;
+            write_image(std::string(docDir) + "/bump-" + form_name(form) + ".png", image);
+        }
+    }
+    for (size_t f = 1; f < means.size(); ++f)
+        for (int c = 0; c < 3; ++c) CHECK(means[f][c] == doctest::Approx(means[0][c]).epsilon(0.03));
     EXPECT_NO_VALIDATION();
 }

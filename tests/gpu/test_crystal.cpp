@@ -1,7 +1,7 @@
 // Crystals against the closed forms of techniques.md section 4: the white furnace of a smooth
 // sphere, the absorbing sphere, total internal reflection at the exit, and exact Fresnel against
-// Schlick. The crystal pass renders into cleared targets with a uniform white cube map; the boundary terms are
-// evaluated by glsl/crystal.glsl itself through a compute probe.
+// Schlick. The crystal pass renders alone into cleared targets with a uniform white cube map; the
+// boundary terms are evaluated by glsl/crystal.glsl itself through a compute probe.
 #include <cmath>
 
 #include "harness.h"

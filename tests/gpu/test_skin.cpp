@@ -365,7 +365,7 @@ TEST_CASE("skin: the skin demo bust renders skin-coloured, and scales 0.5 and 1 
                 diff += std::abs(full[0].pixels[i * 4 + c] - half[0].pixels[i * 4 + c]);
                 total += full[0].pixels[i * 4 + c];
             }
-    INFO("mean relative difference between scales 1 and 0.5: " << diff / total);
+    MESSAGE("mean relative difference between scales 1 and 0.5: " << diff / total);
     CHECK(total > 0.0);
     CHECK(diff / total < 0.03);
     EXPECT_NO_VALIDATION();

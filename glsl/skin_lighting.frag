@@ -1,0 +1,48 @@
+#version 460
+// Texture-space irradiance of a skin surface (rgb; alpha 1 marks covered texels, the seam mask)
+// and the stretch map: UV units per world unit along u and v.
+#include "skin_common.glsl"
+
+layout(location = 0) in vec3 worldPos;
+layout(location = 1) in vec3 worldNormal;
+layout(location = 2) in vec2 uv;
+layout(location = 3) in vec4 worldTangent;
+layout(location = 0) out vec4 outIrradiance;
+layout(location = 1) out vec2 outStretch;
+
+// Light through a slab of `thicknessMm`: each Gaussian of the profile attenuates as exp(-d^2 / 2v).
+vec3 transmittance(float thicknessMm)
+{
+    vec3 t = vec3(0.0);
+    for (int i = 0; i < 6; ++i) t += SKIN_WEIGHTS[i] * exp(-thicknessMm * thicknessMm / (2.0 * SKIN_VARIANCES[i]));
+    return t;
+}
+
+void main()
+{
+    // One texel is 1 / texels of UV, so |dP/dx| * texels is the world length of one UV unit.
+    vec3 dPdx = dFdx(worldPos), dPdy = dFdy(worldPos);
+    float texels = skin.info.w;
+    outStretch = vec2(1.0 / max(length(dPdx) * texels, 1e-20), 1.0 / max(length(dPdy) * texels, 1e-20));
+
+    vec3 Ng = normalize(worldNormal);
+    vec3 N = skin_normal(uv, worldPos, worldNormal, worldTangent);
+    float m = skin.material.z, rhoS = skin.material.w;
+    vec3 albedo = object.baseColor.rgb * texture(baseColorTexture, uv).rgb;
+
+    vec3 E = vec3(0.0);
+    for (int i = 0; i < frame.lightCount.x; ++i) {
+        vec3 L, radiance;
+        light_at(i, worldPos, L, radiance);
+        float NdotL = max(dot(N, L), 0.0);
+        float shadow = 1.0, thickness = 0.0;
+        if (frame.lights[i].color.w > 0.5) {
+            shadow = skin_key_shadow(worldPos, Ng, thickness);
+            float back = max(-dot(Ng, L), 0.0) * (1.0 - shadow) * skin.facial.x;
+            if (back > 0.0) E += radiance * back * transmittance(thickness * skin.material.x);
+        }
+        E += radiance * NdotL * shadow * (1.0 - rhoS * skin_rhod(NdotL, m));
+    }
+    E += PI * environment_radiance(N, 1.0);  // prefiltered radiance average * pi = irradiance
+    outIrradiance = vec4(E * pow(albedo, vec3(skin.material.y)), 1.0);
+}
