@@ -26,9 +26,9 @@ Renderer::Renderer(Context& context, FrameGraph& graph, GpuScene& scene, VkForma
 
 Renderer::~Renderer() = default;
 
-FrameUniforms Renderer::frame_uniforms(const Camera& camera, uint32_t width, uint32_t height) const
+FrameUniforms make_frame_uniforms(const GpuScene& gpuScene, const Camera& camera, uint32_t width, uint32_t height)
 {
-    const Scene& scene = scene_.scene();
+    const Scene& scene = gpuScene.scene();
     FrameUniforms u{};
     u.view = camera.view();
     u.proj = camera.projection(float(width) / float(height));
@@ -37,7 +37,7 @@ FrameUniforms Renderer::frame_uniforms(const Camera& camera, uint32_t width, uin
     u.cameraPosition = glm::vec4(camera.position, 1.0f);
     u.viewport = glm::vec4(float(width), float(height), 1.0f / width, 1.0f / height);
     u.environmentInfo = glm::vec4(scene.environment.kind == EnvironmentKind::Sky ? 1.0f : scene.environment.intensity,
-                                  float(scene_.environment().desc().mipLevels), 0.0f, 0.0f);
+                                  float(gpuScene.environment().desc().mipLevels), 0.0f, 0.0f);
     int keyLight = -1;
     const int count = std::min<int>(kMaxLights, static_cast<int>(scene.lights.size()));
     for (int i = 0; i < count; ++i) {
@@ -51,7 +51,7 @@ FrameUniforms Renderer::frame_uniforms(const Camera& camera, uint32_t width, uin
     u.lightCount = glm::ivec4(count, 0, 0, 0);
     if (keyLight >= 0) {
         float depthRange = 1.0f;
-        u.shadowViewProj = ShadowPass::light_matrix(scene.lights[keyLight], scene_.bounds(), depthRange);
+        u.shadowViewProj = ShadowPass::light_matrix(scene.lights[keyLight], gpuScene.bounds(), depthRange);
         u.shadowInfo = glm::vec4(1.0f / ShadowPass::kSize, 1.0f, float(keyLight), depthRange);
     }
     return u;
@@ -60,7 +60,7 @@ FrameUniforms Renderer::frame_uniforms(const Camera& camera, uint32_t width, uin
 void Renderer::build_frame(FrameGraph& graph, const Camera& camera, uint32_t width, uint32_t height, ImageRef output,
                            const FrameOptions& options)
 {
-    scene_.write_frame(frame_uniforms(camera, width, height));
+    scene_.write_frame(make_frame_uniforms(scene_, camera, width, height));
 
     ImageDesc shadowDesc;
     shadowDesc.format = kDepthFormat;

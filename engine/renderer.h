@@ -17,6 +17,10 @@ class SkinPasses;
 class BoaPass;
 class CrystalPass;
 
+// The per-frame uniforms for `camera` and a `width` x `height` target: matrices, lights and the
+// key light's shadow matrix. Tests that build frames from single passes use it too.
+FrameUniforms make_frame_uniforms(const GpuScene& scene, const Camera& camera, uint32_t width, uint32_t height);
+
 class Renderer {
 public:
     Renderer(Context& context, FrameGraph& graph, GpuScene& scene, VkFormat outputFormat);
@@ -31,8 +35,6 @@ public:
     bool frame_count() const { return frame_ != nullptr; }
 
 private:
-    FrameUniforms frame_uniforms(const Camera& camera, uint32_t width, uint32_t height) const;
-
     Context& context_;
     GpuScene& scene_;
     std::unique_ptr<ShadowPass> shadow_;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "harness.h"
+#include "engine/renderer.h"
 
 #include "engine/detail_scale.h"
 #include "engine/frame_view.h"
@@ -28,37 +29,6 @@ std::string scene_json(const std::string& objects, const std::string& lights)
 {
     return std::string(R"({"shots": [{"name": "a", "position": [0, 0, 5], "target": [0, 0, 0], "fov": 40}], "lights": [)") +
            lights + "], " + kSky + R"(, "objects": [)" + objects + "]}";
-}
-
-// The renderer's per-frame uniforms, for frames built from single passes.
-void write_uniforms(GpuScene& scene, const Camera& camera, uint32_t w, uint32_t h)
-{
-    const Scene& s = scene.scene();
-    FrameUniforms u{};
-    u.view = camera.view();
-    u.proj = camera.projection(float(w) / float(h));
-    u.viewProj = u.proj * u.view;
-    u.invViewProj = glm::inverse(u.viewProj);
-    u.cameraPosition = glm::vec4(camera.position, 1.0f);
-    u.viewport = glm::vec4(float(w), float(h), 1.0f / w, 1.0f / h);
-    u.environmentInfo = glm::vec4(1.0f, float(scene.environment().desc().mipLevels), 0.0f, 0.0f);
-    int key = -1;
-    const int count = std::min<int>(kMaxLights, int(s.lights.size()));
-    for (int i = 0; i < count; ++i) {
-        const Light& l = s.lights[i];
-        const bool isKey = l.castsShadow && key < 0;
-        if (isKey) key = i;
-        u.lights[i].positionType = glm::vec4(l.position, l.type == LightType::Spot ? 1.0f : 0.0f);
-        u.lights[i].directionCos = glm::vec4(glm::normalize(l.direction), std::cos(glm::radians(l.coneDegrees)));
-        u.lights[i].color = glm::vec4(l.color * l.intensity, isKey ? 1.0f : 0.0f);
-    }
-    u.lightCount = glm::ivec4(count, 0, 0, 0);
-    if (key >= 0) {
-        float range = 1.0f;
-        u.shadowViewProj = ShadowPass::light_matrix(s.lights[key], scene.bounds(), range);
-        u.shadowInfo = glm::vec4(1.0f / ShadowPass::kSize, 1.0f, float(key), range);
-    }
-    scene.write_frame(u);
 }
 
 // A scene on the GPU with the passes a skin frame needs: shadow, forward, skin.
@@ -84,7 +54,7 @@ struct SkinFrame {
     std::vector<ImageData> render(const Camera& camera, uint32_t w, uint32_t h, float detailScale,
                                   const std::function<std::vector<ImageRef>(const SkinPasses&)>& extra = {})
     {
-        write_uniforms(*gpuScene, camera, w, h);
+        gpuScene->write_frame(make_frame_uniforms(*gpuScene, camera, w, h));
         return run_frame(*graph, [&](FrameGraph& g) {
             view = std::make_unique<FrameView>(FrameView{*gpuScene, camera, w, h});
             ImageDesc d;

@@ -1,6 +1,8 @@
 // glTF loading: small files written here (JSON with a base64 buffer, or .glb), good and broken.
 #include <doctest/doctest.h>
 
+#include "temp_dir.h"
+
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -14,22 +16,10 @@
 
 namespace fs = std::filesystem;
 using namespace medusa;
+using medusa::test::TempDir;
 using nlohmann::json;
 
 namespace {
-
-struct TempDir {
-    fs::path path;
-    explicit TempDir(const std::string& name)
-        : path(fs::temp_directory_path() / ("medusa-gltf-" + name + "-" + std::to_string(::getpid()))) {
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
 
 std::string base64(const std::vector<uint8_t>& data) {
     static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";

@@ -1,6 +1,8 @@
 // Image reading and writing: round trips, failures that leave nothing behind, sRGB decoding.
 #include <doctest/doctest.h>
 
+#include "temp_dir.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,22 +14,9 @@
 
 namespace fs = std::filesystem;
 using namespace medusa;
+using medusa::test::TempDir;
 
 namespace {
-
-// A fresh, empty directory for one test, removed at the end of it.
-struct TempDir {
-    fs::path path;
-    explicit TempDir(const std::string& name)
-        : path(fs::temp_directory_path() / ("medusa-image-io-" + name + "-" + std::to_string(::getpid()))) {
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
 
 ImageData gradient(int w, int h, int channels) {
     ImageData image;

@@ -2,6 +2,8 @@
 // with the file and the line or key path.
 #include <doctest/doctest.h>
 
+#include "temp_dir.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -15,21 +17,9 @@
 
 namespace fs = std::filesystem;
 using namespace medusa;
+using medusa::test::TempDir;
 
 namespace {
-
-struct TempDir {
-    fs::path path;
-    explicit TempDir(const std::string& name)
-        : path(fs::temp_directory_path() / ("medusa-scene-" + name + "-" + std::to_string(::getpid()))) {
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
 
 std::string message_of(const std::function<void()>& f) {
     try {
