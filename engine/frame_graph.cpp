@@ -52,7 +52,9 @@ PassBuilder& PassBuilder::add(ImageRef image, Use use, LoadOp load, VkClearValue
 
 PassBuilder& PassBuilder::sample(ImageRef image, Use use) { return add(image, use); }
 PassBuilder& PassBuilder::storage_read(ImageRef image) { return add(image, Use::StorageRead); }
-PassBuilder& PassBuilder::storage_write(ImageRef image) { return add(image, Use::StorageWrite); }
+// A storage write may be an image's first use: what it does not write is undefined, as after a
+// DontCare load.
+PassBuilder& PassBuilder::storage_write(ImageRef image) { return add(image, Use::StorageWrite, LoadOp::DontCare); }
 PassBuilder& PassBuilder::transfer_src(ImageRef image) { return add(image, Use::TransferSrc); }
 PassBuilder& PassBuilder::transfer_dst(ImageRef image) { return add(image, Use::TransferDst); }
 PassBuilder& PassBuilder::depth_read(ImageRef image) { return add(image, Use::DepthRead); }

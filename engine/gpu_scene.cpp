@@ -34,7 +34,7 @@ glm::vec3 sky_radiance(const Environment& env, glm::vec3 d)
     if (d.y >= 0.0f) color = glm::mix(env.horizonColor, env.zenithColor, std::pow(d.y, 0.45f));
     else color = glm::mix(env.horizonColor, env.groundColor, std::min(1.0f, -d.y * 4.0f));
     const float sun = std::max(0.0f, glm::dot(d, env.sunDirection));
-    color += glm::vec3(1.0f, 0.92f, 0.8f) * (env.sunIntensity * std::pow(sun, 2000.0f) + 0.4f * std::pow(sun, 16.0f));
+    color += glm::vec3(1.0f, 0.92f, 0.8f) * env.sunIntensity * (std::pow(sun, 2000.0f) + 0.02f * std::pow(sun, 16.0f));
     return color * env.intensity;
 }
 
@@ -46,6 +46,41 @@ glm::vec3 equirect_radiance(const ImageData& image, glm::vec3 d)
     const int y = std::clamp(int(v * image.height), 0, image.height - 1);
     const float* p = &image.pixels[(size_t(y) * image.width + x) * image.channels];
     return image.channels >= 3 ? glm::vec3(p[0], p[1], p[2]) : glm::vec3(p[0]);
+}
+
+// The nine real SH basis functions of order <= 2 at unit direction d.
+std::array<float, 9> sh_basis(glm::vec3 d)
+{
+    return {0.282095f,
+            0.488603f * d.y, 0.488603f * d.z, 0.488603f * d.x,
+            1.092548f * d.x * d.y, 1.092548f * d.y * d.z, 0.315392f * (3.0f * d.z * d.z - 1.0f),
+            1.092548f * d.x * d.z, 0.546274f * (d.x * d.x - d.y * d.y)};
+}
+
+// Projects six cube faces onto SH and convolves with the clamped cosine, so that evaluating the
+// result at n gives the irradiance E(n). A cheap diffuse ambient: one cube lookup at the top mip
+// costs as much as a whole lighting loop on lavapipe.
+std::array<glm::vec3, 9> project_irradiance_sh(const std::array<const ImageData*, 6>& faces)
+{
+    std::array<glm::dvec3, 9> sum{};
+    for (int f = 0; f < 6; ++f) {
+        const ImageData& face = *faces[f];
+        const int size = face.width;
+        for (int y = 0; y < size; ++y)
+            for (int x = 0; x < size; ++x) {
+                const float u = 2.0f * (x + 0.5f) / size - 1.0f, v = 2.0f * (y + 0.5f) / size - 1.0f;
+                const double solidAngle = 4.0 / (double(size) * size * std::pow(1.0 + u * u + v * v, 1.5));
+                const float* p = &face.pixels[(size_t(y) * size + x) * face.channels];
+                const glm::dvec3 radiance = face.channels >= 3 ? glm::dvec3(p[0], p[1], p[2]) : glm::dvec3(p[0]);
+                const std::array<float, 9> y9 = sh_basis(cube_direction(f, x, y, size));
+                for (int i = 0; i < 9; ++i) sum[i] += radiance * double(y9[i]) * solidAngle;
+            }
+    }
+    const double band[9] = {M_PI, 2.0 * M_PI / 3.0, 2.0 * M_PI / 3.0, 2.0 * M_PI / 3.0,
+                            M_PI / 4.0, M_PI / 4.0, M_PI / 4.0, M_PI / 4.0, M_PI / 4.0};
+    std::array<glm::vec3, 9> out;
+    for (int i = 0; i < 9; ++i) out[i] = glm::vec3(sum[i] * band[i]);
+    return out;
 }
 
 ImageData solid(const std::string& name, glm::vec4 value)
@@ -140,6 +175,7 @@ void GpuScene::upload_environment()
         std::array<const ImageData*, 6> faces{};
         for (int f = 0; f < 6; ++f) faces[f] = env.faces[f].get();
         environment_ = upload_cube(context_, faces);
+        irradianceSH_ = project_irradiance_sh(faces);
         return;
     }
     std::array<ImageData, 6> faces;
@@ -157,7 +193,9 @@ void GpuScene::upload_environment()
                 face.pixels.insert(face.pixels.end(), {c.r, c.g, c.b, 1.0f});
             }
     }
-    environment_ = upload_cube(context_, {&faces[0], &faces[1], &faces[2], &faces[3], &faces[4], &faces[5]});
+    const std::array<const ImageData*, 6> facePointers{&faces[0], &faces[1], &faces[2], &faces[3], &faces[4], &faces[5]};
+    environment_ = upload_cube(context_, facePointers);
+    irradianceSH_ = project_irradiance_sh(facePointers);
 }
 
 const Image& GpuScene::texture_for(const ImageData* data, VkFormat format, const Image& fallback)

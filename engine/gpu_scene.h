@@ -58,6 +58,7 @@ struct FrameUniforms {
     glm::vec4 environmentInfo; // x intensity, y mip levels
     glm::ivec4 lightCount;
     GpuLight lights[kMaxLights];
+    glm::vec4 irradianceSH[9];  // the environment's irradiance, order-2 spherical harmonics (rgb)
 };
 
 class GpuScene {
@@ -74,6 +75,9 @@ public:
     VkDescriptorSetLayout frame_layout() const { return frameLayout_; }
     VkDescriptorSetLayout material_layout() const { return materialLayout_; }
     const Image& environment() const { return environment_; }
+    // Irradiance of the environment as 9 SH coefficients (Ramamoorthi & Hanrahan), already
+    // convolved with the cosine lobe: E(n) = sum c_i Y_i(n).
+    const std::array<glm::vec3, 9>& irradiance_sh() const { return irradianceSH_; }
     VkSampler sampler(SamplerKind kind) const { return samplers_[static_cast<int>(kind)]; }
 
     // Per-frame uniforms: written by the renderer before recording.
@@ -108,6 +112,7 @@ private:
     std::map<const ImageData*, const Image*> textureOf_;
     Image white_, flatNormal_, flatHeight_, dummyDepth_;
     Image environment_;
+    std::array<glm::vec3, 9> irradianceSH_{};
     Buffer objectBuffer_;
     Buffer frameBuffer_;
     std::vector<GpuObject> objects_;

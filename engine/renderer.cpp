@@ -49,6 +49,7 @@ FrameUniforms make_frame_uniforms(const GpuScene& gpuScene, const Camera& camera
         u.lights[i].color = glm::vec4(light.color * light.intensity, key ? 1.0f : 0.0f);
     }
     u.lightCount = glm::ivec4(count, 0, 0, 0);
+    for (int i = 0; i < 9; ++i) u.irradianceSH[i] = glm::vec4(gpuScene.irradiance_sh()[i], 0.0f);
     if (keyLight >= 0) {
         float depthRange = 1.0f;
         u.shadowViewProj = ShadowPass::light_matrix(scene.lights[keyLight], gpuScene.bounds(), depthRange);
@@ -85,6 +86,7 @@ void Renderer::build_frame(FrameGraph& graph, const Camera& camera, uint32_t wid
     boa_->add(graph, *frame_);
     crystal_->add(graph, *frame_);
     sky_->add(graph, *frame_);
+    tonemap_->exposure = scene_.scene().exposure;
     tonemap_->add(graph, *frame_, output, options.showImage.empty() ? ImageRef{} : graph.find(options.showImage));
 }
 

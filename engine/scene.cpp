@@ -44,7 +44,7 @@ public:
         Scene scene;
         scene.file = file_;
         const json root = parse_json(text);
-        keys(root, "", {"shots", "lights", "environment", "objects"});
+        keys(root, "", {"shots", "lights", "environment", "objects", "exposure"});
         const json& shots = array(root, "shots", "", true);
         if (shots.empty()) fail("shots", "needs at least one shot");
         std::set<std::string> names;
@@ -56,6 +56,7 @@ public:
         const json& lights = array(root, "lights", "", false);
         for (size_t i = 0; i < lights.size(); ++i) scene.lights.push_back(light(lights[i], at("lights", i)));
         if (root.contains("environment")) scene.environment = environment(root["environment"], "environment");
+        scene.exposure = float(number(root, "exposure", "", 1.0, 1e-4, 1e4));
         const json& objects = array(root, "objects", "", false);
         names.clear();
         for (size_t i = 0; i < objects.size(); ++i) {
@@ -313,7 +314,7 @@ private:
             for (size_t i = 0; i < list.size(); ++i)
                 m.displacementTextures.push_back(texture(list[i], at(join(path, "displacement"), i), false, true));
         }
-        m.params = json::object();
+        // The glTF's own parameters (KHR ior, volume) stay unless the scene gives the same key.
         for (const auto& [key, value] : j.items())
             if (std::find(common.begin(), common.end(), key) == common.end()) m.params[key] = value;
         if (j.contains("roughness")) m.params["roughness"] = j["roughness"];  // skin and boa read it too

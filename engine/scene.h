@@ -110,6 +110,7 @@ struct Scene {
     std::vector<Light> lights;
     Environment environment;
     std::vector<Object> objects;
+    float exposure = 1.0f;  // scale on scene radiance before the tonemap curve
 };
 
 // Loads a scene file (.json) or a glTF file (.gltf/.glb, framed by a default shot, light and sky).

@@ -24,6 +24,7 @@ layout(set = 0, binding = 0) uniform Frame {
     vec4 environmentInfo; // x intensity, y mip levels
     ivec4 lightCount;
     Light lights[MAX_LIGHTS];
+    vec4 irradianceSH[9];  // the environment's irradiance as order-2 SH (rgb)
 } frame;
 layout(set = 0, binding = 1) uniform sampler2DShadow shadowMap;
 layout(set = 0, binding = 2) uniform samplerCube environment;
@@ -57,8 +58,8 @@ void light_at(int i, vec3 p, out vec3 L, out vec3 radiance)
     radiance = light.color.rgb * cone / max(d * d, 1e-4);
 }
 
-// 3x3 PCF with the hardware comparison sampler; 1 = lit.
-float shadow_at(vec3 worldPos, vec3 N)
+// (2r+1)^2 PCF with the hardware (bilinear) comparison sampler; 1 = lit.
+float shadow_pcf(vec3 worldPos, vec3 N, int r)
 {
     if (frame.shadowInfo.y < 0.5) return 1.0;
     vec3 offsetPos = worldPos + N * 0.004;
@@ -68,11 +69,13 @@ float shadow_at(vec3 worldPos, vec3 N)
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || ndc.z > 1.0) return 1.0;
     float texel = frame.shadowInfo.x;
     float sum = 0.0;
-    for (int y = -1; y <= 1; ++y)
-        for (int x = -1; x <= 1; ++x)
+    for (int y = -r; y <= r; ++y)
+        for (int x = -r; x <= r; ++x)
             sum += texture(shadowMap, vec3(uv + vec2(x, y) * texel, ndc.z));
-    return sum / 9.0;
+    return sum / float((2 * r + 1) * (2 * r + 1));
 }
+
+float shadow_at(vec3 worldPos, vec3 N) { return shadow_pcf(worldPos, N, 1); }
 
 float light_shadow(int i, vec3 worldPos, vec3 N)
 {
@@ -91,6 +94,20 @@ vec3 environment_radiance(vec3 dir, float roughness)
 {
     float lod = roughness * (frame.environmentInfo.y - 1.0);
     return textureLod(environment, dir, lod).rgb * frame.environmentInfo.x;
+}
+
+// Cosine-weighted average environment radiance around N (irradiance / pi), from the SH: the
+// diffuse ambient. One cube-map lookup at the top mip costs several times this on lavapipe.
+vec3 environment_diffuse(vec3 N)
+{
+    vec3 e = frame.irradianceSH[0].rgb * 0.282095
+           + frame.irradianceSH[1].rgb * 0.488603 * N.y + frame.irradianceSH[2].rgb * 0.488603 * N.z
+           + frame.irradianceSH[3].rgb * 0.488603 * N.x
+           + frame.irradianceSH[4].rgb * 1.092548 * N.x * N.y + frame.irradianceSH[5].rgb * 1.092548 * N.y * N.z
+           + frame.irradianceSH[6].rgb * 0.315392 * (3.0 * N.z * N.z - 1.0)
+           + frame.irradianceSH[7].rgb * 1.092548 * N.x * N.z
+           + frame.irradianceSH[8].rgb * 0.546274 * (N.x * N.x - N.y * N.y);
+    return max(e, vec3(0.0)) / PI * frame.environmentInfo.x;
 }
 
 #endif

@@ -56,9 +56,9 @@ float skin_linear_depth(float z)
     return skin.info.x > 0.5 ? n + z * (f - n) : n * f / (f - z * (f - n));
 }
 
-// 3x3 PCF in the used sub-rectangle of the facial shadow map; `thickness` (world units) is how far
-// the point lies behind the first surface the light meets.
-float facial_shadow(vec3 worldPos, vec3 N, out float thickness)
+// (2r+1)^2 PCF in the used sub-rectangle of the facial shadow map; `thickness` (world units) is
+// how far the point lies behind the first surface the light meets.
+float facial_shadow(vec3 worldPos, vec3 N, int r, out float thickness)
 {
     thickness = 0.0;
     if (skin.info.y < 0.5) return 1.0;
@@ -71,18 +71,21 @@ float facial_shadow(vec3 worldPos, vec3 N, out float thickness)
     vec2 lo = vec2(0.5 * texel), hi = vec2(scale - 0.5 * texel);
     vec2 coord = uv * scale;
     float sum = 0.0;
-    for (int y = -1; y <= 1; ++y)
-        for (int x = -1; x <= 1; ++x)
+    for (int y = -r; y <= r; ++y)
+        for (int x = -r; x <= r; ++x)
             sum += texture(facialShadow, vec3(clamp(coord + vec2(x, y) * texel, lo, hi), ndc.z));
     vec4 plain = skin.facialViewProj * vec4(worldPos, 1.0);
     float occluder = texture(facialDepth, clamp(coord, lo, hi)).r;
     thickness = max(0.0, skin_linear_depth(plain.z / plain.w) - skin_linear_depth(occluder));
-    return sum / 9.0;
+    return sum / float((2 * r + 1) * (2 * r + 1));
 }
 
-float skin_key_shadow(vec3 worldPos, vec3 N, out float thickness)
+// `r` is the PCF radius in texels: the texture-space lighting pass uses 0 (one bilinear compare),
+// since the diffusion blur that follows filters the shadow edge anyway, and it is the most costly
+// part of that pass on lavapipe; the screen-space composite's specular uses 1.
+float skin_key_shadow(vec3 worldPos, vec3 N, int r, out float thickness)
 {
-    return min(facial_shadow(worldPos, N, thickness), shadow_at(worldPos, N));
+    return min(facial_shadow(worldPos, N, r, thickness), shadow_pcf(worldPos, N, r));
 }
 
 // The material's normal map (if any), then the displacement maps through glsl/bump.glsl.

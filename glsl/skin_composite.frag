@@ -45,7 +45,7 @@ void main()
         vec3 L, radiance;
         light_at(i, worldPos, L, radiance);
         float shadow = 1.0, thickness;
-        if (frame.lights[i].color.w > 0.5) shadow = skin_key_shadow(worldPos, Ng, thickness);
+        if (frame.lights[i].color.w > 0.5) shadow = skin_key_shadow(worldPos, Ng, 1, thickness);
         color += radiance * shadow * skin_specular(N, L, V, m, rhoS);
     }
     color += environment_radiance(reflect(-V, N), m) * rhoS * skin_rhod(NdotV, m);

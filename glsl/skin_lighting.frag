@@ -37,12 +37,12 @@ void main()
         float NdotL = max(dot(N, L), 0.0);
         float shadow = 1.0, thickness = 0.0;
         if (frame.lights[i].color.w > 0.5) {
-            shadow = skin_key_shadow(worldPos, Ng, thickness);
+            shadow = skin_key_shadow(worldPos, Ng, 0, thickness);
             float back = max(-dot(Ng, L), 0.0) * (1.0 - shadow) * skin.facial.x;
             if (back > 0.0) E += radiance * back * transmittance(thickness * skin.material.x);
         }
         E += radiance * NdotL * shadow * (1.0 - rhoS * skin_rhod(NdotL, m));
     }
-    E += PI * environment_radiance(N, 1.0);  // prefiltered radiance average * pi = irradiance
+    E += PI * environment_diffuse(N);  // irradiance from the environment
     outIrradiance = vec4(E * pow(albedo, vec3(skin.material.y)), 1.0);
 }

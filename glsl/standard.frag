@@ -42,7 +42,7 @@ void main()
     }
     float NdotV = max(dot(N, V), 0.0);
     float Fv = fresnel_schlick(NdotV, F0);
-    color += albedo * environment_radiance(N, 1.0) * (1.0 - Fv);
+    color += albedo * environment_diffuse(N) * (1.0 - Fv);
     color += environment_radiance(reflect(-V, N), roughness) * Fv;
     outColor = vec4(color, 1.0);
 }
