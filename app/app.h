@@ -21,8 +21,13 @@ struct CommonOptions {
     std::string shot = "0";
     std::string device;
     std::string detailScale = "auto";  // "auto" or a number in (0, 1]
+    BumpForm bumpForm = BumpForm::ScreenSpace;
+    bool exactFresnel = false;
     bool validation = false;
 };
+
+// FrameOptions from the command line's switches (the shot's own skinDetailScale is added by the caller).
+FrameOptions frame_options(const CommonOptions& options);
 
 // Parses --detail-scale: nullopt for "auto"; throws InputError for anything else that is not in (0, 1].
 std::optional<float> parse_detail_scale(const std::string& text);
@@ -42,6 +47,7 @@ public:
     ImageData pixels(bool linear) const;
 
     Context& context() { return *context_; }
+    float detail_scale() const { return renderer_->frame().skinDetailScale; }  // of the last frame
     FrameGraph& graph() { return *graph_; }
     const Scene& scene() const { return scene_; }
     Camera camera;

@@ -129,10 +129,11 @@ int run_bench(const CommonOptions& common, uint32_t width, uint32_t height, int 
         const double ms = run.median_sum(is_texture_space_skin_pass);
         if (scale && *scale == 1.0f) scaleOne = ms;
         const std::string label = scale ? std::to_string(*scale).substr(0, 4) : "auto";
+        const float used = headless.detail_scale();
         const double ratio = scaleOne > 0.0 ? ms / scaleOne : 0.0;
-        std::printf("  scale %-6s %10.3f ms   x%.3f   frame %.1f ms\n", label.c_str(), ms, ratio,
+        std::printf("  scale %-6s (%.3f) %10.3f ms   x%.3f   frame %.1f ms\n", label.c_str(), used, ms, ratio,
                     percentile(run.frameMs, 0.5));
-        detail.push_back({{"scale", label}, {"texture_space_ms", ms}, {"ratio_to_scale_1", ratio},
+        detail.push_back({{"scale", label}, {"scale_used", used}, {"texture_space_ms", ms}, {"ratio_to_scale_1", ratio},
                           {"frame_ms_median", percentile(run.frameMs, 0.5)}});
     }
 

@@ -155,8 +155,7 @@ int run_demo(const CommonOptions& common, int frames, const std::string& screens
         throw InputError(screenshot + ": --screenshot must end in .png");
     Scene scene = load_scene(common.scene);
     size_t shot = find_shot(scene, common.shot);
-    FrameOptions options;
-    options.detailScale = parse_detail_scale(common.detailScale);
+    FrameOptions options = frame_options(common);
     Window window;
 
     ContextOptions contextOptions;

@@ -21,12 +21,21 @@ std::optional<float> parse_detail_scale(const std::string& text)
     return value;
 }
 
+FrameOptions frame_options(const CommonOptions& options)
+{
+    FrameOptions frame;
+    frame.detailScale = parse_detail_scale(options.detailScale);
+    frame.bumpForm = options.bumpForm;
+    frame.exactFresnel = options.exactFresnel;
+    return frame;
+}
+
 Headless::Headless(const CommonOptions& options, uint32_t width, uint32_t height)
     : scene_(load_scene(options.scene)), width_(width), height_(height)
 {
     const size_t shot = find_shot(scene_, options.shot);
     camera = Camera::from_shot(scene_.shots[shot]);
-    frameOptions.detailScale = parse_detail_scale(options.detailScale);
+    frameOptions = frame_options(options);
     frameOptions.shotDetailScale = scene_.shots[shot].skinDetailScale;
 
     ContextOptions contextOptions;

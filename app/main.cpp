@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 
 #include <unistd.h>
 
@@ -49,6 +50,14 @@ void add_common(CLI::App& command, CommonOptions& options)
     command.add_option("--device", options.device, "use the Vulkan device whose name contains this");
     command.add_option("--detail-scale", options.detailScale, "skinDetailScale: 'auto' or a number in (0, 1]")
         ->check(kDetailScale);
+    const std::map<std::string, BumpForm> bumpForms{{"screen-space", BumpForm::ScreenSpace},
+                                                    {"surface-gradient", BumpForm::SurfaceGradient},
+                                                    {"normal-map", BumpForm::NormalMap}};
+    command.add_option("--bump-form", options.bumpForm, "bump mapping: screen-space, surface-gradient or normal-map")
+        ->transform(CLI::CheckedTransformer(bumpForms, CLI::ignore_case));
+    const std::map<std::string, bool> fresnels{{"schlick", false}, {"exact", true}};
+    command.add_option("--fresnel", options.exactFresnel, "crystal Fresnel: schlick or exact")
+        ->transform(CLI::CheckedTransformer(fresnels, CLI::ignore_case));
     command.add_flag("--validation", options.validation,
                      "Khronos validation with synchronization validation; any message makes the exit code 3");
 }

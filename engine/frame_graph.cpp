@@ -642,7 +642,7 @@ VkDeviceSize FrameGraph::transient_bytes_with_prefix(const std::string& prefix) 
 
 void FrameGraph::clear_pool()
 {
-    vkDeviceWaitIdle(context_.device());
+    VK_CHECK(vkDeviceWaitIdle(context_.device()));
     framebuffers_.clear();
     pool_.clear();
 }

@@ -1,12 +1,21 @@
-# The default scene renders with zero validation messages, is not blank, matches the stored
-# image (at most 0.1% of pixels off by more than 5/255), and two runs give the same image.
+# Whole frames against stored images (at most 0.1% of pixels off by more than 5/255), with zero
+# validation messages: the default scene (also rendered twice, which must give the same image)
+# and the skin bust. Set MEDUSA_UPDATE_GOLDEN=1 to store new images after an intended change.
 . "$(dirname "$0")/lib.bash"
-golden="$MEDUSA_SOURCE/tests/golden/medusa-wide-480x270.png"
-for run in 1 2; do
-    "$MEDUSA" render --validation --width 480 --height 270 --out "$WORK/run$run.png" || fail "render run $run exited $?"
-done
-"$IMGDIFF" --not-blank "$WORK/run1.png" || fail "the default frame is blank"
-"$IMGDIFF" "$WORK/run1.png" "$WORK/run2.png" --threshold 0 --fraction 0 || fail "two runs differ"
-if [ -n "${MEDUSA_UPDATE_GOLDEN:-}" ]; then cp "$WORK/run1.png" "$golden"; fi
-"$IMGDIFF" "$WORK/run1.png" "$golden" || fail "the default frame differs from $golden"
+golden="$MEDUSA_SOURCE/tests/golden"
+
+# check_frame NAME ARGS...: renders with ARGS, checks it is not blank and matches golden/NAME.png.
+check_frame() {
+    local name=$1
+    shift
+    "$MEDUSA" render --validation "$@" --out "$WORK/$name.png" || fail "render of $name exited $?"
+    "$IMGDIFF" --not-blank "$WORK/$name.png" || fail "$name is blank"
+    if [ -n "${MEDUSA_UPDATE_GOLDEN:-}" ]; then cp "$WORK/$name.png" "$golden/$name.png"; fi
+    "$IMGDIFF" "$WORK/$name.png" "$golden/$name.png" || fail "$name differs from $golden/$name.png"
+}
+
+check_frame medusa-wide-480x270 --width 480 --height 270
+"$MEDUSA" render --width 480 --height 270 --out "$WORK/again.png" > /dev/null || fail "second render exited $?"
+"$IMGDIFF" "$WORK/medusa-wide-480x270.png" "$WORK/again.png" --threshold 0 --fraction 0 || fail "two runs differ"
+check_frame skin-bust-320 --scene "$MEDUSA_SOURCE/scenes/skin-demo.json" --width 320 --height 320
 finish
