@@ -23,6 +23,7 @@ struct CommonOptions {
     std::string detailScale = "auto";  // "auto" or a number in (0, 1]
     BumpForm bumpForm = BumpForm::ScreenSpace;
     bool exactFresnel = false;
+    bool skinSeamMask = true;
     bool validation = false;
 };
 

@@ -27,6 +27,7 @@ FrameOptions frame_options(const CommonOptions& options)
     frame.detailScale = parse_detail_scale(options.detailScale);
     frame.bumpForm = options.bumpForm;
     frame.exactFresnel = options.exactFresnel;
+    frame.skinSeamMask = options.skinSeamMask;
     return frame;
 }
 

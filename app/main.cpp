@@ -58,6 +58,10 @@ void add_common(CLI::App& command, CommonOptions& options)
     const std::map<std::string, bool> fresnels{{"schlick", false}, {"exact", true}};
     command.add_option("--fresnel", options.exactFresnel, "crystal Fresnel: schlick or exact")
         ->transform(CLI::CheckedTransformer(fresnels, CLI::ignore_case));
+    const std::map<std::string, bool> onOff{{"on", true}, {"off", false}};
+    command.add_option("--seam-mask", options.skinSeamMask,
+                       "skin: mask texels outside the UV charts in the blur (on) or blur them as black (off)")
+        ->transform(CLI::CheckedTransformer(onOff, CLI::ignore_case));
     command.add_flag("--validation", options.validation,
                      "Khronos validation with synchronization validation; any message makes the exit code 3");
 }

@@ -23,6 +23,7 @@ struct FrameOptions {
     std::optional<float> shotDetailScale;  // the shot's fixed value, if the scene gives one
     BumpForm bumpForm = BumpForm::ScreenSpace;
     bool exactFresnel = false;             // crystals: exact dielectric Fresnel instead of Schlick
+    bool skinSeamMask = true;              // off: the blur treats texels outside the UV charts as black
     std::string showImage;                 // demo: show this graph image instead of the tonemapped frame
 };
 

@@ -59,7 +59,7 @@ void SkinPasses::add(FrameGraph& graph, const FrameView& frame)
         push.info = glm::vec4(light.orthographic ? 1.0f : 0.0f, light.present ? 1.0f : 0.0f,
                               float(static_cast<int>(frame.options.bumpForm)), float(texels));
         // Offset along the normal against acne: two texels of the facial map's footprint.
-        push.extra = glm::vec4(4.0f * skin[i]->bounds.radius / float(texels), float(size_), seamMask_ ? 1.0f : 0.0f, 0.0f);
+        push.extra = glm::vec4(4.0f * skin[i]->bounds.radius / float(texels), float(size_), frame.options.skinSeamMask ? 1.0f : 0.0f, 0.0f);
 
         s.shadow = shadow_->add(graph, frame, *skin[i], s.name, light, size_, texels);
         const SkinLightingPass::Output lit = lighting_->add(graph, frame, *skin[i], s.name, s.shadow, push, size_);

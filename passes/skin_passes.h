@@ -44,7 +44,6 @@ public:
 
     // Test and documentation switches.
     void set_texture_size(uint32_t size) { size_ = size; }  // side of every texture-space target
-    void set_seam_mask(bool on) { seamMask_ = on; }          // off: blur the empty texels as black
     void set_kernel(KernelKind kind) { kernel_ = kind; }
 
     struct Surface {
@@ -69,7 +68,6 @@ private:
     std::unique_ptr<SkinCompositePass> composite_;
     std::vector<SkinParams> params_;  // per skin object, validated once
     uint32_t size_ = kTextureSize;
-    bool seamMask_ = true;
     KernelKind kernel_ = KernelKind::ExactGaussian;
     std::vector<Surface> surfaces_;
 };
