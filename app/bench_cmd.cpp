@@ -112,8 +112,11 @@ int run_bench(const CommonOptions& common, uint32_t width, uint32_t height, int 
     std::printf("%-32s %12.3f %12.3f   (submit to fence)\n", "frame wall time", frameMedian,
                 percentile(main.frameMs, 0.95));
     const double skinBytes = double(headless.graph().transient_bytes_with_prefix("skin"));
-    std::printf("%-32s %12.1f MiB (all transient targets: %.1f MiB)\n", "skin texture-space targets",
-                skinBytes / (1 << 20), double(headless.graph().transient_bytes()) / (1 << 20));
+    const size_t skinSurfaces = std::count_if(headless.scene().objects.begin(), headless.scene().objects.end(),
+                                              [](const Object& o) { return o.material.type == MaterialType::Skin; });
+    std::printf("%-32s %12.1f MiB for %zu skin surface(s) (all transient targets: %.1f MiB)\n",
+                "skin texture-space targets", skinBytes / (1 << 20), skinSurfaces,
+                double(headless.graph().transient_bytes()) / (1 << 20));
 
     // Variant sweeps, each measured in this run so the ratios compare like with like.
     const int sweepFrames = std::max(3, frames / 3);
@@ -174,6 +177,7 @@ int run_bench(const CommonOptions& common, uint32_t width, uint32_t height, int 
                                     {"passes", passes},
                                     {"frame_ms_median", frameMedian},
                                     {"skin_texture_space_bytes", skinBytes},
+                                    {"skin_surfaces", skinSurfaces},
                                     {"detail_scale_sweep", detail},
                                     {"bump_forms", bump},
                                     {"fresnel_forms", fresnel}};
