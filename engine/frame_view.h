@@ -8,6 +8,7 @@
 #include "camera.h"
 #include "frame_graph.h"
 #include "gpu_scene.h"
+#include "pipeline.h"
 
 namespace medusa {
 
@@ -38,5 +39,26 @@ struct FrameView {
     FrameOptions options;
     float skinDetailScale = 1.0f;  // chosen by the renderer for this frame
 };
+
+// A pass that shades meshes into the frame's HDR target over the scene depth, lit with the key
+// light's shadow map (set 0 from GpuScene::frame_set): the declarations every such pass shares.
+inline PassBuilder add_scene_pass(FrameGraph& graph, const FrameView& frame, const std::string& name)
+{
+    PassBuilder pass = graph.add_pass(name);
+    pass.color(frame.hdr, LoadOp::Load).depth(frame.depth, LoadOp::Load).sample(frame.shadowMap);
+    return pass;
+}
+
+// The pipeline of such a pass: glsl/mesh.vert and `fragmentShader`, depth-tested, into kHdrFormat.
+inline GraphicsPipelineDesc scene_pipeline_desc(FrameGraph& graph, const std::string& fragmentShader,
+                                                VkPipelineLayout layout)
+{
+    GraphicsPipelineDesc desc;
+    desc.vertexShader = "mesh.vert";
+    desc.fragmentShader = fragmentShader;
+    desc.layout = layout;
+    desc.renderPass = graph.compatible_render_pass({kHdrFormat}, kDepthFormat);
+    return desc;
+}
 
 }  // namespace medusa

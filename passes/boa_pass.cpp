@@ -58,21 +58,13 @@ BoaPass::BoaPass(Context& context, FrameGraph& graph, const GpuScene& scene)
     bumpSets_ = std::make_unique<BumpSets>(context, scene, boas, kDefaultBumpHeight);
     if (boas.empty()) return;  // nothing to draw: skip compiling the shader
     layout_ = boa_layout(context, scene, bumpSets_->layout());
-    GraphicsPipelineDesc desc;
-    desc.vertexShader = "mesh.vert";
-    desc.fragmentShader = "boa.frag";
-    desc.layout = layout_;
-    desc.renderPass = graph.compatible_render_pass({kHdrFormat}, kDepthFormat);
-    pipeline_ = create_graphics_pipeline(context, desc);
+    pipeline_ = create_graphics_pipeline(context, scene_pipeline_desc(graph, "boa.frag", layout_));
 }
 
 void BoaPass::add(FrameGraph& graph, const FrameView& frame)
 {
     if (params_.empty()) return;
-    graph.add_pass("boa")
-        .color(frame.hdr, LoadOp::Load)
-        .depth(frame.depth, LoadOp::Load)
-        .sample(frame.shadowMap)
+    add_scene_pass(graph, frame, "boa")
         .record([this, &frame](PassContext& ctx) {
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
             const VkDescriptorSet set = frame.scene.frame_set(ctx, frame.shadowMap);

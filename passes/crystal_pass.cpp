@@ -120,21 +120,13 @@ CrystalPass::CrystalPass(Context& context, FrameGraph& graph, const GpuScene& sc
     }
     if (items_.empty()) return;
     layout_ = create_pipeline_layout(context, {scene.frame_layout(), scene.material_layout()}, sizeof(CrystalPush));
-    GraphicsPipelineDesc desc;
-    desc.vertexShader = "mesh.vert";
-    desc.fragmentShader = "crystal.frag";
-    desc.layout = layout_;
-    desc.renderPass = graph.compatible_render_pass({kHdrFormat}, kDepthFormat);
-    pipeline_ = create_graphics_pipeline(context, desc);
+    pipeline_ = create_graphics_pipeline(context, scene_pipeline_desc(graph, "crystal.frag", layout_));
 }
 
 void CrystalPass::add(FrameGraph& graph, const FrameView& frame)
 {
     if (items_.empty()) return;
-    graph.add_pass("crystal")
-        .color(frame.hdr, LoadOp::Load)
-        .depth(frame.depth, LoadOp::Load)
-        .sample(frame.shadowMap)
+    add_scene_pass(graph, frame, "crystal")
         .record([this, &frame](PassContext& ctx) {
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
             const VkDescriptorSet set = frame.scene.frame_set(ctx, frame.shadowMap);

@@ -5,12 +5,7 @@ namespace medusa {
 ForwardPass::ForwardPass(Context& context, FrameGraph& graph, const GpuScene& scene)
 {
     layout_ = create_pipeline_layout(context, {scene.frame_layout(), scene.material_layout()});
-    GraphicsPipelineDesc desc;
-    desc.vertexShader = "mesh.vert";
-    desc.fragmentShader = "standard.frag";
-    desc.layout = layout_;
-    desc.renderPass = graph.compatible_render_pass({kHdrFormat}, kDepthFormat);
-    pipeline_ = create_graphics_pipeline(context, desc);
+    pipeline_ = create_graphics_pipeline(context, scene_pipeline_desc(graph, "standard.frag", layout_));
 }
 
 void ForwardPass::add(FrameGraph& graph, const FrameView& frame)

@@ -10,19 +10,14 @@ SkinCompositePass::SkinCompositePass(Context& context, FrameGraph& graph, const 
     setLayout_ = create_set_layout(context, bindings);
     layout_ = create_pipeline_layout(context, {scene.frame_layout(), scene.material_layout(), shared.bump.layout(), setLayout_},
                                      sizeof(SkinPush));
-    GraphicsPipelineDesc desc;
-    desc.vertexShader = "mesh.vert";
-    desc.fragmentShader = "skin_composite.frag";
-    desc.layout = layout_;
-    desc.renderPass = graph.compatible_render_pass({kHdrFormat}, kDepthFormat);
-    pipeline_ = create_graphics_pipeline(context, desc);
+    pipeline_ = create_graphics_pipeline(context, scene_pipeline_desc(graph, "skin_composite.frag", layout_));
 }
 
 void SkinCompositePass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object, const std::string& surface,
                             ImageRef facialShadow, const std::array<ImageRef, 6>& blurs, const SkinPush& push)
 {
-    PassBuilder pass = graph.add_pass("skin-composite/" + surface);
-    pass.color(frame.hdr, LoadOp::Load).depth(frame.depth, LoadOp::Load).sample(frame.shadowMap).sample(facialShadow);
+    PassBuilder pass = add_scene_pass(graph, frame, "skin-composite/" + surface);
+    pass.sample(facialShadow);
     for (ImageRef blur : blurs) pass.sample(blur);
     pass.record([this, &frame, &object, facialShadow, blurs, push](PassContext& ctx) {
         const VkDescriptorSet skinSet = ctx.allocate_set(setLayout_);
