@@ -5,6 +5,8 @@
 #include <fstream>
 #include <map>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "app.h"
@@ -88,9 +90,10 @@ const char* bump_form_name(BumpForm form)
 int run_bench(const CommonOptions& common, uint32_t width, uint32_t height, int frames, int warmup,
               const std::string& json)
 {
-    if (!json.empty()) {
-        std::ofstream probe(json, std::ios::app);
-        if (!probe) throw InputError(json + ": cannot write the --json file");
+    if (!json.empty()) {  // fail before measuring, and without creating the file
+        const std::filesystem::path folder = std::filesystem::absolute(json).parent_path();
+        if (!std::filesystem::is_directory(folder) || access(folder.c_str(), W_OK) != 0)
+            throw InputError(json + ": --json folder " + folder.string() + " does not exist or is not writable");
     }
     Headless headless(common, width, height);
     const FrameOptions base = headless.frameOptions;

@@ -327,8 +327,9 @@ int run_demo(const CommonOptions& common, int frames, const std::string& screens
             uint32_t imageIndex = 0;
             const VkResult acquire = vkAcquireNextImageKHR(context.device(), swapchain.get(), UINT64_MAX, acquired,
                                                            VK_NULL_HANDLE, &imageIndex);
-            if (acquire == VK_ERROR_OUT_OF_DATE_KHR) {
+            if (acquire == VK_ERROR_OUT_OF_DATE_KHR) {  // this frame does not count: try again after the resize
                 resize = true;
+                --frame;
                 continue;
             }
             if (acquire != VK_SUBOPTIMAL_KHR) VK_CHECK(acquire);
@@ -343,8 +344,12 @@ int run_demo(const CommonOptions& common, int frames, const std::string& screens
             desc.width = swapchain.extent.width;
             desc.height = swapchain.extent.height;
             desc.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-            const ImageRef output = graph.import("swapchain", swapchain.images[imageIndex], swapchain.views[imageIndex],
-                                                 desc, {true, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, Use::Present});
+            ImportOptions import;
+            import.discard = true;
+            import.waitStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;  // the acquire semaphore's wait
+            import.finalUse = Use::Present;
+            const ImageRef output =
+                graph.import("swapchain", swapchain.images[imageIndex], swapchain.views[imageIndex], desc, import);
             renderer.build_frame(graph, orbit.camera(), desc.width, desc.height, output, options);
             graph.add_pass("overlay").color(output, LoadOp::Load).record([](PassContext& ctx) {
                 ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), ctx.cmd);
@@ -398,7 +403,9 @@ int run_demo(const CommonOptions& common, int frames, const std::string& screens
         VK_CHECK(vkDeviceWaitIdle(context.device()));
         if (screenshotBuffer) {
             ImageDesc raw;
-            raw.format = swapchain.format == VK_FORMAT_B8G8R8A8_SRGB ? VK_FORMAT_B8G8R8A8_UNORM : VK_FORMAT_R8G8B8A8_UNORM;
+            // The bytes as stored (sRGB-encoded, which PNG wants): the same layout read as UNORM.
+            const bool bgra = swapchain.format == VK_FORMAT_B8G8R8A8_SRGB || swapchain.format == VK_FORMAT_B8G8R8A8_UNORM;
+            raw.format = bgra ? VK_FORMAT_B8G8R8A8_UNORM : VK_FORMAT_R8G8B8A8_UNORM;
             raw.width = swapchain.extent.width;
             raw.height = swapchain.extent.height;
             write_image(screenshot, decode_texels(screenshotBuffer->mapped(), raw, screenshot));

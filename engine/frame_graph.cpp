@@ -56,7 +56,13 @@ PassBuilder& PassBuilder::storage_read(ImageRef image) { return add(image, Use::
 // DontCare load.
 PassBuilder& PassBuilder::storage_write(ImageRef image) { return add(image, Use::StorageWrite, LoadOp::DontCare); }
 PassBuilder& PassBuilder::transfer_src(ImageRef image) { return add(image, Use::TransferSrc); }
-PassBuilder& PassBuilder::transfer_dst(ImageRef image) { return add(image, Use::TransferDst); }
+PassBuilder& PassBuilder::transfer_dst(ImageRef image) { return add(image, Use::TransferDst, LoadOp::DontCare); }
+
+PassBuilder& PassBuilder::render_area(uint32_t width, uint32_t height)
+{
+    graph_.passes_[index_].area = {width, height};
+    return *this;
+}
 PassBuilder& PassBuilder::depth_read(ImageRef image) { return add(image, Use::DepthRead); }
 
 PassBuilder& PassBuilder::color(ImageRef image, LoadOp load, glm::vec4 clear)
@@ -186,7 +192,7 @@ ImageRef FrameGraph::import(const Image& image, const ImportOptions& options)
 
 PassBuilder FrameGraph::add_pass(const std::string& name)
 {
-    passes_.push_back(PassDecl{name, {}, {}, false});
+    passes_.push_back(PassDecl{name, {}, {}, {}, false});
     return PassBuilder(*this, passes_.size() - 1);
 }
 
@@ -240,7 +246,7 @@ void FrameGraph::add_dump_passes()
             ++number;
             continue;
         }
-        PassDecl dump{"dump:" + passName, {}, {}, true};
+        PassDecl dump{"dump:" + passName, {}, {}, {}, true};
         std::vector<std::pair<ImageRef, size_t>> copies;
         for (const ImageUse& use : written) {
             const Logical& image = images_[use.image.index];
@@ -340,7 +346,9 @@ ImageState& FrameGraph::state_of(uint32_t logical)
 {
     const Logical& image = images_[logical];
     if (image.slot >= 0) return pool_[image.slot].state;
-    return importedStates_[image.image];
+    auto [it, first] = importedStates_.try_emplace(image.image);
+    if (first) it->second.layout = image.importOptions.layout;  // its state before the graph saw it
+    return it->second;
 }
 
 void FrameGraph::record_barriers(VkCommandBuffer cmd, const PassDecl& pass, std::vector<bool>& seen)
@@ -467,11 +475,14 @@ void FrameGraph::record_pass(VkCommandBuffer cmd, const PassDecl& pass, uint32_t
         VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
         begin.renderPass = ctx.renderPass;
         begin.framebuffer = framebuffer_for(ctx.renderPass, pass, ctx.extent);
-        begin.renderArea = {{0, 0}, ctx.extent};
+        const VkExtent2D area = pass.area.width ? VkExtent2D{std::min(pass.area.width, ctx.extent.width),
+                                                              std::min(pass.area.height, ctx.extent.height)}
+                                                : ctx.extent;
+        begin.renderArea = {{0, 0}, area};
         begin.clearValueCount = static_cast<uint32_t>(clears.size());
         begin.pClearValues = clears.data();
         vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
-        ctx.set_viewport(ctx.extent.width, ctx.extent.height);
+        ctx.set_viewport(area.width, area.height);
     }
     if (pass.record) pass.record(ctx);
     if (!clears.empty()) vkCmdEndRenderPass(cmd);
@@ -504,7 +515,7 @@ void FrameGraph::execute(VkCommandBuffer cmd)
     recordedPasses_ = static_cast<uint32_t>(passes_.size());
 
     // Leave imported images in the state their owner asked for (e.g. PRESENT_SRC).
-    PassDecl finals{"final", {}, {}, false};
+    PassDecl finals{"final", {}, {}, {}, false};
     for (uint32_t i = 0; i < images_.size(); ++i)
         if (images_[i].imported && images_[i].importOptions.finalUse && seen[i])
             finals.uses.push_back({ImageRef{i}, *images_[i].importOptions.finalUse, LoadOp::Load, {}});
@@ -645,6 +656,7 @@ void FrameGraph::clear_pool()
     VK_CHECK(vkDeviceWaitIdle(context_.device()));
     framebuffers_.clear();
     pool_.clear();
+    importedStates_.clear();
 }
 
 }  // namespace medusa

@@ -64,6 +64,7 @@ struct PassDecl {
     std::string name;
     std::vector<ImageUse> uses;
     std::function<void(PassContext&)> record;
+    VkExtent2D area{};  // 0: the attachments' full size
     bool dump = false;  // synthetic pass inserted for --dump-passes
 };
 
@@ -78,6 +79,9 @@ public:
     PassBuilder& depth_read(ImageRef image);
     PassBuilder& transfer_src(ImageRef image);
     PassBuilder& transfer_dst(ImageRef image);
+    // Renders only the top-left `width` x `height` of the attachments (clears included): the
+    // texture-space passes at a reduced skinDetailScale.
+    PassBuilder& render_area(uint32_t width, uint32_t height);
     PassBuilder& record(std::function<void(PassContext&)> fn);
 
 private:
@@ -93,6 +97,9 @@ struct PassTiming {
 
 struct ImportOptions {
     bool discard = false;  // contents on import are not needed (e.g. a freshly acquired swapchain image)
+    // When the contents are kept: the layout the image is in the first time the graph sees it
+    // (after that the graph tracks it across frames).
+    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
     VkPipelineStageFlags2 waitStage = VK_PIPELINE_STAGE_2_NONE;  // a semaphore wait stage to chain from
     std::optional<Use> finalUse;  // state to leave the image in at the end of the frame
 };
@@ -140,7 +147,8 @@ public:
     std::vector<std::vector<std::string>> aliasing_report() const;
     // Total bytes of the pool images whose logical names start with `prefix` in the last frame.
     VkDeviceSize transient_bytes_with_prefix(const std::string& prefix) const;
-    // Drops the pool and cached framebuffers (for a resize).
+    // Drops the pool, cached framebuffers and what is known of imported images (for a resize,
+    // when swapchain images are replaced).
     void clear_pool();
 
     const std::vector<PassDecl>& passes() const { return passes_; }

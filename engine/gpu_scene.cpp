@@ -155,10 +155,11 @@ void GpuScene::create_layouts()
     frameLayout_ = create_set_layout(context_, {uniform_binding(0, all), sampler_binding(1, all), sampler_binding(2, all),
                                                 sampler_binding(3, all)});
     materialLayout_ = create_set_layout(context_, {uniform_binding(0, all), sampler_binding(1, all), sampler_binding(2, all),
-                                                   sampler_binding(3, all), sampler_binding(4, all)});
+                                                   sampler_binding(3, all), sampler_binding(4, all),
+                                                   sampler_binding(5, all), sampler_binding(6, all)});
     const uint32_t sets = static_cast<uint32_t>(std::max<size_t>(1, scene_.objects.size()));
     const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets},
-                                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets * 4}};
+                                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets * 6}};
     VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     info.maxSets = sets;
     info.poolSizeCount = 2;
@@ -230,13 +231,16 @@ VkDescriptorSet GpuScene::create_material_set(const Object& object, uint32_t uni
     info.pSetLayouts = &layout;
     VkDescriptorSet set;
     VK_CHECK(vkAllocateDescriptorSets(context_.device(), &info, &set));
-    const VkSampler aniso = sampler(SamplerKind::LinearRepeat);
+    const VkSampler aniso = sampler(SamplerKind::TrilinearAnisoRepeat);
+    const VkSampler trilinear = sampler(SamplerKind::LinearRepeat);
     DescriptorWriter(set)
         .buffer(0, objectBuffer_.get(), uniformOffset, sizeof(ObjectUniforms))
         .image(1, base.view(), aniso)
         .image(2, normal.view(), aniso)
         .image(3, disp0.view(), aniso)
         .image(4, disp1.view(), aniso)
+        .image(5, disp0.view(), trilinear)
+        .image(6, disp1.view(), trilinear)
         .update(context_.device());
     return set;
 }

@@ -83,11 +83,13 @@ std::optional<Barrier> transition(ImageState& state, const Access& next, bool di
         b.srcAccess = state.writeAccess;
         if (!touched && !layoutChange) return std::nullopt;
         if (next.write) {
+            // Not even the writer's own stage sees the write: a later dispatch or draw reading it
+            // needs a barrier of its own (separate commands are not ordered).
             state.writeStages = next.stages;
             state.writeAccess = next.access;
             state.readStages = VK_PIPELINE_STAGE_2_NONE;
-            state.visibleStages = next.stages;
-            state.visibleAccess = next.access;
+            state.visibleStages = VK_PIPELINE_STAGE_2_NONE;
+            state.visibleAccess = VK_ACCESS_2_NONE;
         } else {
             // The layout transition is itself a write, ordered before `next` by this barrier;
             // later readers in other stages must chain from `next.stages`.

@@ -93,8 +93,13 @@ vec3 bumped_normal(int form, vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 worl
         return bump_normal_map(slope, N, T, B);
     }
     vec2 duvdx = dFdx(uv), duvdy = dFdy(uv);
+#ifdef BUMP_ISOTROPIC_FOOTPRINT
+    vec2 dH = bump.heights.x * bump_height_differences(displacement0Trilinear, uv, duvdx, duvdy);
+    if (count > 1) dH += bump.heights.y * bump_height_differences(displacement1Trilinear, uv, duvdx, duvdy);
+#else
     vec2 dH = bump.heights.x * bump_height_differences(displacement0, uv, duvdx, duvdy);
     if (count > 1) dH += bump.heights.y * bump_height_differences(displacement1, uv, duvdx, duvdy);
+#endif
     if (form == BUMP_SURFACE_GRADIENT) return bump_surface_gradient(dFdx(worldPos), dFdy(worldPos), dH, N);
     return bump_screen_space(duvdx, duvdy, dH, bump.uvWorld.xy, N, T, B);
 }

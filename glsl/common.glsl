@@ -40,6 +40,10 @@ layout(set = 1, binding = 1) uniform sampler2D baseColorTexture;
 layout(set = 1, binding = 2) uniform sampler2D normalTexture;
 layout(set = 1, binding = 3) uniform sampler2D displacement0;
 layout(set = 1, binding = 4) uniform sampler2D displacement1;
+// The same maps through a trilinear sampler without anisotropy, for passes whose footprint is
+// isotropic by construction (texture space), where lavapipe's anisotropic path only costs time.
+layout(set = 1, binding = 5) uniform sampler2D displacement0Trilinear;
+layout(set = 1, binding = 6) uniform sampler2D displacement1Trilinear;
 
 // Direction towards the light and its unshadowed irradiance scale at `p`.
 void light_at(int i, vec3 p, out vec3 L, out vec3 radiance)

@@ -1,6 +1,8 @@
 #version 460
 // Texture-space irradiance of a skin surface (rgb; alpha 1 marks covered texels, the seam mask)
 // and the stretch map: UV units per world unit along u and v.
+// Texture space: dFdx(uv) is one texel along u and dFdy(uv) one along v, an isotropic footprint.
+#define BUMP_ISOTROPIC_FOOTPRINT
 #include "skin_common.glsl"
 
 layout(location = 0) in vec3 worldPos;

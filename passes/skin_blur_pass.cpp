@@ -62,11 +62,11 @@ void SkinBlurPass::add_direction(FrameGraph& graph, const std::string& name, Ima
     push.info = glm::vec4(1.0f / float(size), 0.0f, 0.0f, 0.0f);
     // Every used texel is written (a full-viewport triangle); the rest is never read (taps clamp).
     graph.add_pass(name)
+        .render_area(texels, texels)  // skinDetailScale: the used sub-rectangle only
         .sample(source)
         .sample(stretch)
         .color(target, LoadOp::DontCare)
         .record([this, source, stretch, push, texels](PassContext& ctx) {
-            ctx.set_viewport(texels, texels);
             const VkDescriptorSet set = ctx.allocate_set(setLayout_);
             DescriptorWriter(set)
                 .image(0, ctx.view(source), scene_.sampler(SamplerKind::LinearClamp))

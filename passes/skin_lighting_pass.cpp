@@ -32,12 +32,12 @@ SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameVie
     out.stretch = graph.create("skin/stretch/" + surface, desc);
     const uint32_t texels = uint32_t(push.info.w);
     graph.add_pass("skin-light/" + surface)
+        .render_area(texels, texels)  // skinDetailScale: the used sub-rectangle only
         .color(out.irradiance, LoadOp::Clear, glm::vec4(0.0f))  // alpha 0: not covered
         .color(out.stretch, LoadOp::Clear, glm::vec4(0.0f))
         .sample(frame.shadowMap)
         .sample(facialShadow)
         .record([this, &frame, &object, facialShadow, push, texels](PassContext& ctx) {
-            ctx.set_viewport(texels, texels);
             const VkDescriptorSet skinSet = ctx.allocate_set(setLayout_);
             DescriptorWriter(skinSet)
                 .image(0, ctx.view(facialShadow), scene_.sampler(SamplerKind::ShadowCompare))

@@ -63,9 +63,9 @@ ImageRef SkinShadowPass::add(FrameGraph& graph, const FrameView& frame, const Gp
     desc.width = desc.height = size;
     const ImageRef shadow = graph.create("skin/shadow/" + surface, desc);
     graph.add_pass("skin-shadow/" + surface)
+        .render_area(texels, texels)  // skinDetailScale: the used sub-rectangle only
         .depth(shadow, LoadOp::Clear, 1.0f)
         .record([this, &frame, &object, light, texels](PassContext& ctx) {
-            ctx.set_viewport(texels, texels);
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
             const VkDescriptorSet set = frame.scene.frame_set_without_shadow(ctx);
             vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set, 0, nullptr);

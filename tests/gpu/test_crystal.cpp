@@ -164,7 +164,7 @@ ImageData probe(float ior, int segments, uint32_t width = 901)
         desc.width = width;
         desc.height = 2;
         const ImageRef image = g.create("probe", desc);
-        // storage_write keeps contents (LoadOp::Load), so a fresh image needs a writer first.
+        // A clear first, so that the texels the dispatch leaves alone are defined too.
         g.add_pass("crystal-probe-clear").color(image, LoadOp::Clear);
         g.add_pass("crystal-probe").storage_write(image).record([&](PassContext& ctx) {
             const VkDescriptorSet set = ctx.allocate_set(setLayout);

@@ -100,3 +100,16 @@ TEST_CASE("aliasing: a blur ping-pong per surface reuses one set of targets for 
     assign_slots(images, keys);
     CHECK(keys.size() == 2);  // ping-pong: two physical targets serve everything
 }
+
+TEST_CASE("barriers: a storage write then a storage read in the same stage and layout gets a barrier")
+{
+    ImageState s;
+    transition(s, access_for(Use::StorageWrite), true);
+    auto read = transition(s, access_for(Use::StorageRead), false);
+    REQUIRE(read);
+    CHECK(read->srcAccess == (VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT));
+    CHECK(read->dstAccess == VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+    CHECK(read->oldLayout == VK_IMAGE_LAYOUT_GENERAL);
+    CHECK(read->newLayout == VK_IMAGE_LAYOUT_GENERAL);
+    CHECK_FALSE(transition(s, access_for(Use::StorageRead), false));  // now visible
+}
