@@ -185,18 +185,8 @@ int run_demo(const CommonOptions& common, int frames, const std::string& screens
         Renderer renderer(context, graph, gpuScene, swapchain.format);
 
         // Dear ImGui draws inside the graph's overlay pass, whose render pass is compatible with this one.
-        DescriptorPoolHandle imguiPool;
-        {
-            const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16};
-            VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-            info.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
-            info.maxSets = 16;
-            info.poolSizeCount = 1;
-            info.pPoolSizes = &size;
-            VkDescriptorPool pool;
-            VK_CHECK(vkCreateDescriptorPool(context.device(), &info, nullptr, &pool));
-            imguiPool = DescriptorPoolHandle(context.device(), pool);
-        }
+        const DescriptorPoolHandle imguiPool = create_descriptor_pool(
+            context, 16, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16}}, VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT);
         ImGui::CreateContext();
         ImGui::GetIO().IniFilename = nullptr;
         ImGui_ImplGlfw_InitForVulkan(window.get(), true);

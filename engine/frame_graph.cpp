@@ -8,6 +8,7 @@
 #include <glm/gtc/packing.hpp>
 
 #include "image_io.h"
+#include "pipeline.h"
 #include "vk_check.h"
 
 namespace medusa {
@@ -136,20 +137,12 @@ constexpr uint32_t kMaxSetsPerFrame = 2048;
 
 FrameGraph::FrameGraph(Context& context) : context_(context)
 {
-    const VkDescriptorPoolSize sizes[] = {
-        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kMaxSetsPerFrame * 8},
-        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kMaxSetsPerFrame},
-        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, kMaxSetsPerFrame},
-        {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kMaxSetsPerFrame},
-        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kMaxSetsPerFrame},
-    };
-    VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    info.maxSets = kMaxSetsPerFrame;
-    info.poolSizeCount = static_cast<uint32_t>(std::size(sizes));
-    info.pPoolSizes = sizes;
-    VkDescriptorPool pool;
-    VK_CHECK(vkCreateDescriptorPool(context.device(), &info, nullptr, &pool));
-    descriptorPool_ = DescriptorPoolHandle(context.device(), pool);
+    descriptorPool_ = create_descriptor_pool(context, kMaxSetsPerFrame,
+                                             {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kMaxSetsPerFrame * 8},
+                                              {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kMaxSetsPerFrame},
+                                              {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, kMaxSetsPerFrame},
+                                              {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kMaxSetsPerFrame},
+                                              {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kMaxSetsPerFrame}});
 }
 
 FrameGraph::~FrameGraph() = default;

@@ -158,15 +158,8 @@ void GpuScene::create_layouts()
                                                    sampler_binding(3, all), sampler_binding(4, all),
                                                    sampler_binding(5, all), sampler_binding(6, all)});
     const uint32_t sets = static_cast<uint32_t>(std::max<size_t>(1, scene_.objects.size()));
-    const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets},
-                                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets * 6}};
-    VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    info.maxSets = sets;
-    info.poolSizeCount = 2;
-    info.pPoolSizes = sizes;
-    VkDescriptorPool pool;
-    VK_CHECK(vkCreateDescriptorPool(context_.device(), &info, nullptr, &pool));
-    materialPool_ = DescriptorPoolHandle(context_.device(), pool);
+    materialPool_ = create_descriptor_pool(context_, sets, {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets},
+                                                            {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets * 6}});
 }
 
 void GpuScene::upload_environment()

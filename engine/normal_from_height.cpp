@@ -133,15 +133,8 @@ BumpSets::BumpSets(Context& context, const GpuScene& scene, const std::vector<co
     constexpr VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT;
     layout_ = create_set_layout(context, {uniform_binding(0, stages), sampler_binding(1, stages), sampler_binding(2, stages)});
     const uint32_t sets = uint32_t(std::max<size_t>(1, objects.size()));
-    const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets},
-                                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets * 2}};
-    VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    info.maxSets = sets;
-    info.poolSizeCount = 2;
-    info.pPoolSizes = sizes;
-    VkDescriptorPool pool;
-    VK_CHECK(vkCreateDescriptorPool(context.device(), &info, nullptr, &pool));
-    pool_ = DescriptorPoolHandle(context.device(), pool);
+    pool_ = create_descriptor_pool(context, sets, {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets},
+                                                   {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets * 2}});
 
     const VkDeviceSize alignment = context.properties().limits.minUniformBufferOffsetAlignment;
     const VkDeviceSize stride = (sizeof(BumpUniforms) + alignment - 1) / alignment * alignment;

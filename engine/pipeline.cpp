@@ -90,6 +90,34 @@ PipelineHandle create_graphics_pipeline(Context& context, const GraphicsPipeline
     return PipelineHandle(context.device(), pipeline);
 }
 
+GraphicsPipelineDesc fullscreen_pipeline_desc(const std::string& fragmentShader, VkPipelineLayout layout,
+                                              VkRenderPass renderPass)
+{
+    GraphicsPipelineDesc desc;
+    desc.vertexShader = "fullscreen.vert";
+    desc.fragmentShader = fragmentShader;
+    desc.meshVertices = false;
+    desc.layout = layout;
+    desc.renderPass = renderPass;
+    desc.depthTest = desc.depthWrite = false;
+    desc.cull = VK_CULL_MODE_NONE;
+    return desc;
+}
+
+DescriptorPoolHandle create_descriptor_pool(Context& context, uint32_t maxSets,
+                                            const std::vector<VkDescriptorPoolSize>& sizes,
+                                            VkDescriptorPoolCreateFlags flags)
+{
+    VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    info.flags = flags;
+    info.maxSets = maxSets;
+    info.poolSizeCount = static_cast<uint32_t>(sizes.size());
+    info.pPoolSizes = sizes.data();
+    VkDescriptorPool pool;
+    VK_CHECK(vkCreateDescriptorPool(context.device(), &info, nullptr, &pool));
+    return DescriptorPoolHandle(context.device(), pool);
+}
+
 PipelineHandle create_compute_pipeline(Context& context, const std::string& shader, VkPipelineLayout layout,
                                        const std::vector<std::string>& defines)
 {

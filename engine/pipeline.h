@@ -31,6 +31,15 @@ struct GraphicsPipelineDesc {
 };
 
 PipelineHandle create_graphics_pipeline(Context& context, const GraphicsPipelineDesc& desc);
+
+// A full-screen triangle (glsl/fullscreen.vert, no vertex input) with `fragmentShader`, no depth
+// test and no culling: the image-processing passes.
+GraphicsPipelineDesc fullscreen_pipeline_desc(const std::string& fragmentShader, VkPipelineLayout layout,
+                                              VkRenderPass renderPass);
+
+DescriptorPoolHandle create_descriptor_pool(Context& context, uint32_t maxSets,
+                                            const std::vector<VkDescriptorPoolSize>& sizes,
+                                            VkDescriptorPoolCreateFlags flags = 0);
 PipelineHandle create_compute_pipeline(Context& context, const std::string& shader, VkPipelineLayout layout,
                                        const std::vector<std::string>& defines = {});
 

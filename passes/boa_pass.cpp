@@ -83,15 +83,9 @@ void BoaPass::add(FrameGraph& graph, const FrameView& frame)
 BoaProbe::BoaProbe(Context& context, FrameGraph& graph)
 {
     layout_ = create_pipeline_layout(context, {}, sizeof(BoaPush));
-    GraphicsPipelineDesc desc;
-    desc.vertexShader = "fullscreen.vert";
-    desc.fragmentShader = "boa.frag";
+    GraphicsPipelineDesc desc = fullscreen_pipeline_desc(
+        "boa.frag", layout_, graph.compatible_render_pass({VK_FORMAT_R32G32B32A32_SFLOAT}, VK_FORMAT_UNDEFINED));
     desc.defines = {"BOA_PROBE"};
-    desc.meshVertices = false;
-    desc.depthTest = desc.depthWrite = false;
-    desc.cull = VK_CULL_MODE_NONE;
-    desc.layout = layout_;
-    desc.renderPass = graph.compatible_render_pass({VK_FORMAT_R32G32B32A32_SFLOAT}, VK_FORMAT_UNDEFINED);
     pipeline_ = create_graphics_pipeline(context, desc);
 }
 

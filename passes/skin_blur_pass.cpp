@@ -18,15 +18,9 @@ SkinBlurPass::SkinBlurPass(Context& context, FrameGraph& graph, const GpuScene& 
 {
     setLayout_ = create_set_layout(context, {sampler_binding(0), sampler_binding(1)});
     layout_ = create_pipeline_layout(context, {setLayout_}, sizeof(BlurPush));
-    GraphicsPipelineDesc desc;
-    desc.vertexShader = "fullscreen.vert";
-    desc.fragmentShader = "skin_blur.frag";
-    desc.meshVertices = false;
-    desc.layout = layout_;
-    desc.renderPass = graph.compatible_render_pass({VK_FORMAT_R16G16B16A16_SFLOAT}, VK_FORMAT_UNDEFINED);
-    desc.depthTest = desc.depthWrite = false;
-    desc.cull = VK_CULL_MODE_NONE;
-    pipeline_ = create_graphics_pipeline(context, desc);
+    pipeline_ = create_graphics_pipeline(
+        context, fullscreen_pipeline_desc("skin_blur.frag", layout_,
+                                          graph.compatible_render_pass({VK_FORMAT_R16G16B16A16_SFLOAT}, VK_FORMAT_UNDEFINED)));
 }
 
 SkinBlurPass::Chain SkinBlurPass::add(FrameGraph& graph, ImageRef irradiance, ImageRef stretch, const std::string& surface,

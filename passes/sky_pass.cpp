@@ -5,14 +5,9 @@ namespace medusa {
 SkyPass::SkyPass(Context& context, FrameGraph& graph, const GpuScene& scene)
 {
     layout_ = create_pipeline_layout(context, {scene.frame_layout()});
-    GraphicsPipelineDesc desc;
-    desc.vertexShader = "fullscreen.vert";
-    desc.fragmentShader = "sky.frag";
-    desc.meshVertices = false;
-    desc.layout = layout_;
-    desc.renderPass = graph.compatible_render_pass({kHdrFormat}, kDepthFormat);
-    desc.depthWrite = false;
-    desc.cull = VK_CULL_MODE_NONE;
+    GraphicsPipelineDesc desc =
+        fullscreen_pipeline_desc("sky.frag", layout_, graph.compatible_render_pass({kHdrFormat}, kDepthFormat));
+    desc.depthTest = true;  // only where nothing was drawn: the far plane passes LESS_OR_EQUAL
     pipeline_ = create_graphics_pipeline(context, desc);
 }
 

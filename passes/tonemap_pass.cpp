@@ -7,15 +7,8 @@ TonemapPass::TonemapPass(Context& context, FrameGraph& graph, const GpuScene& sc
 {
     setLayout_ = create_set_layout(context, {sampler_binding(0)});
     layout_ = create_pipeline_layout(context, {setLayout_}, 2 * sizeof(float));
-    GraphicsPipelineDesc desc;
-    desc.vertexShader = "fullscreen.vert";
-    desc.fragmentShader = "tonemap.frag";
-    desc.meshVertices = false;
-    desc.layout = layout_;
-    desc.renderPass = graph.compatible_render_pass({outputFormat}, VK_FORMAT_UNDEFINED);
-    desc.depthTest = desc.depthWrite = false;
-    desc.cull = VK_CULL_MODE_NONE;
-    pipeline_ = create_graphics_pipeline(context, desc);
+    pipeline_ = create_graphics_pipeline(
+        context, fullscreen_pipeline_desc("tonemap.frag", layout_, graph.compatible_render_pass({outputFormat}, VK_FORMAT_UNDEFINED)));
 }
 
 void TonemapPass::add(FrameGraph& graph, const FrameView& frame, ImageRef output, ImageRef source)

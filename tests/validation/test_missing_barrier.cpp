@@ -25,15 +25,9 @@ void run(Context& context, bool dropBarrier)
 {
     FrameGraph graph(context);
     const PipelineLayoutHandle layout = create_pipeline_layout(context, {});
-    GraphicsPipelineDesc desc;
-    desc.vertexShader = "fullscreen.vert";
-    desc.fragmentShader = "test-solid.frag";
-    desc.meshVertices = false;
-    desc.layout = layout;
-    desc.renderPass = graph.compatible_render_pass({VK_FORMAT_R16G16B16A16_SFLOAT}, VK_FORMAT_UNDEFINED);
-    desc.depthTest = desc.depthWrite = false;
-    desc.cull = VK_CULL_MODE_NONE;
-    const PipelineHandle pipeline = create_graphics_pipeline(context, desc);
+    const PipelineHandle pipeline = create_graphics_pipeline(
+        context, fullscreen_pipeline_desc("test-solid.frag", layout,
+                                          graph.compatible_render_pass({VK_FORMAT_R16G16B16A16_SFLOAT}, VK_FORMAT_UNDEFINED)));
     auto draw = [&](PassContext& ctx) {
         vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
