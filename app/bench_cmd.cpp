@@ -78,9 +78,9 @@ bool uses_bump(const std::string& name)
 const char* bump_form_name(BumpForm form)
 {
     switch (form) {
-        case BumpForm::ScreenSpace: return "screen-space";
-        case BumpForm::SurfaceGradient: return "surface-gradient";
-        case BumpForm::NormalMap: return "normal-map";
+    case BumpForm::ScreenSpace: return "screen-space";
+    case BumpForm::SurfaceGradient: return "surface-gradient";
+    case BumpForm::NormalMap: return "normal-map";
     }
     return "?";
 }
@@ -139,7 +139,10 @@ int run_bench(const CommonOptions& common, uint32_t width, uint32_t height, int 
         const double ratio = scaleOne > 0.0 ? ms / scaleOne : 0.0;
         std::printf("  scale %-6s (%.3f) %10.3f ms   x%.3f   frame %.1f ms\n", label.c_str(), used, ms, ratio,
                     percentile(run.frameMs, 0.5));
-        detail.push_back({{"scale", label}, {"scale_used", used}, {"texture_space_ms", ms}, {"ratio_to_scale_1", ratio},
+        detail.push_back({{"scale", label},
+                          {"scale_used", used},
+                          {"texture_space_ms", ms},
+                          {"ratio_to_scale_1", ratio},
                           {"frame_ms_median", percentile(run.frameMs, 0.5)}});
     }
 
@@ -154,7 +157,9 @@ int run_bench(const CommonOptions& common, uint32_t width, uint32_t height, int 
         if (form == BumpForm::ScreenSpace) screenSpace = ms;
         std::printf("  %-18s %10.3f ms   x%.3f   (boa %.3f ms)\n", bump_form_name(form), ms,
                     screenSpace > 0 ? ms / screenSpace : 0.0, run.median_of("boa"));
-        bump.push_back({{"form", bump_form_name(form)}, {"bumped_passes_ms", ms}, {"boa_ms", run.median_of("boa")},
+        bump.push_back({{"form", bump_form_name(form)},
+                        {"bumped_passes_ms", ms},
+                        {"boa_ms", run.median_of("boa")},
                         {"ratio_to_screen_space", screenSpace > 0 ? ms / screenSpace : 0.0}});
     }
 
@@ -168,7 +173,8 @@ int run_bench(const CommonOptions& common, uint32_t width, uint32_t height, int 
         const double ms = run.median_of("crystal");
         if (!exact) schlick = ms;
         std::printf("  %-18s %10.3f ms   x%.3f\n", exact ? "exact" : "schlick", ms, schlick > 0 ? ms / schlick : 0.0);
-        fresnel.push_back({{"fresnel", exact ? "exact" : "schlick"}, {"crystal_ms", ms},
+        fresnel.push_back({{"fresnel", exact ? "exact" : "schlick"},
+                           {"crystal_ms", ms},
                            {"ratio_to_schlick", schlick > 0 ? ms / schlick : 0.0}});
     }
 

@@ -51,7 +51,8 @@ class Window {
 public:
     Window()
     {
-        if (!glfwInit()) throw DeviceError("demo: cannot initialise GLFW (no display? run under xvfb-run or set DISPLAY)");
+        if (!glfwInit())
+            throw DeviceError("demo: cannot initialise GLFW (no display? run under xvfb-run or set DISPLAY)");
         if (!glfwVulkanSupported()) throw DeviceError("demo: GLFW finds no Vulkan loader");
         glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
         window_ = glfwCreateWindow(1280, 720, "medusa", nullptr, nullptr);
@@ -185,8 +186,9 @@ int run_demo(const CommonOptions& common, int frames, const std::string& screens
         Renderer renderer(context, graph, gpuScene, swapchain.format);
 
         // Dear ImGui draws inside the graph's overlay pass, whose render pass is compatible with this one.
-        const DescriptorPoolHandle imguiPool = create_descriptor_pool(
-            context, 16, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16}}, VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT);
+        const DescriptorPoolHandle imguiPool =
+            create_descriptor_pool(context, 16, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16}},
+                                   VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT);
         ImGui::CreateContext();
         ImGui::GetIO().IniFilename = nullptr;
         ImGui_ImplGlfw_InitForVulkan(window.get(), true);
@@ -286,14 +288,16 @@ int run_demo(const CommonOptions& common, int frames, const std::string& screens
             for (int k = 0; k < 9 && k < int(scene.shots.size()); ++k)
                 if (pressed(GLFW_KEY_1 + k)) orbit.from(scene.shots[shot = k]);
             if (pressed(GLFW_KEY_N)) orbit.from(scene.shots[shot = (shot + 1) % scene.shots.size()]);
-            if (pressed(GLFW_KEY_P)) orbit.from(scene.shots[shot = (shot + scene.shots.size() - 1) % scene.shots.size()]);
+            if (pressed(GLFW_KEY_P))
+                orbit.from(scene.shots[shot = (shot + scene.shots.size() - 1) % scene.shots.size()]);
             if (pressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window.get(), GLFW_TRUE);
 
             ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
             ImGui::Begin("medusa", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
             ImGui::Text("%s", context.device_name().c_str());
             ImGui::Text("shot %zu: %s  (keys 1-9, N, P)", shot, scene.shots[shot].name.c_str());
-            ImGui::Text("skinDetailScale in use: %.3f", renderer.frame_count() ? renderer.frame().skinDetailScale : 0.0f);
+            ImGui::Text("skinDetailScale in use: %.3f",
+                        renderer.frame_count() ? renderer.frame().skinDetailScale : 0.0f);
             ImGui::Checkbox("automatic skinDetailScale", &autoScale);
             if (!autoScale) ImGui::SliderFloat("skinDetailScale", &manualScale, 0.125f, 1.0f);
             int bump = static_cast<int>(options.bumpForm);
@@ -326,7 +330,8 @@ int run_demo(const CommonOptions& common, int frames, const std::string& screens
 
             options.detailScale = autoScale ? std::nullopt : std::optional<float>(manualScale);
             options.shotDetailScale = autoScale ? scene.shots[shot].skinDetailScale : std::nullopt;
-            options.showImage = shownImage > 0 && shownImage <= int(imageNames.size()) ? imageNames[shownImage - 1] : "";
+            options.showImage =
+                shownImage > 0 && shownImage <= int(imageNames.size()) ? imageNames[shownImage - 1] : "";
 
             graph.begin_frame();
             ImageDesc desc;
@@ -385,8 +390,10 @@ int run_demo(const CommonOptions& common, int frames, const std::string& screens
             present.pSwapchains = &sc;
             present.pImageIndices = &imageIndex;
             const VkResult presented = vkQueuePresentKHR(context.queue(), &present);
-            if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR) resize = true;
-            else VK_CHECK(presented);
+            if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR)
+                resize = true;
+            else
+                VK_CHECK(presented);
             VK_CHECK(vkWaitForFences(context.device(), 1, &f, VK_TRUE, UINT64_MAX));
             timings = graph.read_timings();
         }
@@ -394,7 +401,8 @@ int run_demo(const CommonOptions& common, int frames, const std::string& screens
         if (screenshotBuffer) {
             ImageDesc raw;
             // The bytes as stored (sRGB-encoded, which PNG wants): the same layout read as UNORM.
-            const bool bgra = swapchain.format == VK_FORMAT_B8G8R8A8_SRGB || swapchain.format == VK_FORMAT_B8G8R8A8_UNORM;
+            const bool bgra =
+                swapchain.format == VK_FORMAT_B8G8R8A8_SRGB || swapchain.format == VK_FORMAT_B8G8R8A8_UNORM;
             raw.format = bgra ? VK_FORMAT_B8G8R8A8_UNORM : VK_FORMAT_R8G8B8A8_UNORM;
             raw.width = swapchain.extent.width;
             raw.height = swapchain.extent.height;

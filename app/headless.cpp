@@ -53,7 +53,8 @@ Headless::Headless(const CommonOptions& options, uint32_t width, uint32_t height
     desc.height = height;
     desc.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     output_ = std::make_unique<Image>(*context_, desc, "output");
-    readback_ = std::make_unique<Buffer>(*context_, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+    readback_ =
+        std::make_unique<Buffer>(*context_, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
 
     VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;

@@ -59,8 +59,9 @@ void add_common(CLI::App& command, CommonOptions& options)
     command.add_option("--fresnel", options.exactFresnel, "crystal Fresnel: schlick or exact")
         ->transform(CLI::CheckedTransformer(fresnels, CLI::ignore_case));
     const std::map<std::string, bool> onOff{{"on", true}, {"off", false}};
-    command.add_option("--seam-mask", options.skinSeamMask,
-                       "skin: mask texels outside the UV charts in the blur (on) or blur them as black (off)")
+    command
+        .add_option("--seam-mask", options.skinSeamMask,
+                    "skin: mask texels outside the UV charts in the blur (on) or blur them as black (off)")
         ->transform(CLI::CheckedTransformer(onOff, CLI::ignore_case));
     command.add_flag("--validation", options.validation,
                      "Khronos validation with synchronization validation; any message makes the exit code 3");
@@ -71,7 +72,8 @@ void add_common(CLI::App& command, CommonOptions& options)
 void ensure_runtime_dir()
 {
     if (std::getenv("XDG_RUNTIME_DIR")) return;
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("medusa-runtime-" + std::to_string(getuid()));
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("medusa-runtime-" + std::to_string(getuid()));
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     std::filesystem::permissions(dir, std::filesystem::perms::owner_all, ec);
@@ -105,13 +107,15 @@ int main(int argc, char** argv)
     bench->add_option("--height", benchHeight, "frame height")->check(CLI::Range(16u, 8192u));
     bench->add_option("--frames", frames, "measured frames")->check(CLI::Range(1, 100000));
     bench->add_option("--warmup", warmup, "frames rendered before measuring")->check(CLI::Range(0, 100000));
-    bench->add_option("--json", json, "also write the results as JSON to this file")->check(extension_validator({".json"}));
+    bench->add_option("--json", json, "also write the results as JSON to this file")
+        ->check(extension_validator({".json"}));
 
     int demoFrames = 0;
     std::string screenshot;
     CLI::App* demo = cli.add_subcommand("demo", "open a window and render the scene interactively");
     add_common(*demo, demoOptions);
-    demo->add_option("--frames", demoFrames, "exit after this many frames (0: run until closed)")->check(CLI::Range(0, 1000000));
+    demo->add_option("--frames", demoFrames, "exit after this many frames (0: run until closed)")
+        ->check(CLI::Range(0, 1000000));
     demo->add_option("--screenshot", screenshot, "write the last frame to this image (.png) on exit")
         ->check(extension_validator({".png"}));
 

@@ -38,17 +38,20 @@ std::string lower(std::string s)
 int device_rank(VkPhysicalDeviceType type)
 {
     switch (type) {
-        case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 0;
-        case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 1;
-        case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
-        case VK_PHYSICAL_DEVICE_TYPE_CPU: return 3;
-        default: return 4;
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 0;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 1;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 3;
+    default: return 4;
     }
 }
 
 }  // namespace
 
-uint32_t Context::validation_messages() { return g_validationMessages.load(); }
+uint32_t Context::validation_messages()
+{
+    return g_validationMessages.load();
+}
 
 std::vector<std::string> Context::validation_message_texts()
 {
@@ -171,7 +174,8 @@ void Context::pick_physical_device(const ContextOptions& options)
     }
     if (!physical_) {
         if (!options.deviceName.empty())
-            throw DeviceError("--device '" + options.deviceName + "' matches no Vulkan 1.3 device (found: " + names + ")");
+            throw DeviceError("--device '" + options.deviceName + "' matches no Vulkan 1.3 device (found: " + names +
+                              ")");
         throw DeviceError("no Vulkan 1.3 device found (found: " + names + ")");
     }
     if (!options.quiet) {
@@ -195,7 +199,8 @@ void Context::create_device(const ContextOptions& options)
             break;
         }
     }
-    if (!found) throw DeviceError(std::string(properties_.deviceName) + " has no graphics+compute queue with timestamps");
+    if (!found)
+        throw DeviceError(std::string(properties_.deviceName) + " has no graphics+compute queue with timestamps");
 
     VkPhysicalDeviceVulkan13Features have13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     VkPhysicalDeviceFeatures2 have{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &have13};

@@ -15,11 +15,11 @@
 namespace medusa {
 
 struct ContextOptions {
-    bool validation = false;          // Khronos layer with synchronization validation
-    std::string deviceName;           // substring of the device name; empty = prefer a discrete GPU
+    bool validation = false;                      // Khronos layer with synchronization validation
+    std::string deviceName;                       // substring of the device name; empty = prefer a discrete GPU
     std::vector<std::string> instanceExtensions;  // e.g. from glfwGetRequiredInstanceExtensions
-    bool swapchain = false;           // enable VK_KHR_swapchain on the device
-    bool quiet = false;               // do not print the chosen device
+    bool swapchain = false;                       // enable VK_KHR_swapchain on the device
+    bool quiet = false;                           // do not print the chosen device
 };
 
 // Raised when no usable device exists or a required feature is missing.

@@ -15,9 +15,18 @@ namespace medusa {
 
 // ---- PassContext ------------------------------------------------------------------------------
 
-VkImageView PassContext::view(ImageRef image) const { return graph.images_.at(image.index).view; }
-VkImage PassContext::image(ImageRef image) const { return graph.images_.at(image.index).image; }
-const ImageDesc& PassContext::desc(ImageRef image) const { return graph.images_.at(image.index).desc; }
+VkImageView PassContext::view(ImageRef image) const
+{
+    return graph.images_.at(image.index).view;
+}
+VkImage PassContext::image(ImageRef image) const
+{
+    return graph.images_.at(image.index).image;
+}
+const ImageDesc& PassContext::desc(ImageRef image) const
+{
+    return graph.images_.at(image.index).desc;
+}
 
 VkDescriptorSet PassContext::allocate_set(VkDescriptorSetLayout layout) const
 {
@@ -51,20 +60,38 @@ PassBuilder& PassBuilder::add(ImageRef image, Use use, LoadOp load, VkClearValue
     return *this;
 }
 
-PassBuilder& PassBuilder::sample(ImageRef image, Use use) { return add(image, use); }
-PassBuilder& PassBuilder::storage_read(ImageRef image) { return add(image, Use::StorageRead); }
+PassBuilder& PassBuilder::sample(ImageRef image, Use use)
+{
+    return add(image, use);
+}
+PassBuilder& PassBuilder::storage_read(ImageRef image)
+{
+    return add(image, Use::StorageRead);
+}
 // A storage write may be an image's first use: what it does not write is undefined, as after a
 // DontCare load.
-PassBuilder& PassBuilder::storage_write(ImageRef image) { return add(image, Use::StorageWrite, LoadOp::DontCare); }
-PassBuilder& PassBuilder::transfer_src(ImageRef image) { return add(image, Use::TransferSrc); }
-PassBuilder& PassBuilder::transfer_dst(ImageRef image) { return add(image, Use::TransferDst, LoadOp::DontCare); }
+PassBuilder& PassBuilder::storage_write(ImageRef image)
+{
+    return add(image, Use::StorageWrite, LoadOp::DontCare);
+}
+PassBuilder& PassBuilder::transfer_src(ImageRef image)
+{
+    return add(image, Use::TransferSrc);
+}
+PassBuilder& PassBuilder::transfer_dst(ImageRef image)
+{
+    return add(image, Use::TransferDst, LoadOp::DontCare);
+}
 
 PassBuilder& PassBuilder::render_area(uint32_t width, uint32_t height)
 {
     graph_.passes_[index_].area = {width, height};
     return *this;
 }
-PassBuilder& PassBuilder::depth_read(ImageRef image) { return add(image, Use::DepthRead); }
+PassBuilder& PassBuilder::depth_read(ImageRef image)
+{
+    return add(image, Use::DepthRead);
+}
 
 PassBuilder& PassBuilder::color(ImageRef image, LoadOp load, glm::vec4 clear)
 {
@@ -93,17 +120,17 @@ namespace {
 VkImageUsageFlags usage_bit(Use use)
 {
     switch (use) {
-        case Use::SampledFragment:
-        case Use::SampledVertex:
-        case Use::SampledCompute: return VK_IMAGE_USAGE_SAMPLED_BIT;
-        case Use::StorageRead:
-        case Use::StorageWrite: return VK_IMAGE_USAGE_STORAGE_BIT;
-        case Use::ColorAttachment: return VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
-        case Use::DepthAttachment:
-        case Use::DepthRead: return VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
-        case Use::TransferSrc: return VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-        case Use::TransferDst: return VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-        case Use::Present: return 0;
+    case Use::SampledFragment:
+    case Use::SampledVertex:
+    case Use::SampledCompute: return VK_IMAGE_USAGE_SAMPLED_BIT;
+    case Use::StorageRead:
+    case Use::StorageWrite: return VK_IMAGE_USAGE_STORAGE_BIT;
+    case Use::ColorAttachment: return VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+    case Use::DepthAttachment:
+    case Use::DepthRead: return VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+    case Use::TransferSrc: return VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    case Use::TransferDst: return VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    case Use::Present: return 0;
     }
     return 0;
 }
@@ -124,9 +151,9 @@ std::string shape_key(const ImageDesc& d)
 VkAttachmentLoadOp load_op(LoadOp op)
 {
     switch (op) {
-        case LoadOp::Clear: return VK_ATTACHMENT_LOAD_OP_CLEAR;
-        case LoadOp::Load: return VK_ATTACHMENT_LOAD_OP_LOAD;
-        case LoadOp::DontCare: return VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    case LoadOp::Clear: return VK_ATTACHMENT_LOAD_OP_CLEAR;
+    case LoadOp::Load: return VK_ATTACHMENT_LOAD_OP_LOAD;
+    case LoadOp::DontCare: return VK_ATTACHMENT_LOAD_OP_DONT_CARE;
     }
     return VK_ATTACHMENT_LOAD_OP_LOAD;
 }
@@ -247,8 +274,10 @@ void FrameGraph::add_dump_passes()
             char file[512];
             std::snprintf(file, sizeof file, "%02d-%s-%s.exr", number, passName.c_str(), image.name.c_str());
             std::string safe = file;
-            std::replace_if(safe.begin(), safe.end(), [](char c) { return c == '/' || c == ' ' || c == ':'; }, '_');
-            const VkDeviceSize bytes = VkDeviceSize(image.desc.width) * image.desc.height * bytes_per_texel(image.desc.format);
+            std::replace_if(
+                safe.begin(), safe.end(), [](char c) { return c == '/' || c == ' ' || c == ':'; }, '_');
+            const VkDeviceSize bytes =
+                VkDeviceSize(image.desc.width) * image.desc.height * bytes_per_texel(image.desc.format);
             dumps_.push_back(Dump{safe, image.desc,
                                   std::make_unique<Buffer>(context_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true)});
             copies.emplace_back(use.image, dumps_.size() - 1);
@@ -398,8 +427,10 @@ VkRenderPass FrameGraph::render_pass_for(const std::vector<Attachment>& uses)
         a.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
         a.initialLayout = a.finalLayout = access.layout;  // the graph's barriers do every transition
         const VkAttachmentReference ref{static_cast<uint32_t>(attachments.size()), access.layout};
-        if (use.use == Use::ColorAttachment) colorRefs.push_back(ref);
-        else depthRef = ref;
+        if (use.use == Use::ColorAttachment)
+            colorRefs.push_back(ref);
+        else
+            depthRef = ref;
         attachments.push_back(a);
         key += std::to_string(a.format) + "/" + std::to_string(a.loadOp) + "/" + std::to_string(a.storeOp) + "/" +
                std::to_string(a.initialLayout) + ";";
@@ -457,7 +488,8 @@ void FrameGraph::record_pass(VkCommandBuffer cmd, const PassDecl& pass, uint32_t
     for (const ImageUse& use : pass.uses) {
         if (!is_attachment(use.use)) continue;
         const ImageDesc& d = images_[use.image.index].desc;
-        if (ctx.extent.width == 0) ctx.extent = {d.width, d.height};
+        if (ctx.extent.width == 0)
+            ctx.extent = {d.width, d.height};
         else if (ctx.extent.width != d.width || ctx.extent.height != d.height)
             throw std::logic_error("pass '" + pass.name + "' has attachments of different sizes");
         clears.push_back(use.clear);
@@ -469,7 +501,7 @@ void FrameGraph::record_pass(VkCommandBuffer cmd, const PassDecl& pass, uint32_t
         begin.renderPass = ctx.renderPass;
         begin.framebuffer = framebuffer_for(ctx.renderPass, pass, ctx.extent);
         const VkExtent2D area = pass.area.width ? VkExtent2D{std::min(pass.area.width, ctx.extent.width),
-                                                              std::min(pass.area.height, ctx.extent.height)}
+                                                             std::min(pass.area.height, ctx.extent.height)}
                                                 : ctx.extent;
         begin.renderArea = {{0, 0}, area};
         begin.clearValueCount = static_cast<uint32_t>(clears.size());
@@ -543,7 +575,10 @@ std::vector<PassTiming> FrameGraph::read_timings()
 }
 
 namespace {
-float srgb_to_linear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
+float srgb_to_linear(float v)
+{
+    return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+}
 }  // namespace
 
 ImageData decode_texels(const void* data, const ImageDesc& desc, const std::string& name)
@@ -565,47 +600,47 @@ ImageData decode_texels(const void* data, const ImageDesc& desc, const std::stri
         return f;
     };
     switch (desc.format) {
-        case VK_FORMAT_R16G16B16A16_SFLOAT:
-            out.channels = 4;
-            for (size_t i = 0; i < count * 4; ++i) out.pixels.push_back(half(i * 2));
-            break;
-        case VK_FORMAT_R16G16_SFLOAT:
-            out.channels = 3;
-            for (size_t i = 0; i < count; ++i) {
-                out.pixels.push_back(half(i * 4));
-                out.pixels.push_back(half(i * 4 + 2));
-                out.pixels.push_back(0.0f);
-            }
-            break;
-        case VK_FORMAT_R16_SFLOAT:
-            out.channels = 1;
-            for (size_t i = 0; i < count; ++i) out.pixels.push_back(half(i * 2));
-            break;
-        case VK_FORMAT_R32_SFLOAT:
-        case VK_FORMAT_D32_SFLOAT:
-            out.channels = 1;
-            for (size_t i = 0; i < count; ++i) out.pixels.push_back(f32(i * 4));
-            break;
-        case VK_FORMAT_R32G32B32A32_SFLOAT:
-            out.channels = 4;
-            for (size_t i = 0; i < count * 4; ++i) out.pixels.push_back(f32(i * 4));
-            break;
-        case VK_FORMAT_R8G8B8A8_UNORM:
-        case VK_FORMAT_R8G8B8A8_SRGB:
-        case VK_FORMAT_B8G8R8A8_UNORM:
-        case VK_FORMAT_B8G8R8A8_SRGB: {
-            out.channels = 4;
-            const bool srgb = desc.format == VK_FORMAT_R8G8B8A8_SRGB || desc.format == VK_FORMAT_B8G8R8A8_SRGB;
-            const bool bgr = desc.format == VK_FORMAT_B8G8R8A8_UNORM || desc.format == VK_FORMAT_B8G8R8A8_SRGB;
-            for (size_t i = 0; i < count; ++i)
-                for (int c = 0; c < 4; ++c) {
-                    const int src = (bgr && c < 3) ? 2 - c : c;
-                    float v = bytes[i * 4 + src] / 255.0f;
-                    out.pixels.push_back(srgb && c < 3 ? srgb_to_linear(v) : v);
-                }
-            break;
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+        out.channels = 4;
+        for (size_t i = 0; i < count * 4; ++i) out.pixels.push_back(half(i * 2));
+        break;
+    case VK_FORMAT_R16G16_SFLOAT:
+        out.channels = 3;
+        for (size_t i = 0; i < count; ++i) {
+            out.pixels.push_back(half(i * 4));
+            out.pixels.push_back(half(i * 4 + 2));
+            out.pixels.push_back(0.0f);
         }
-        default: throw std::logic_error("dump: unsupported format of image " + name);
+        break;
+    case VK_FORMAT_R16_SFLOAT:
+        out.channels = 1;
+        for (size_t i = 0; i < count; ++i) out.pixels.push_back(half(i * 2));
+        break;
+    case VK_FORMAT_R32_SFLOAT:
+    case VK_FORMAT_D32_SFLOAT:
+        out.channels = 1;
+        for (size_t i = 0; i < count; ++i) out.pixels.push_back(f32(i * 4));
+        break;
+    case VK_FORMAT_R32G32B32A32_SFLOAT:
+        out.channels = 4;
+        for (size_t i = 0; i < count * 4; ++i) out.pixels.push_back(f32(i * 4));
+        break;
+    case VK_FORMAT_R8G8B8A8_UNORM:
+    case VK_FORMAT_R8G8B8A8_SRGB:
+    case VK_FORMAT_B8G8R8A8_UNORM:
+    case VK_FORMAT_B8G8R8A8_SRGB: {
+        out.channels = 4;
+        const bool srgb = desc.format == VK_FORMAT_R8G8B8A8_SRGB || desc.format == VK_FORMAT_B8G8R8A8_SRGB;
+        const bool bgr = desc.format == VK_FORMAT_B8G8R8A8_UNORM || desc.format == VK_FORMAT_B8G8R8A8_SRGB;
+        for (size_t i = 0; i < count; ++i)
+            for (int c = 0; c < 4; ++c) {
+                const int src = (bgr && c < 3) ? 2 - c : c;
+                float v = bytes[i * 4 + src] / 255.0f;
+                out.pixels.push_back(srgb && c < 3 ? srgb_to_linear(v) : v);
+            }
+        break;
+    }
+    default: throw std::logic_error("dump: unsupported format of image " + name);
     }
     return out;
 }

@@ -101,7 +101,7 @@ struct ImportOptions {
     // (after that the graph tracks it across frames).
     VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
     VkPipelineStageFlags2 waitStage = VK_PIPELINE_STAGE_2_NONE;  // a semaphore wait stage to chain from
-    std::optional<Use> finalUse;  // state to leave the image in at the end of the frame
+    std::optional<Use> finalUse;                                 // state to leave the image in at the end of the frame
 };
 
 class FrameGraph {

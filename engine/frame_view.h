@@ -23,9 +23,9 @@ struct FrameOptions {
     std::optional<float> detailScale;      // --detail-scale S; unset = the shot's or automatic
     std::optional<float> shotDetailScale;  // the shot's fixed value, if the scene gives one
     BumpForm bumpForm = BumpForm::ScreenSpace;
-    bool exactFresnel = false;             // crystals: exact dielectric Fresnel instead of Schlick
-    bool skinSeamMask = true;              // off: the blur treats texels outside the UV charts as black
-    std::string showImage;                 // demo: show this graph image instead of the tonemapped frame
+    bool exactFresnel = false;  // crystals: exact dielectric Fresnel instead of Schlick
+    bool skinSeamMask = true;   // off: the blur treats texels outside the UV charts as black
+    std::string showImage;      // demo: show this graph image instead of the tonemapped frame
 };
 
 struct FrameView {

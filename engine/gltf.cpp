@@ -23,16 +23,19 @@ using uchar = unsigned char;
 // Decodes embedded and external images with tinygltf's stb loader, but never fails the whole file:
 // an image left empty is loaded again by uri (load_image names the file) or reported.
 bool decode_or_defer(tinygltf::Image* image, const int index, std::string*, std::string* warn, int w, int h,
-                     const unsigned char* bytes, int size, void*) {
+                     const unsigned char* bytes, int size, void*)
+{
     std::string ignored;
     if (!tinygltf::LoadImageData(image, index, &ignored, warn, w, h, bytes, size, nullptr)) image->image.clear();
     return true;
 }
 
-std::string uri_decode(const std::string& uri) {
+std::string uri_decode(const std::string& uri)
+{
     std::string out;
     for (size_t i = 0; i < uri.size(); ++i) {
-        if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(uchar(uri[i + 1])) && std::isxdigit(uchar(uri[i + 2]))) {
+        if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(uchar(uri[i + 1])) &&
+            std::isxdigit(uchar(uri[i + 2]))) {
             out += char(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
             i += 2;
         } else {
@@ -46,7 +49,8 @@ class GltfLoader {
 public:
     explicit GltfLoader(fs::path file) : file_(std::move(file)) {}
 
-    std::vector<Object> load() {
+    std::vector<Object> load()
+    {
         std::error_code ec;
         if (!fs::is_regular_file(file_, ec)) fail("file not found");
         tinygltf::TinyGLTF loader;
@@ -65,12 +69,14 @@ public:
 private:
     [[noreturn]] void fail(const std::string& why) const { throw InputError(file_.string() + ": " + why); }
 
-    static std::string trim(std::string s) {
+    static std::string trim(std::string s)
+    {
         while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
         return s;
     }
 
-    std::vector<int> root_nodes() const {
+    std::vector<int> root_nodes() const
+    {
         if (!model_.scenes.empty()) {
             size_t s = model_.defaultScene >= 0 ? size_t(model_.defaultScene) : 0;
             if (s >= model_.scenes.size()) fail("default scene " + std::to_string(s) + " does not exist");
@@ -86,8 +92,10 @@ private:
         return roots;
     }
 
-    void visit(int index, const glm::mat4& parent, int depth) {
-        if (index < 0 || size_t(index) >= model_.nodes.size()) fail("node " + std::to_string(index) + " does not exist");
+    void visit(int index, const glm::mat4& parent, int depth)
+    {
+        if (index < 0 || size_t(index) >= model_.nodes.size())
+            fail("node " + std::to_string(index) + " does not exist");
         if (depth > 256) fail("node hierarchy deeper than 256 (a cycle?)");
         const tinygltf::Node& node = model_.nodes[size_t(index)];
         glm::mat4 local(1.0f);
@@ -99,14 +107,16 @@ private:
             if (node.rotation.size() == 4)
                 local *= glm::mat4_cast(glm::quat(float(node.rotation[3]), float(node.rotation[0]),
                                                   float(node.rotation[1]), float(node.rotation[2])));
-            if (node.scale.size() == 3) local = glm::scale(local, glm::vec3(node.scale[0], node.scale[1], node.scale[2]));
+            if (node.scale.size() == 3)
+                local = glm::scale(local, glm::vec3(node.scale[0], node.scale[1], node.scale[2]));
         }
         const glm::mat4 world = parent * local;
         if (node.mesh >= 0) add_mesh(node.mesh, world);
         for (int child : node.children) visit(child, world, depth + 1);
     }
 
-    void add_mesh(int meshIndex, const glm::mat4& world) {
+    void add_mesh(int meshIndex, const glm::mat4& world)
+    {
         if (size_t(meshIndex) >= model_.meshes.size()) fail("mesh " + std::to_string(meshIndex) + " does not exist");
         const tinygltf::Mesh& mesh = model_.meshes[size_t(meshIndex)];
         const std::string meshName = mesh.name.empty() ? "mesh" + std::to_string(meshIndex) : mesh.name;
@@ -124,20 +134,21 @@ private:
     }
 
     std::shared_ptr<MeshData> read_primitive(const tinygltf::Primitive& prim, const std::string& name,
-                                             const std::string& where) {
+                                             const std::string& where)
+    {
         if (prim.mode != -1 && prim.mode != TINYGLTF_MODE_TRIANGLES)
             fail(where + ": mode " + std::to_string(prim.mode) + " is not supported (only triangles)");
         auto attribute = [&](const char* key, bool required) {
             auto it = prim.attributes.find(key);
-            if (it == prim.attributes.end() && required)
-                fail(where + " has no " + key + " attribute (required)");
+            if (it == prim.attributes.end() && required) fail(where + " has no " + key + " attribute (required)");
             return it == prim.attributes.end() ? -1 : it->second;
         };
         const auto positions = read(attribute("POSITION", true), where + " POSITION");
         const auto normals = read(attribute("NORMAL", true), where + " NORMAL");
         const auto uvs = read(attribute("TEXCOORD_0", true), where + " TEXCOORD_0");
         const int tangentAccessor = attribute("TANGENT", false);
-        const auto tangents = tangentAccessor >= 0 ? read(tangentAccessor, where + " TANGENT") : std::vector<glm::dvec4>{};
+        const auto tangents =
+            tangentAccessor >= 0 ? read(tangentAccessor, where + " TANGENT") : std::vector<glm::dvec4>{};
         if (normals.size() != positions.size() || uvs.size() != positions.size() ||
             (!tangents.empty() && tangents.size() != positions.size()))
             fail(where + ": attributes have different vertex counts");
@@ -168,8 +179,10 @@ private:
     }
 
     // Reads any accessor as up to four doubles per element (normalized integers mapped to [0,1] / [-1,1]).
-    std::vector<glm::dvec4> read(int index, const std::string& what) const {
-        if (index < 0 || size_t(index) >= model_.accessors.size()) fail(what + ": accessor " + std::to_string(index) + " does not exist");
+    std::vector<glm::dvec4> read(int index, const std::string& what) const
+    {
+        if (index < 0 || size_t(index) >= model_.accessors.size())
+            fail(what + ": accessor " + std::to_string(index) + " does not exist");
         const tinygltf::Accessor& acc = model_.accessors[size_t(index)];
         if (acc.sparse.isSparse) fail(what + ": sparse accessors are not supported");
         const int components = tinygltf::GetNumComponentsInType(uint32_t(acc.type));
@@ -185,27 +198,35 @@ private:
         if (stride <= 0) fail(what + ": invalid byteStride");
         const size_t start = view.byteOffset + acc.byteOffset;
         const size_t end = start + (acc.count - 1) * size_t(stride) + size_t(components * size);
-        if (end > data.size() || end > view.byteOffset + view.byteLength) fail(what + ": data runs past the end of its buffer");
+        if (end > data.size() || end > view.byteOffset + view.byteLength)
+            fail(what + ": data runs past the end of its buffer");
         for (size_t i = 0; i < acc.count; ++i)
             for (int c = 0; c < components; ++c)
-                out[i][c] = component(&data[start + i * size_t(stride) + size_t(c * size)], acc.componentType, acc.normalized, what);
+                out[i][c] = component(&data[start + i * size_t(stride) + size_t(c * size)], acc.componentType,
+                                      acc.normalized, what);
         return out;
     }
 
-    double component(const unsigned char* p, int type, bool normalized, const std::string& what) const {
-        auto get = [p](auto value) { std::memcpy(&value, p, sizeof(value)); return value; };
+    double component(const unsigned char* p, int type, bool normalized, const std::string& what) const
+    {
+        auto get = [p](auto value) {
+            std::memcpy(&value, p, sizeof(value));
+            return value;
+        };
         switch (type) {
-            case TINYGLTF_COMPONENT_TYPE_FLOAT: return get(float{});
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? get(uint8_t{}) / 255.0 : get(uint8_t{});
-            case TINYGLTF_COMPONENT_TYPE_BYTE: return normalized ? std::max(get(int8_t{}) / 127.0, -1.0) : get(int8_t{});
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return normalized ? get(uint16_t{}) / 65535.0 : get(uint16_t{});
-            case TINYGLTF_COMPONENT_TYPE_SHORT: return normalized ? std::max(get(int16_t{}) / 32767.0, -1.0) : get(int16_t{});
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return get(uint32_t{});
-            default: fail(what + ": unsupported component type " + std::to_string(type));
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: return get(float{});
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? get(uint8_t{}) / 255.0 : get(uint8_t{});
+        case TINYGLTF_COMPONENT_TYPE_BYTE: return normalized ? std::max(get(int8_t{}) / 127.0, -1.0) : get(int8_t{});
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return normalized ? get(uint16_t{}) / 65535.0 : get(uint16_t{});
+        case TINYGLTF_COMPONENT_TYPE_SHORT:
+            return normalized ? std::max(get(int16_t{}) / 32767.0, -1.0) : get(int16_t{});
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return get(uint32_t{});
+        default: fail(what + ": unsupported component type " + std::to_string(type));
         }
     }
 
-    Material material(int index) {
+    Material material(int index)
+    {
         if (size_t(index) >= model_.materials.size()) fail("material " + std::to_string(index) + " does not exist");
         const tinygltf::Material& m = model_.materials[size_t(index)];
         Material out;
@@ -231,21 +252,26 @@ private:
         return out;
     }
 
-    std::shared_ptr<ImageData> texture(int textureIndex, bool srgb) {
+    std::shared_ptr<ImageData> texture(int textureIndex, bool srgb)
+    {
         if (textureIndex < 0) return nullptr;
-        if (size_t(textureIndex) >= model_.textures.size()) fail("texture " + std::to_string(textureIndex) + " does not exist");
+        if (size_t(textureIndex) >= model_.textures.size())
+            fail("texture " + std::to_string(textureIndex) + " does not exist");
         const int source = model_.textures[size_t(textureIndex)].source;
-        if (source < 0 || size_t(source) >= model_.images.size()) fail("texture " + std::to_string(textureIndex) + " has no image");
+        if (source < 0 || size_t(source) >= model_.images.size())
+            fail("texture " + std::to_string(textureIndex) + " has no image");
         auto& cached = images_[{source, srgb}];
         if (!cached) cached = image(size_t(source), srgb);
         return cached;
     }
 
-    std::shared_ptr<ImageData> image(size_t index, bool srgb) const {
+    std::shared_ptr<ImageData> image(size_t index, bool srgb) const
+    {
         const tinygltf::Image& img = model_.images[index];
         if (img.image.empty()) {
             if (img.uri.empty() || img.uri.rfind("data:", 0) == 0)
-                fail("image[" + std::to_string(index) + "] '" + img.name + "' is embedded but is not a decodable image");
+                fail("image[" + std::to_string(index) + "] '" + img.name +
+                     "' is embedded but is not a decodable image");
             return load_image(file_.parent_path() / uri_decode(img.uri), srgb);
         }
         const int bytes = img.bits == 16 ? 2 : 1;
@@ -263,7 +289,10 @@ private:
         out->pixels.resize(size_t(img.width) * size_t(img.height) * size_t(img.component));
         for (size_t i = 0; i < out->pixels.size(); ++i) {
             uint16_t raw = 0;
-            if (bytes == 2) std::memcpy(&raw, &img.image[2 * i], 2); else raw = img.image[i];
+            if (bytes == 2)
+                std::memcpy(&raw, &img.image[2 * i], 2);
+            else
+                raw = img.image[i];
             float v = float(raw) / (bytes == 2 ? 65535.0f : 255.0f);
             bool colour = srgb && int(i % size_t(img.component)) < 3;
             out->pixels[i] = colour ? (v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f)) : v;
@@ -272,12 +301,14 @@ private:
     }
 
     // tinygltf only warns about a missing external image; name the file instead.
-    void check_images() const {
+    void check_images() const
+    {
         for (const auto& img : model_.images) {
             if (!img.image.empty() || img.uri.empty() || img.uri.rfind("data:", 0) == 0) continue;
             const fs::path path = file_.parent_path() / uri_decode(img.uri);
             std::error_code ec;
-            if (!fs::is_regular_file(path, ec)) throw InputError(path.string() + ": image file not found (referenced by " + file_.string() + ")");
+            if (!fs::is_regular_file(path, ec))
+                throw InputError(path.string() + ": image file not found (referenced by " + file_.string() + ")");
         }
     }
 
@@ -290,6 +321,9 @@ private:
 
 }  // namespace
 
-std::vector<Object> load_gltf(const std::filesystem::path& file) { return GltfLoader(file).load(); }
+std::vector<Object> load_gltf(const std::filesystem::path& file)
+{
+    return GltfLoader(file).load();
+}
 
 }  // namespace medusa

@@ -19,20 +19,22 @@ glm::vec3 cube_direction(int face, int x, int y, int size)
     const float u = 2.0f * (x + 0.5f) / size - 1.0f;
     const float v = 2.0f * (y + 0.5f) / size - 1.0f;
     switch (face) {
-        case 0: return glm::normalize(glm::vec3(1.0f, -v, -u));
-        case 1: return glm::normalize(glm::vec3(-1.0f, -v, u));
-        case 2: return glm::normalize(glm::vec3(u, 1.0f, v));
-        case 3: return glm::normalize(glm::vec3(u, -1.0f, -v));
-        case 4: return glm::normalize(glm::vec3(u, -v, 1.0f));
-        default: return glm::normalize(glm::vec3(-u, -v, -1.0f));
+    case 0: return glm::normalize(glm::vec3(1.0f, -v, -u));
+    case 1: return glm::normalize(glm::vec3(-1.0f, -v, u));
+    case 2: return glm::normalize(glm::vec3(u, 1.0f, v));
+    case 3: return glm::normalize(glm::vec3(u, -1.0f, -v));
+    case 4: return glm::normalize(glm::vec3(u, -v, 1.0f));
+    default: return glm::normalize(glm::vec3(-u, -v, -1.0f));
     }
 }
 
 glm::vec3 sky_radiance(const Environment& env, glm::vec3 d)
 {
     glm::vec3 color;
-    if (d.y >= 0.0f) color = glm::mix(env.horizonColor, env.zenithColor, std::pow(d.y, 0.45f));
-    else color = glm::mix(env.horizonColor, env.groundColor, std::min(1.0f, -d.y * 4.0f));
+    if (d.y >= 0.0f)
+        color = glm::mix(env.horizonColor, env.zenithColor, std::pow(d.y, 0.45f));
+    else
+        color = glm::mix(env.horizonColor, env.groundColor, std::min(1.0f, -d.y * 4.0f));
     const float sun = std::max(0.0f, glm::dot(d, env.sunDirection));
     color += glm::vec3(1.0f, 0.92f, 0.8f) * env.sunIntensity * (std::pow(sun, 2000.0f) + 0.02f * std::pow(sun, 16.0f));
     return color * env.intensity;
@@ -52,9 +54,14 @@ glm::vec3 equirect_radiance(const ImageData& image, glm::vec3 d)
 std::array<float, 9> sh_basis(glm::vec3 d)
 {
     return {0.282095f,
-            0.488603f * d.y, 0.488603f * d.z, 0.488603f * d.x,
-            1.092548f * d.x * d.y, 1.092548f * d.y * d.z, 0.315392f * (3.0f * d.z * d.z - 1.0f),
-            1.092548f * d.x * d.z, 0.546274f * (d.x * d.x - d.y * d.y)};
+            0.488603f * d.y,
+            0.488603f * d.z,
+            0.488603f * d.x,
+            1.092548f * d.x * d.y,
+            1.092548f * d.y * d.z,
+            0.315392f * (3.0f * d.z * d.z - 1.0f),
+            1.092548f * d.x * d.z,
+            0.546274f * (d.x * d.x - d.y * d.y)};
 }
 
 // Projects six cube faces onto SH and convolves with the clamped cosine, so that evaluating the
@@ -76,8 +83,8 @@ std::array<glm::vec3, 9> project_irradiance_sh(const std::array<const ImageData*
                 for (int i = 0; i < 9; ++i) sum[i] += radiance * double(y9[i]) * solidAngle;
             }
     }
-    const double band[9] = {M_PI, 2.0 * M_PI / 3.0, 2.0 * M_PI / 3.0, 2.0 * M_PI / 3.0,
-                            M_PI / 4.0, M_PI / 4.0, M_PI / 4.0, M_PI / 4.0, M_PI / 4.0};
+    const double band[9] = {M_PI,       2.0 * M_PI / 3.0, 2.0 * M_PI / 3.0, 2.0 * M_PI / 3.0, M_PI / 4.0,
+                            M_PI / 4.0, M_PI / 4.0,       M_PI / 4.0,       M_PI / 4.0};
     std::array<glm::vec3, 9> out;
     for (int i = 0; i < 9; ++i) out[i] = glm::vec3(sum[i] * band[i]);
     return out;
@@ -101,7 +108,8 @@ GpuScene::GpuScene(Context& context, const Scene& scene) : context_(context), sc
         samplers_.push_back(create_sampler(context, static_cast<SamplerKind>(kind)));
     create_layouts();
     white_ = upload_texture(context, solid("white", glm::vec4(1.0f)), VK_FORMAT_R8G8B8A8_UNORM, false);
-    flatNormal_ = upload_texture(context, solid("flat-normal", glm::vec4(0.5f, 0.5f, 1.0f, 1.0f)), VK_FORMAT_R8G8B8A8_UNORM, false);
+    flatNormal_ = upload_texture(context, solid("flat-normal", glm::vec4(0.5f, 0.5f, 1.0f, 1.0f)),
+                                 VK_FORMAT_R8G8B8A8_UNORM, false);
     flatHeight_ = upload_texture(context, solid("flat-height", glm::vec4(0.0f)), VK_FORMAT_R16_UNORM, false);
     upload_environment();
     create_dummy_depth();
@@ -119,9 +127,11 @@ GpuScene::GpuScene(Context& context, const Scene& scene) : context_(context), sc
         if (found == meshOf_.end()) {
             auto mesh = std::make_unique<GpuMesh>();
             const MeshData& data = *object.mesh;
-            mesh->vertices = Buffer(context, data.vertices.size() * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, true);
+            mesh->vertices =
+                Buffer(context, data.vertices.size() * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, true);
             mesh->vertices.write(data.vertices.data(), data.vertices.size() * sizeof(Vertex));
-            mesh->indices = Buffer(context, data.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, true);
+            mesh->indices =
+                Buffer(context, data.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, true);
             mesh->indices.write(data.indices.data(), data.indices.size() * sizeof(uint32_t));
             mesh->indexCount = static_cast<uint32_t>(data.indices.size());
             found = meshOf_.emplace(object.mesh.get(), mesh.get()).first;
@@ -151,15 +161,17 @@ GpuScene::GpuScene(Context& context, const Scene& scene) : context_(context), sc
 
 void GpuScene::create_layouts()
 {
-    constexpr VkShaderStageFlags all = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
-    frameLayout_ = create_set_layout(context_, {uniform_binding(0, all), sampler_binding(1, all), sampler_binding(2, all),
-                                                sampler_binding(3, all)});
-    materialLayout_ = create_set_layout(context_, {uniform_binding(0, all), sampler_binding(1, all), sampler_binding(2, all),
-                                                   sampler_binding(3, all), sampler_binding(4, all),
-                                                   sampler_binding(5, all), sampler_binding(6, all)});
+    constexpr VkShaderStageFlags all =
+        VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
+    frameLayout_ = create_set_layout(
+        context_, {uniform_binding(0, all), sampler_binding(1, all), sampler_binding(2, all), sampler_binding(3, all)});
+    materialLayout_ = create_set_layout(
+        context_, {uniform_binding(0, all), sampler_binding(1, all), sampler_binding(2, all), sampler_binding(3, all),
+                   sampler_binding(4, all), sampler_binding(5, all), sampler_binding(6, all)});
     const uint32_t sets = static_cast<uint32_t>(std::max<size_t>(1, scene_.objects.size()));
-    materialPool_ = create_descriptor_pool(context_, sets, {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets},
-                                                            {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets * 6}});
+    materialPool_ = create_descriptor_pool(
+        context_, sets,
+        {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets * 6}});
 }
 
 void GpuScene::upload_environment()
@@ -182,12 +194,14 @@ void GpuScene::upload_environment()
         for (int y = 0; y < kSkyFaceSize; ++y)
             for (int x = 0; x < kSkyFaceSize; ++x) {
                 const glm::vec3 d = cube_direction(f, x, y, kSkyFaceSize);
-                const glm::vec3 c = env.kind == EnvironmentKind::Sky ? sky_radiance(env, d)
-                                                                     : equirect_radiance(*env.equirect, d) * env.intensity;
+                const glm::vec3 c = env.kind == EnvironmentKind::Sky
+                                        ? sky_radiance(env, d)
+                                        : equirect_radiance(*env.equirect, d) * env.intensity;
                 face.pixels.insert(face.pixels.end(), {c.r, c.g, c.b, 1.0f});
             }
     }
-    const std::array<const ImageData*, 6> facePointers{&faces[0], &faces[1], &faces[2], &faces[3], &faces[4], &faces[5]};
+    const std::array<const ImageData*, 6> facePointers{&faces[0], &faces[1], &faces[2],
+                                                       &faces[3], &faces[4], &faces[5]};
     environment_ = upload_cube(context_, facePointers);
     irradianceSH_ = project_irradiance_sh(facePointers);
 }
@@ -308,7 +322,8 @@ void GpuScene::draw(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayo
     const VkBuffer vertices = object.mesh->vertices.get();
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
     vkCmdBindIndexBuffer(cmd, object.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, materialSet, 1, &object.materialSet, 0, nullptr);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, materialSet, 1, &object.materialSet, 0,
+                            nullptr);
     vkCmdDrawIndexed(cmd, object.mesh->indexCount, 1, 0, 0, 0);
 }
 

@@ -27,8 +27,8 @@ struct GpuMesh {
 struct ObjectUniforms {
     glm::mat4 model;
     glm::mat4 normalMatrix;
-    glm::vec4 baseColor;   // rgb, w = roughness
-    glm::vec4 material;    // x = specular F0, y = displacement texture count, z = normal map present
+    glm::vec4 baseColor;  // rgb, w = roughness
+    glm::vec4 material;   // x = specular F0, y = displacement texture count, z = normal map present
 };
 
 struct GpuObject {
@@ -42,9 +42,9 @@ struct GpuObject {
 // Matches `Frame` in glsl/common.glsl.
 constexpr int kMaxLights = 4;
 struct GpuLight {
-    glm::vec4 positionType;   // xyz position (spot), w: 0 directional, 1 spot
-    glm::vec4 directionCos;   // xyz direction light travels, w: cos(cone half-angle)
-    glm::vec4 color;          // rgb * intensity, w: 1 if this is the shadowed key light
+    glm::vec4 positionType;  // xyz position (spot), w: 0 directional, 1 spot
+    glm::vec4 directionCos;  // xyz direction light travels, w: cos(cone half-angle)
+    glm::vec4 color;         // rgb * intensity, w: 1 if this is the shadowed key light
 };
 struct FrameUniforms {
     glm::mat4 view;
@@ -53,9 +53,9 @@ struct FrameUniforms {
     glm::mat4 invViewProj;
     glm::mat4 shadowViewProj;
     glm::vec4 cameraPosition;
-    glm::vec4 viewport;        // width, height, 1/width, 1/height
-    glm::vec4 shadowInfo;      // x 1/size, y shadow present, z key light index, w depth range (world units)
-    glm::vec4 environmentInfo; // x intensity, y mip levels
+    glm::vec4 viewport;         // width, height, 1/width, 1/height
+    glm::vec4 shadowInfo;       // x 1/size, y shadow present, z key light index, w depth range (world units)
+    glm::vec4 environmentInfo;  // x intensity, y mip levels
     glm::ivec4 lightCount;
     GpuLight lights[kMaxLights];
     glm::vec4 irradianceSH[9];  // the environment's irradiance, order-2 spherical harmonics (rgb)

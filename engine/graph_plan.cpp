@@ -10,58 +10,60 @@ Access access_for(Use use, bool loaded)
     constexpr VkPipelineStageFlags2 depthStages =
         VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
     switch (use) {
-        case Use::SampledFragment:
-            return {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, false};
-        case Use::SampledVertex:
-            return {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT,
-                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, false};
-        case Use::SampledCompute:
-            return {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, false};
-        case Use::StorageRead:
-            return {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT,
-                    false};
-        case Use::StorageWrite:
-            return {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                    VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT, true};
-        case Use::ColorAttachment:
-            return {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | (loaded ? VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT : 0), true};
-        case Use::DepthAttachment:
-            return {VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, depthStages,
-                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT, true};
-        case Use::DepthRead:
-            return {VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, depthStages, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT,
-                    false};
-        case Use::TransferSrc:
-            return {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
-                    false};
-        case Use::TransferDst:
-            return {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
-                    VK_ACCESS_2_TRANSFER_WRITE_BIT, true};
-        case Use::Present:
-            return {VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, false};
+    case Use::SampledFragment:
+        return {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, false};
+    case Use::SampledVertex:
+        return {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT,
+                VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, false};
+    case Use::SampledCompute:
+        return {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, false};
+    case Use::StorageRead:
+        return {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT,
+                false};
+    case Use::StorageWrite:
+        return {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT, true};
+    case Use::ColorAttachment:
+        return {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | (loaded ? VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT : 0), true};
+    case Use::DepthAttachment:
+        return {VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, depthStages,
+                VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT, true};
+    case Use::DepthRead:
+        return {VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, depthStages,
+                VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT, false};
+    case Use::TransferSrc:
+        return {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                false};
+    case Use::TransferDst:
+        return {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                true};
+    case Use::Present: return {VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, false};
     }
     return {};
 }
 
-bool is_write(Use use) { return access_for(use).write; }
+bool is_write(Use use)
+{
+    return access_for(use).write;
+}
 
 const char* use_name(Use use)
 {
     switch (use) {
-        case Use::SampledFragment: return "sampled (fragment)";
-        case Use::SampledVertex: return "sampled (vertex)";
-        case Use::SampledCompute: return "sampled (compute)";
-        case Use::StorageRead: return "storage read";
-        case Use::StorageWrite: return "storage write";
-        case Use::ColorAttachment: return "colour attachment";
-        case Use::DepthAttachment: return "depth attachment";
-        case Use::DepthRead: return "depth read-only";
-        case Use::TransferSrc: return "transfer source";
-        case Use::TransferDst: return "transfer destination";
-        case Use::Present: return "present";
+    case Use::SampledFragment: return "sampled (fragment)";
+    case Use::SampledVertex: return "sampled (vertex)";
+    case Use::SampledCompute: return "sampled (compute)";
+    case Use::StorageRead: return "storage read";
+    case Use::StorageWrite: return "storage write";
+    case Use::ColorAttachment: return "colour attachment";
+    case Use::DepthAttachment: return "depth attachment";
+    case Use::DepthRead: return "depth read-only";
+    case Use::TransferSrc: return "transfer source";
+    case Use::TransferDst: return "transfer destination";
+    case Use::Present: return "present";
     }
     return "?";
 }

@@ -13,17 +13,17 @@
 namespace medusa {
 
 enum class Use {
-    SampledFragment,   // texture() in a fragment shader
-    SampledVertex,     // texture() in a vertex shader
-    SampledCompute,    // texture() in a compute shader
-    StorageRead,       // imageLoad in a compute shader
-    StorageWrite,      // imageStore in a compute shader
-    ColorAttachment,   // written (and read back when loaded) by a render pass
-    DepthAttachment,   // depth test and write
-    DepthRead,         // depth test without writes
+    SampledFragment,  // texture() in a fragment shader
+    SampledVertex,    // texture() in a vertex shader
+    SampledCompute,   // texture() in a compute shader
+    StorageRead,      // imageLoad in a compute shader
+    StorageWrite,     // imageStore in a compute shader
+    ColorAttachment,  // written (and read back when loaded) by a render pass
+    DepthAttachment,  // depth test and write
+    DepthRead,        // depth test without writes
     TransferSrc,
     TransferDst,
-    Present,           // the final state of a swapchain image
+    Present,  // the final state of a swapchain image
 };
 
 enum class LoadOp { Clear, Load, DontCare };
@@ -45,8 +45,8 @@ struct ImageState {
     VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
     VkPipelineStageFlags2 writeStages = VK_PIPELINE_STAGE_2_NONE;  // last write (and later layout changes)
     VkAccessFlags2 writeAccess = VK_ACCESS_2_NONE;
-    VkPipelineStageFlags2 readStages = VK_PIPELINE_STAGE_2_NONE;    // reads since the last write
-    VkAccessFlags2 visibleAccess = VK_ACCESS_2_NONE;               // accesses the last write is visible to
+    VkPipelineStageFlags2 readStages = VK_PIPELINE_STAGE_2_NONE;  // reads since the last write
+    VkAccessFlags2 visibleAccess = VK_ACCESS_2_NONE;              // accesses the last write is visible to
     VkPipelineStageFlags2 visibleStages = VK_PIPELINE_STAGE_2_NONE;
 };
 

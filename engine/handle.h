@@ -17,7 +17,9 @@ public:
     DeviceHandle(const DeviceHandle&) = delete;
     DeviceHandle& operator=(const DeviceHandle&) = delete;
     DeviceHandle(DeviceHandle&& other) noexcept
-        : device_(other.device_), handle_(std::exchange(other.handle_, VK_NULL_HANDLE)) {}
+        : device_(other.device_), handle_(std::exchange(other.handle_, VK_NULL_HANDLE))
+    {
+    }
     DeviceHandle& operator=(DeviceHandle&& other) noexcept
     {
         if (this != &other) {

@@ -16,18 +16,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-float srgb_to_linear(float c) {
+float srgb_to_linear(float c)
+{
     return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
 }
 
-std::string lower_extension(const fs::path& file) {
+std::string lower_extension(const fs::path& file)
+{
     std::string ext = file.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
     return ext;
 }
 
 // Removes `tmp` (if it was created) and throws.
-[[noreturn]] void fail_write(const fs::path& file, const fs::path& tmp, const std::string& why) {
+[[noreturn]] void fail_write(const fs::path& file, const fs::path& tmp, const std::string& why)
+{
     std::error_code ec;
     fs::remove(tmp, ec);
     throw InputError(file.string() + ": cannot write image: " + why);
@@ -35,7 +38,8 @@ std::string lower_extension(const fs::path& file) {
 
 }  // namespace
 
-std::shared_ptr<ImageData> load_image(const fs::path& file, bool srgb) {
+std::shared_ptr<ImageData> load_image(const fs::path& file, bool srgb)
+{
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) {
         throw InputError(file.string() + ": image file not found");
@@ -63,8 +67,8 @@ std::shared_ptr<ImageData> load_image(const fs::path& file, bool srgb) {
     in->close();
 
     // Only integer files carry sRGB-encoded values; float files (EXR, HDR) are linear already.
-    const bool integer = spec.format.basetype == OIIO::TypeDesc::UINT8 ||
-                         spec.format.basetype == OIIO::TypeDesc::UINT16;
+    const bool integer =
+        spec.format.basetype == OIIO::TypeDesc::UINT8 || spec.format.basetype == OIIO::TypeDesc::UINT16;
     if (srgb && integer) {
         const int colourChannels = std::min(image->channels, 3);  // alpha stays linear
         for (size_t i = 0; i < image->pixels.size(); ++i) {
@@ -77,7 +81,8 @@ std::shared_ptr<ImageData> load_image(const fs::path& file, bool srgb) {
     return image;
 }
 
-void write_image(const fs::path& file, const ImageData& image) {
+void write_image(const fs::path& file, const ImageData& image)
+{
     const std::string ext = lower_extension(file);
     const bool png = ext == ".png";
     if (!png && ext != ".exr") {
@@ -99,8 +104,7 @@ void write_image(const fs::path& file, const ImageData& image) {
 
     auto out = OIIO::ImageOutput::create(tmp.string());
     if (!out) fail_write(file, tmp, OIIO::geterror());
-    OIIO::ImageSpec spec(image.width, image.height, image.channels,
-                         png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF);
+    OIIO::ImageSpec spec(image.width, image.height, image.channels, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF);
     spec.attribute("oiio:UnassociatedAlpha", 1);  // our alpha is straight, not premultiplied
     if (!out->open(tmp.string(), spec)) fail_write(file, tmp, out->geterror());
 

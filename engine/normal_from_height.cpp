@@ -112,8 +112,8 @@ BumpUniforms bump_uniforms(const Scene& scene, const Object& object, float defau
 {
     const size_t count = object.material.displacementTextures.size();
     BumpUniforms u{};
-    const std::vector<float> heights = numbers(scene, object, "bumpHeight", std::max<size_t>(count, 1), defaultHeight,
-                                               0.0f, 1e3f);
+    const std::vector<float> heights =
+        numbers(scene, object, "bumpHeight", std::max<size_t>(count, 1), defaultHeight, 0.0f, 1e3f);
     u.heights = glm::vec4(heights[0], count > 1 ? heights[1] : 0.0f, float(std::min<size_t>(count, 2)), 0.0f);
     glm::vec2 uvWorld = measure_uv_world_size(object);
     const nlohmann::json& params = object.material.params;
@@ -131,10 +131,12 @@ BumpSets::BumpSets(Context& context, const GpuScene& scene, const std::vector<co
     : context_(context)
 {
     constexpr VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT;
-    layout_ = create_set_layout(context, {uniform_binding(0, stages), sampler_binding(1, stages), sampler_binding(2, stages)});
+    layout_ = create_set_layout(context,
+                                {uniform_binding(0, stages), sampler_binding(1, stages), sampler_binding(2, stages)});
     const uint32_t sets = uint32_t(std::max<size_t>(1, objects.size()));
-    pool_ = create_descriptor_pool(context, sets, {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets},
-                                                   {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets * 2}});
+    pool_ = create_descriptor_pool(
+        context, sets,
+        {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets * 2}});
 
     const VkDeviceSize alignment = context.properties().limits.minUniformBufferOffsetAlignment;
     const VkDeviceSize stride = (sizeof(BumpUniforms) + alignment - 1) / alignment * alignment;

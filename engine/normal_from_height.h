@@ -40,7 +40,8 @@ BumpUniforms bump_uniforms(const Scene& scene, const Object& object, float defau
 
 class BumpSets {
 public:
-    BumpSets(Context& context, const GpuScene& scene, const std::vector<const GpuObject*>& objects, float defaultHeight);
+    BumpSets(Context& context, const GpuScene& scene, const std::vector<const GpuObject*>& objects,
+             float defaultHeight);
     BumpSets(const BumpSets&) = delete;
     BumpSets& operator=(const BumpSets&) = delete;
 

@@ -12,11 +12,11 @@
 namespace medusa {
 
 struct GraphicsPipelineDesc {
-    std::string vertexShader;    // under glsl/
+    std::string vertexShader;  // under glsl/
     std::string fragmentShader;
     std::vector<std::string> defines;
-    bool meshVertices = true;    // false: no vertex input (full-screen triangle)
-    bool positionOnly = false;   // only attribute 0 (depth-only passes)
+    bool meshVertices = true;   // false: no vertex input (full-screen triangle)
+    bool positionOnly = false;  // only attribute 0 (depth-only passes)
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkRenderPass renderPass = VK_NULL_HANDLE;
     uint32_t colorAttachments = 1;
@@ -24,7 +24,7 @@ struct GraphicsPipelineDesc {
     bool depthWrite = true;
     VkCompareOp depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
     VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
-    bool depthBias = false;      // slope-scaled bias, for shadow maps
+    bool depthBias = false;  // slope-scaled bias, for shadow maps
     bool depthClamp = false;
     bool additiveBlend = false;
     bool alphaBlend = false;
@@ -43,14 +43,17 @@ DescriptorPoolHandle create_descriptor_pool(Context& context, uint32_t maxSets,
 PipelineHandle create_compute_pipeline(Context& context, const std::string& shader, VkPipelineLayout layout,
                                        const std::vector<std::string>& defines = {});
 
-DescriptorSetLayoutHandle create_set_layout(Context& context, const std::vector<VkDescriptorSetLayoutBinding>& bindings);
+DescriptorSetLayoutHandle create_set_layout(Context& context,
+                                            const std::vector<VkDescriptorSetLayoutBinding>& bindings);
 PipelineLayoutHandle create_pipeline_layout(Context& context, const std::vector<VkDescriptorSetLayout>& sets,
                                             uint32_t pushConstantBytes = 0);
 
 // Binding helpers: a sampler binding visible to `stages`, a uniform buffer, a storage image.
-VkDescriptorSetLayoutBinding sampler_binding(uint32_t binding, VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT);
+VkDescriptorSetLayoutBinding sampler_binding(uint32_t binding,
+                                             VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT);
 VkDescriptorSetLayoutBinding uniform_binding(uint32_t binding, VkShaderStageFlags stages, bool dynamic = false);
-VkDescriptorSetLayoutBinding storage_image_binding(uint32_t binding, VkShaderStageFlags stages = VK_SHADER_STAGE_COMPUTE_BIT);
+VkDescriptorSetLayoutBinding storage_image_binding(uint32_t binding,
+                                                   VkShaderStageFlags stages = VK_SHADER_STAGE_COMPUTE_BIT);
 
 // Collects descriptor writes for one set and applies them in one vkUpdateDescriptorSets.
 class DescriptorWriter {

@@ -26,20 +26,23 @@ constexpr double kPi = 3.14159265358979323846;
 
 class Params {
 public:
-    Params(const json& params, std::string where) : params_(params), where_(std::move(where)) {
+    Params(const json& params, std::string where) : params_(params), where_(std::move(where))
+    {
         if (!params_.is_null() && !params_.is_object()) {
             throw InputError(where_ + ".params: expected an object");
         }
     }
 
-    double number(const char* key, double fallback, double lo, double hi) {
+    double number(const char* key, double fallback, double lo, double hi)
+    {
         const json* v = find(key);
         if (!v) return fallback;
         if (!v->is_number()) fail(key, "expected a number");
         return in_range(key, v->get<double>(), lo, hi);
     }
 
-    int integer(const char* key, int fallback, int lo, int hi) {
+    int integer(const char* key, int fallback, int lo, int hi)
+    {
         const json* v = find(key);
         if (!v) return fallback;
         if (!v->is_number_integer() && !v->is_number_unsigned()) fail(key, "expected an integer");
@@ -47,7 +50,8 @@ public:
     }
 
     // A number (both components) or a two-element array.
-    glm::dvec2 pair(const char* key, glm::dvec2 fallback, double lo, double hi) {
+    glm::dvec2 pair(const char* key, glm::dvec2 fallback, double lo, double hi)
+    {
         const json* v = find(key);
         if (!v) return fallback;
         if (v->is_number()) {
@@ -57,13 +61,15 @@ public:
         return glm::dvec2(vec<2>(key, *v, lo, hi));
     }
 
-    glm::dvec3 vec3(const char* key, glm::dvec3 fallback, double lo, double hi) {
+    glm::dvec3 vec3(const char* key, glm::dvec3 fallback, double lo, double hi)
+    {
         const json* v = find(key);
         if (!v) return fallback;
         return vec<3>(key, *v, lo, hi);
     }
 
-    std::string choice(const char* key, const std::string& fallback, const std::vector<std::string>& allowed) {
+    std::string choice(const char* key, const std::string& fallback, const std::vector<std::string>& allowed)
+    {
         const json* v = find(key);
         if (!v) return fallback;
         if (!v->is_string()) fail(key, "expected a string");
@@ -77,7 +83,8 @@ public:
     }
 
     // Call after reading every parameter: rejects keys nobody asked for.
-    void finish() const {
+    void finish() const
+    {
         if (!params_.is_object()) return;
         for (const auto& [key, value] : params_.items()) {
             if (!used_.count(key)) {
@@ -88,12 +95,14 @@ public:
         }
     }
 
-    [[noreturn]] void fail(const char* key, const std::string& why) const {
+    [[noreturn]] void fail(const char* key, const std::string& why) const
+    {
         throw InputError(where_ + ".params." + key + ": " + why);
     }
 
 private:
-    const json* find(const char* key) {
+    const json* find(const char* key)
+    {
         asked_.push_back(key);
         used_.insert(key);
         if (!params_.is_object()) return nullptr;
@@ -101,7 +110,8 @@ private:
         return it == params_.end() ? nullptr : &*it;
     }
 
-    double in_range(const char* key, double x, double lo, double hi) const {
+    double in_range(const char* key, double x, double lo, double hi) const
+    {
         if (!(x >= lo && x <= hi)) {
             fail(key, "value " + json(x).dump() + " out of range [" + json(lo).dump() + ", " + json(hi).dump() + "]");
         }
@@ -109,7 +119,8 @@ private:
     }
 
     template <int N>
-    glm::vec<N, double> vec(const char* key, const json& v, double lo, double hi) const {
+    glm::vec<N, double> vec(const char* key, const json& v, double lo, double hi) const
+    {
         if (!v.is_array() || v.size() != N) fail(key, "expected an array of " + std::to_string(N) + " numbers");
         glm::vec<N, double> r;
         for (int i = 0; i < N; ++i) {
@@ -128,14 +139,19 @@ private:
 // ---------------------------------------------------------------------------------------------
 // Small maths helpers.
 
-double smoothstep(double e0, double e1, double x) {
+double smoothstep(double e0, double e1, double x)
+{
     double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
     return t * t * (3.0 - 2.0 * t);
 }
 
-double gauss(double x, double sigma) { return std::exp(-x * x / (2.0 * sigma * sigma)); }
+double gauss(double x, double sigma)
+{
+    return std::exp(-x * x / (2.0 * sigma * sigma));
+}
 
-uint32_t hash3(uint32_t x, uint32_t y, uint32_t seed) {
+uint32_t hash3(uint32_t x, uint32_t y, uint32_t seed)
+{
     uint32_t h = x * 0x8da6b343u ^ y * 0xd8163841u ^ seed * 0xcb1ab31fu;
     h ^= h >> 16;
     h *= 0x7feb352du;
@@ -145,12 +161,19 @@ uint32_t hash3(uint32_t x, uint32_t y, uint32_t seed) {
     return h;
 }
 
-double hash01(int x, int y, uint32_t seed) { return hash3(uint32_t(x), uint32_t(y), seed) / 4294967295.0; }
+double hash01(int x, int y, uint32_t seed)
+{
+    return hash3(uint32_t(x), uint32_t(y), seed) / 4294967295.0;
+}
 
-int wrap(int i, int period) { return ((i % period) + period) % period; }
+int wrap(int i, int period)
+{
+    return ((i % period) + period) % period;
+}
 
 // Value noise on a lattice with `period` cells per unit, tileable over [0, 1]^2.
-double value_noise(double u, double v, int period, uint32_t seed) {
+double value_noise(double u, double v, int period, uint32_t seed)
+{
     double x = u * period, y = v * period;
     int ix = int(std::floor(x)), iy = int(std::floor(y));
     double fx = x - ix, fy = y - iy;
@@ -163,7 +186,8 @@ double value_noise(double u, double v, int period, uint32_t seed) {
 }
 
 // Fractal sum of value noise, result in [0, 1].
-double fbm(double u, double v, int period, int octaves, uint32_t seed) {
+double fbm(double u, double v, int period, int octaves, uint32_t seed)
+{
     double sum = 0.0, amp = 0.5, norm = 0.0;
     for (int o = 0; o < octaves; ++o) {
         sum += amp * value_noise(u, v, period << o, seed + uint32_t(o) * 101u);
@@ -185,7 +209,8 @@ struct Chart {
 
 // Outward normal of a patch by central differences; where the patch degenerates (a pole, a tip)
 // the normal is taken a little way inside the parameter domain.
-glm::dvec3 surface_normal(const Surface& f, double u, double v) {
+glm::dvec3 surface_normal(const Surface& f, double u, double v)
+{
     const double h = 1e-5;
     for (double nudge : {0.0, 1e-3, 1e-2}) {
         double uu = u + (0.5 - u) * nudge * 2.0, vv = v + (0.5 - v) * nudge * 2.0;
@@ -201,7 +226,8 @@ glm::dvec3 surface_normal(const Surface& f, double u, double v) {
 }
 
 // Appends an (nu x nv)-quad grid of the patch, its UVs mapped into `chart`.
-void add_patch(MeshData& mesh, const Surface& f, int nu, int nv, const Chart& chart) {
+void add_patch(MeshData& mesh, const Surface& f, int nu, int nv, const Chart& chart)
+{
     const auto base = uint32_t(mesh.vertices.size());
     for (int j = 0; j <= nv; ++j) {
         for (int i = 0; i <= nu; ++i) {
@@ -231,18 +257,21 @@ void add_patch(MeshData& mesh, const Surface& f, int nu, int nv, const Chart& ch
 
 // Unit direction on a sphere: u = azimuth (u = 0.5 faces +Z, increasing towards +X), v = polar
 // angle from +Y.
-glm::dvec3 sphere_direction(double u, double v) {
+glm::dvec3 sphere_direction(double u, double v)
+{
     double phi = 2.0 * kPi * (u - 0.5), theta = kPi * v;
     return {std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi)};
 }
 
-glm::vec3 unit_or_zero(glm::vec3 v) {
+glm::vec3 unit_or_zero(glm::vec3 v)
+{
     float len = glm::length(v);
     return len > 0.0f && std::isfinite(len) ? v / len : glm::vec3(0.0f);
 }
 
 // Drops vertices no triangle uses (the extra copies at collapsed poles and tips).
-void remove_unused_vertices(MeshData& mesh) {
+void remove_unused_vertices(MeshData& mesh)
+{
     std::vector<uint32_t> remap(mesh.vertices.size(), UINT32_MAX);
     std::vector<Vertex> kept;
     for (uint32_t& i : mesh.indices) {
@@ -255,13 +284,15 @@ void remove_unused_vertices(MeshData& mesh) {
     mesh.vertices = std::move(kept);
 }
 
-std::shared_ptr<MeshData> finish_mesh(std::shared_ptr<MeshData> mesh) {
+std::shared_ptr<MeshData> finish_mesh(std::shared_ptr<MeshData> mesh)
+{
     remove_unused_vertices(*mesh);
     compute_tangents(*mesh);
     return mesh;
 }
 
-std::shared_ptr<MeshData> make_sphere(Params& p) {
+std::shared_ptr<MeshData> make_sphere(Params& p)
+{
     double radius = p.number("radius", 1.0, 1e-6, 1e6);
     int segments = p.integer("segments", 64, 3, 4096);
     int rings = p.integer("rings", 32, 2, 4096);
@@ -273,7 +304,8 @@ std::shared_ptr<MeshData> make_sphere(Params& p) {
 }
 
 // A plane facing +Y (uv = xz / size + 0.5) or +Z (uv = (x / w + 0.5, 0.5 - y / h)).
-std::shared_ptr<MeshData> make_plane(Params& p, const char* name, glm::dvec2 defaultSize, double defaultRepeat) {
+std::shared_ptr<MeshData> make_plane(Params& p, const char* name, glm::dvec2 defaultSize, double defaultRepeat)
+{
     glm::dvec2 size = p.pair("size", defaultSize, 1e-6, 1e6);
     int subdivisions = p.integer("subdivisions", 1, 1, 4096);
     double repeat = defaultRepeat > 0.0 ? p.number("uvRepeat", defaultRepeat, 1e-3, 1e4) : 1.0;
@@ -295,21 +327,22 @@ constexpr double kHeadCenterY = 0.335;
 
 // Skull: an ellipsoid with a jaw, nose, brow, eye sockets, lips, chin, cheekbones and ears pushed
 // in or out along the radial direction. The face looks towards +Z.
-glm::dvec3 head_surface(double u, double v) {
+glm::dvec3 head_surface(double u, double v)
+{
     glm::dvec3 d = sphere_direction(u, v);
     double x = d.x, y = d.y, z = d.z;
     double front = smoothstep(-0.1, 0.6, z);
     double rx = 0.082 * (1.0 - 0.16 * smoothstep(-0.1, -0.8, y));  // narrower jaw
     double ry = 0.118;
-    double rz = 0.098 * (1.0 + 0.06 * smoothstep(0.3, -0.3, z));   // fuller back of the skull
+    double rz = 0.098 * (1.0 + 0.06 * smoothstep(0.3, -0.3, z));  // fuller back of the skull
     double bump = 0.0;
-    bump += 0.010 * gauss(x, 0.07) * gauss(y + 0.08, 0.12);                        // nose ridge
-    bump += 0.020 * gauss(x, 0.09) * gauss(y + 0.22, 0.07);                        // nose tip
+    bump += 0.010 * gauss(x, 0.07) * gauss(y + 0.08, 0.12);  // nose ridge
+    bump += 0.020 * gauss(x, 0.09) * gauss(y + 0.22, 0.07);  // nose tip
     bump += 0.006 * (gauss(x - 0.1, 0.05) + gauss(x + 0.1, 0.05)) * gauss(y + 0.25, 0.05);
-    bump += 0.008 * gauss(y - 0.13, 0.06) * gauss(x, 0.35);                        // brow
+    bump += 0.008 * gauss(y - 0.13, 0.06) * gauss(x, 0.35);                               // brow
     bump -= 0.010 * (gauss(x - 0.3, 0.1) + gauss(x + 0.3, 0.1)) * gauss(y - 0.03, 0.07);  // eyes
-    bump += 0.006 * gauss(x, 0.18) * gauss(y + 0.45, 0.05);                        // lips
-    bump += 0.012 * gauss(x, 0.2) * gauss(y + 0.66, 0.1);                          // chin
+    bump += 0.006 * gauss(x, 0.18) * gauss(y + 0.45, 0.05);                               // lips
+    bump += 0.012 * gauss(x, 0.2) * gauss(y + 0.66, 0.1);                                 // chin
     bump += 0.005 * (gauss(x - 0.45, 0.15) + gauss(x + 0.45, 0.15)) * gauss(y + 0.05, 0.12);
     bump *= front;
     bump += 0.014 * gauss(y, 0.12) * gauss(z + 0.05, 0.1) * smoothstep(0.8, 0.98, std::abs(x));  // ears
@@ -319,7 +352,8 @@ glm::dvec3 head_surface(double u, double v) {
 
 // Neck and shoulders: a surface of revolution with an elliptic section, from y = 0.30 (inside the
 // head) down to the base at y = 0. u goes around, v goes down.
-glm::dvec3 shoulders_surface(double u, double v) {
+glm::dvec3 shoulders_surface(double u, double v)
+{
     double phi = 2.0 * kPi * (u - 0.5);
     double y = 0.30 * (1.0 - v);
     double s = smoothstep(0.07, 0.19, y);
@@ -328,7 +362,8 @@ glm::dvec3 shoulders_surface(double u, double v) {
     return {a * std::sin(phi), y, b * std::cos(phi) - 0.012};
 }
 
-std::shared_ptr<MeshData> make_bust(Params& p) {
+std::shared_ptr<MeshData> make_bust(Params& p)
+{
     int segments = p.integer("segments", 128, 8, 2048);
     int rings = p.integer("rings", 96, 6, 2048);
     p.finish();
@@ -347,7 +382,8 @@ struct SnakePath {
     double length, radius, waves, amplitude, coilRadius, rise;
 
     // Centreline at parameter s in [0, 1] (not arclength), before scaling.
-    glm::dvec3 raw(double s) const {
+    glm::dvec3 raw(double s) const
+    {
         double y = radius + rise * (1.0 - s) * (1.0 - s);  // the head (s = 0) raised, the tail on the floor
         double wave = amplitude * std::sin(2.0 * kPi * waves * s);
         if (shape == "helix") {
@@ -362,14 +398,16 @@ struct SnakePath {
 // Maps arclength fraction to path parameter so that u is proportional to distance along the body.
 class ArclengthTable {
 public:
-    explicit ArclengthTable(const std::function<glm::dvec3(double)>& c, int n = 4096) : s_(n + 1), len_(n + 1) {
+    explicit ArclengthTable(const std::function<glm::dvec3(double)>& c, int n = 4096) : s_(n + 1), len_(n + 1)
+    {
         for (int i = 0; i <= n; ++i) {
             s_[size_t(i)] = double(i) / n;
             len_[size_t(i)] = i == 0 ? 0.0 : len_[size_t(i) - 1] + glm::length(c(s_[size_t(i)]) - c(s_[size_t(i) - 1]));
         }
     }
     double total() const { return len_.back(); }
-    double param(double fraction) const {
+    double param(double fraction) const
+    {
         double target = fraction * total();
         auto it = std::lower_bound(len_.begin(), len_.end(), target);
         if (it == len_.begin()) return 0.0;
@@ -383,7 +421,8 @@ private:
     std::vector<double> s_, len_;
 };
 
-std::shared_ptr<MeshData> make_snake(Params& p) {
+std::shared_ptr<MeshData> make_snake(Params& p)
+{
     SnakePath path;
     path.shape = p.choice("path", "sine", {"sine", "helix"});
     path.length = p.number("length", 1.2, 1e-3, 1e3);
@@ -411,7 +450,7 @@ std::shared_ptr<MeshData> make_snake(Params& p) {
         double k = 1.0 + 0.22 * headShape;
         double cap = 1.6 * R;
         if (x < cap) k *= std::sqrt(std::max(0.0, 1.0 - (1.0 - x / cap) * (1.0 - x / cap)));
-        k *= std::pow(1.0 - smoothstep(0.45, 1.0, u), 0.8);  // tapered tail, a point at u = 1
+        k *= std::pow(1.0 - smoothstep(0.45, 1.0, u), 0.8);      // tapered tail, a point at u = 1
         double flat = 1.0 - 0.25 * gauss(x - 2.5 * R, 2.0 * R);  // flatter head
         double alpha = 2.0 * kPi * v + kPi;                      // the seam runs along the belly
         return centre(s) + R * k * (std::cos(alpha) * flat * up + std::sin(alpha) * side);
@@ -425,7 +464,8 @@ std::shared_ptr<MeshData> make_snake(Params& p) {
 // --- crystal ---------------------------------------------------------------------------------
 
 // A prism with a pyramid on each end, flat shaded: every face has its own vertices.
-std::shared_ptr<MeshData> make_crystal(Params& p) {
+std::shared_ptr<MeshData> make_crystal(Params& p)
+{
     double radius = p.number("radius", 0.15, 1e-5, 1e4);
     int facets = p.integer("facets", 8, 3, 256);
     double height = p.number("height", 4.0 * radius, 1e-5, 1e5);
@@ -450,7 +490,8 @@ std::shared_ptr<MeshData> make_crystal(Params& p) {
         }
         auto base = uint32_t(mesh->vertices.size());
         for (size_t i = 0; i < pos.size(); ++i) mesh->vertices.push_back({pos[i], n, uv[i], {}});
-        for (uint32_t i = 1; i + 1 < pos.size(); ++i) mesh->indices.insert(mesh->indices.end(), {base, base + i, base + i + 1});
+        for (uint32_t i = 1; i + 1 < pos.size(); ++i)
+            mesh->indices.insert(mesh->indices.end(), {base, base + i, base + i + 1});
     };
     const glm::vec3 top(0.0f, float(tipY), 0.0f), bottom(0.0f, float(-tipY), 0.0f);
     for (int k = 0; k < facets; ++k) {
@@ -467,7 +508,8 @@ std::shared_ptr<MeshData> make_crystal(Params& p) {
 // ---------------------------------------------------------------------------------------------
 // Textures.
 
-std::shared_ptr<ImageData> new_image(const std::string& name, Params& p, int channels) {
+std::shared_ptr<ImageData> new_image(const std::string& name, Params& p, int channels)
+{
     glm::dvec2 size = p.pair("size", {512.0, 512.0}, 1.0, 8192.0);
     auto image = std::make_shared<ImageData>();
     image->name = name;
@@ -479,7 +521,8 @@ std::shared_ptr<ImageData> new_image(const std::string& name, Params& p, int cha
 }
 
 // Calls fn(u, v, out) for each pixel centre; out points at the pixel's channels.
-void fill(ImageData& image, const std::function<void(double, double, float*)>& fn) {
+void fill(ImageData& image, const std::function<void(double, double, float*)>& fn)
+{
     for (int y = 0; y < image.height; ++y) {
         for (int x = 0; x < image.width; ++x) {
             float* out = &image.pixels[(size_t(y) * size_t(image.width) + size_t(x)) * size_t(image.channels)];
@@ -489,7 +532,8 @@ void fill(ImageData& image, const std::function<void(double, double, float*)>& f
     }
 }
 
-std::shared_ptr<ImageData> make_skin_albedo(Params& p) {
+std::shared_ptr<ImageData> make_skin_albedo(Params& p)
+{
     auto image = new_image("skin-albedo", p, 3);
     glm::dvec3 colour = p.vec3("color", {0.55, 0.36, 0.28}, 0.0, 1.0);
     double mottling = p.number("mottling", 0.15, 0.0, 1.0);
@@ -507,7 +551,8 @@ std::shared_ptr<ImageData> make_skin_albedo(Params& p) {
 }
 
 // Squared distance (in cell units) to the nearest jittered feature point of a tileable grid.
-double worley(double u, double v, int cells, uint32_t seed) {
+double worley(double u, double v, int cells, uint32_t seed)
+{
     double x = u * cells, y = v * cells;
     int ix = int(std::floor(x)), iy = int(std::floor(y));
     double best = 1e30;
@@ -523,7 +568,8 @@ double worley(double u, double v, int cells, uint32_t seed) {
     return best;
 }
 
-std::shared_ptr<ImageData> make_pores(Params& p) {
+std::shared_ptr<ImageData> make_pores(Params& p)
+{
     auto image = new_image("pores", p, 1);
     int density = p.integer("density", 128, 1, 4096);
     double depth = p.number("depth", 0.35, 0.0, 1.0);
@@ -537,7 +583,8 @@ std::shared_ptr<ImageData> make_pores(Params& p) {
     return image;
 }
 
-std::shared_ptr<ImageData> make_scar(Params& p) {
+std::shared_ptr<ImageData> make_scar(Params& p)
+{
     auto image = new_image("scar", p, 1);
     glm::dvec2 from = p.pair("from", {0.555, 0.30}, 0.0, 1.0);
     glm::dvec2 to = p.pair("to", {0.585, 0.42}, 0.0, 1.0);
@@ -566,7 +613,8 @@ std::shared_ptr<ImageData> make_scar(Params& p) {
 
 // Overlapping scales in offset columns (u runs along the body): each scale is a dome that rises
 // towards its free edge at +u. Tileable because the column count is even.
-std::shared_ptr<ImageData> make_scales(Params& p) {
+std::shared_ptr<ImageData> make_scales(Params& p)
+{
     auto image = new_image("scales", p, 1);
     int columns = p.integer("columns", 16, 2, 4096);
     int rows = p.integer("rows", 8, 1, 4096);
@@ -589,7 +637,8 @@ std::shared_ptr<ImageData> make_scales(Params& p) {
     return image;
 }
 
-std::shared_ptr<ImageData> make_checker(Params& p) {
+std::shared_ptr<ImageData> make_checker(Params& p)
+{
     auto image = new_image("checker", p, 3);
     int squares = p.integer("squares", 8, 1, 4096);
     glm::dvec3 a = p.vec3("colorA", {0.8, 0.8, 0.8}, 0.0, 1.0);
@@ -604,7 +653,8 @@ std::shared_ptr<ImageData> make_checker(Params& p) {
 
 }  // namespace
 
-std::shared_ptr<MeshData> generate_mesh(const std::string& generator, const json& params, const std::string& where) {
+std::shared_ptr<MeshData> generate_mesh(const std::string& generator, const json& params, const std::string& where)
+{
     Params p(params, where);
     if (generator == "sphere") return make_sphere(p);
     if (generator == "plane") return make_plane(p, "plane", {1.0, 1.0}, 0.0);
@@ -616,7 +666,8 @@ std::shared_ptr<MeshData> generate_mesh(const std::string& generator, const json
                      "' (expected bust, snake, crystal, floor, sphere, plane)");
 }
 
-std::shared_ptr<ImageData> generate_texture(const std::string& generator, const json& params, const std::string& where) {
+std::shared_ptr<ImageData> generate_texture(const std::string& generator, const json& params, const std::string& where)
+{
     Params p(params, where);
     if (generator == "skin-albedo") return make_skin_albedo(p);
     if (generator == "pores") return make_pores(p);
@@ -627,7 +678,8 @@ std::shared_ptr<ImageData> generate_texture(const std::string& generator, const 
                      "' (expected skin-albedo, pores, scar, scales, checker)");
 }
 
-void compute_bounds(MeshData& mesh) {
+void compute_bounds(MeshData& mesh)
+{
     if (mesh.vertices.empty()) {
         mesh.boundsMin = mesh.boundsMax = glm::vec3(0.0f);
         return;
@@ -642,7 +694,8 @@ void compute_bounds(MeshData& mesh) {
 // Tangent = dP/du per vertex, accumulated over its triangles (area weighted), made orthogonal to
 // the normal. w follows glTF: bitangent = cross(normal, tangent) * w points the way the normal
 // map's +Y (up in the image) points on the surface, i.e. towards decreasing v.
-void compute_tangents(MeshData& mesh) {
+void compute_tangents(MeshData& mesh)
+{
     std::vector<glm::vec3> dpdu(mesh.vertices.size(), glm::vec3(0.0f));
     std::vector<glm::vec3> dpdv(mesh.vertices.size(), glm::vec3(0.0f));
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {

@@ -45,7 +45,8 @@ FrameUniforms make_frame_uniforms(const GpuScene& gpuScene, const Camera& camera
         const bool key = light.castsShadow && keyLight < 0;
         if (key) keyLight = i;
         u.lights[i].positionType = glm::vec4(light.position, light.type == LightType::Spot ? 1.0f : 0.0f);
-        u.lights[i].directionCos = glm::vec4(glm::normalize(light.direction), std::cos(glm::radians(light.coneDegrees)));
+        u.lights[i].directionCos =
+            glm::vec4(glm::normalize(light.direction), std::cos(glm::radians(light.coneDegrees)));
         u.lights[i].color = glm::vec4(light.color * light.intensity, key ? 1.0f : 0.0f);
     }
     u.lightCount = glm::ivec4(count, 0, 0, 0);
@@ -82,7 +83,7 @@ void Renderer::build_frame(FrameGraph& graph, const Camera& camera, uint32_t wid
 
     shadow_->add(graph, *frame_);
     forward_->add(graph, *frame_);
-    skin_->add(graph, *frame_);      // every skin surface in turn, sharing one set of targets
+    skin_->add(graph, *frame_);  // every skin surface in turn, sharing one set of targets
     boa_->add(graph, *frame_);
     crystal_->add(graph, *frame_);
     sky_->add(graph, *frame_);

@@ -23,8 +23,8 @@ Buffer::Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, bo
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(context.device(), raw, &req);
     const VkMemoryPropertyFlags props = hostVisible
-        ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-        : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+                                            ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                                            : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
     allocation_ = allocator_->allocate(req, props);
     if (hostVisible && !allocation_.mapped) throw std::runtime_error("no host-visible memory for a buffer");
     VK_CHECK(vkBindBufferMemory(context.device(), raw, allocation_.memory, allocation_.offset));
@@ -75,22 +75,22 @@ VkImageAspectFlags aspect_of(VkFormat format)
 uint32_t bytes_per_texel(VkFormat format)
 {
     switch (format) {
-        case VK_FORMAT_R8_UNORM: return 1;
-        case VK_FORMAT_R16_UNORM:
-        case VK_FORMAT_R16_SFLOAT:
-        case VK_FORMAT_D16_UNORM: return 2;
-        case VK_FORMAT_R8G8B8A8_UNORM:
-        case VK_FORMAT_R8G8B8A8_SRGB:
-        case VK_FORMAT_B8G8R8A8_UNORM:
-        case VK_FORMAT_B8G8R8A8_SRGB:
-        case VK_FORMAT_R16G16_SFLOAT:
-        case VK_FORMAT_R32_SFLOAT:
-        case VK_FORMAT_D32_SFLOAT:
-        case VK_FORMAT_B10G11R11_UFLOAT_PACK32: return 4;
-        case VK_FORMAT_R16G16B16A16_SFLOAT:
-        case VK_FORMAT_R32G32_SFLOAT: return 8;
-        case VK_FORMAT_R32G32B32A32_SFLOAT: return 16;
-        default: throw std::logic_error("bytes_per_texel: unsupported format " + std::to_string(format));
+    case VK_FORMAT_R8_UNORM: return 1;
+    case VK_FORMAT_R16_UNORM:
+    case VK_FORMAT_R16_SFLOAT:
+    case VK_FORMAT_D16_UNORM: return 2;
+    case VK_FORMAT_R8G8B8A8_UNORM:
+    case VK_FORMAT_R8G8B8A8_SRGB:
+    case VK_FORMAT_B8G8R8A8_UNORM:
+    case VK_FORMAT_B8G8R8A8_SRGB:
+    case VK_FORMAT_R16G16_SFLOAT:
+    case VK_FORMAT_R32_SFLOAT:
+    case VK_FORMAT_D32_SFLOAT:
+    case VK_FORMAT_B10G11R11_UFLOAT_PACK32: return 4;
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+    case VK_FORMAT_R32G32_SFLOAT: return 8;
+    case VK_FORMAT_R32G32B32A32_SFLOAT: return 16;
+    default: throw std::logic_error("bytes_per_texel: unsupported format " + std::to_string(format));
     }
 }
 
@@ -118,8 +118,8 @@ Image::Image(Context& context, const ImageDesc& desc, const std::string& name)
 
     VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     viewInfo.image = raw;
-    viewInfo.viewType = desc.cube ? VK_IMAGE_VIEW_TYPE_CUBE
-                                  : (desc.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D);
+    viewInfo.viewType =
+        desc.cube ? VK_IMAGE_VIEW_TYPE_CUBE : (desc.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D);
     viewInfo.format = desc.format;
     viewInfo.subresourceRange = {aspect_of(desc.format), 0, desc.mipLevels, 0, desc.layers};
     VkImageView view;
@@ -136,8 +136,8 @@ Image::~Image()
 
 Image::Image(Image&& other) noexcept
     : allocator_(std::exchange(other.allocator_, nullptr)), image_(std::move(other.image_)),
-      view_(std::move(other.view_)), allocation_(std::exchange(other.allocation_, Allocation{})),
-      desc_(other.desc_), name_(std::move(other.name_))
+      view_(std::move(other.view_)), allocation_(std::exchange(other.allocation_, Allocation{})), desc_(other.desc_),
+      name_(std::move(other.name_))
 {
 }
 
@@ -181,31 +181,31 @@ std::vector<uint8_t> encode_pixels(const ImageData& image, VkFormat format)
     };
     for (size_t i = 0; i < count; ++i) {
         switch (format) {
-            case VK_FORMAT_R8G8B8A8_UNORM:
-            case VK_FORMAT_R8G8B8A8_SRGB:
-                for (int c = 0; c < 4; ++c) {
-                    float v = channel(i, c);
-                    if (format == VK_FORMAT_R8G8B8A8_SRGB && c < 3) v = to_srgb(v);
-                    out[i * 4 + c] = static_cast<uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
-                }
-                break;
-            case VK_FORMAT_R16_UNORM: {
-                const uint16_t v = static_cast<uint16_t>(std::lround(std::clamp(channel(i, 0), 0.0f, 1.0f) * 65535.0f));
-                std::memcpy(&out[i * 2], &v, 2);
-                break;
+        case VK_FORMAT_R8G8B8A8_UNORM:
+        case VK_FORMAT_R8G8B8A8_SRGB:
+            for (int c = 0; c < 4; ++c) {
+                float v = channel(i, c);
+                if (format == VK_FORMAT_R8G8B8A8_SRGB && c < 3) v = to_srgb(v);
+                out[i * 4 + c] = static_cast<uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
             }
-            case VK_FORMAT_R32_SFLOAT: {
-                const float v = channel(i, 0);
-                std::memcpy(&out[i * 4], &v, 4);
-                break;
+            break;
+        case VK_FORMAT_R16_UNORM: {
+            const uint16_t v = static_cast<uint16_t>(std::lround(std::clamp(channel(i, 0), 0.0f, 1.0f) * 65535.0f));
+            std::memcpy(&out[i * 2], &v, 2);
+            break;
+        }
+        case VK_FORMAT_R32_SFLOAT: {
+            const float v = channel(i, 0);
+            std::memcpy(&out[i * 4], &v, 4);
+            break;
+        }
+        case VK_FORMAT_R16G16B16A16_SFLOAT:
+            for (int c = 0; c < 4; ++c) {
+                const uint16_t h = glm::packHalf1x16(channel(i, c));
+                std::memcpy(&out[i * 8 + c * 2], &h, 2);
             }
-            case VK_FORMAT_R16G16B16A16_SFLOAT:
-                for (int c = 0; c < 4; ++c) {
-                    const uint16_t h = glm::packHalf1x16(channel(i, c));
-                    std::memcpy(&out[i * 8 + c * 2], &h, 2);
-                }
-                break;
-            default: throw std::logic_error("upload_texture: unsupported format");
+            break;
+        default: throw std::logic_error("upload_texture: unsupported format");
         }
     }
     return out;
@@ -279,7 +279,8 @@ void record_upload(VkCommandBuffer cmd, const Image& image, VkBuffer staging, Vk
 
 Image upload_texture(Context& context, const ImageData& pixels, VkFormat format, bool mipmapped)
 {
-    if (pixels.width <= 0 || pixels.height <= 0 || pixels.pixels.size() != size_t(pixels.width) * pixels.height * pixels.channels)
+    if (pixels.width <= 0 || pixels.height <= 0 ||
+        pixels.pixels.size() != size_t(pixels.width) * pixels.height * pixels.channels)
         throw std::logic_error("upload_texture: inconsistent image '" + pixels.name + "'");
     ImageDesc desc;
     desc.format = format;
@@ -301,7 +302,8 @@ Image upload_cube(Context& context, const std::array<const ImageData*, 6>& faces
     std::vector<uint8_t> bytes;
     for (const ImageData* face : faces) {
         if (face->width != size || face->height != size)
-            throw InputError(face->name + ": cube map faces must be square and of one size (" + std::to_string(size) + ")");
+            throw InputError(face->name + ": cube map faces must be square and of one size (" + std::to_string(size) +
+                             ")");
         const std::vector<uint8_t> faceBytes = encode_pixels(*face, VK_FORMAT_R16G16B16A16_SFLOAT);
         bytes.insert(bytes.end(), faceBytes.begin(), faceBytes.end());
     }
@@ -323,7 +325,8 @@ SamplerHandle create_sampler(Context& context, SamplerKind kind)
 {
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     info.magFilter = info.minFilter = kind == SamplerKind::NearestClamp ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
-    info.mipmapMode = kind == SamplerKind::NearestClamp ? VK_SAMPLER_MIPMAP_MODE_NEAREST : VK_SAMPLER_MIPMAP_MODE_LINEAR;
+    info.mipmapMode =
+        kind == SamplerKind::NearestClamp ? VK_SAMPLER_MIPMAP_MODE_NEAREST : VK_SAMPLER_MIPMAP_MODE_LINEAR;
     const bool repeat = kind == SamplerKind::LinearRepeat || kind == SamplerKind::TrilinearAnisoRepeat;
     info.addressModeU = info.addressModeV = info.addressModeW =
         repeat ? VK_SAMPLER_ADDRESS_MODE_REPEAT : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;

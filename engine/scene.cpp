@@ -21,16 +21,24 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
-std::string at(const std::string& path, size_t i) { return path + "[" + std::to_string(i) + "]"; }
+std::string join(const std::string& path, const std::string& key)
+{
+    return path.empty() ? key : path + "." + key;
+}
+std::string at(const std::string& path, size_t i)
+{
+    return path + "[" + std::to_string(i) + "]";
+}
 
-std::string list(const std::vector<std::string>& items) {
+std::string list(const std::vector<std::string>& items)
+{
     std::string out;
     for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
     return out;
 }
 
-bool is_gltf_file(const fs::path& file) {
+bool is_gltf_file(const fs::path& file)
+{
     std::string ext = file.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     return ext == ".gltf" || ext == ".glb";
@@ -40,7 +48,8 @@ class SceneParser {
 public:
     explicit SceneParser(fs::path file) : file_(std::move(file)), dir_(file_.parent_path()) {}
 
-    Scene parse(const std::string& text) {
+    Scene parse(const std::string& text)
+    {
         Scene scene;
         scene.file = file_;
         const json root = parse_json(text);
@@ -72,11 +81,13 @@ public:
 private:
     // --- errors and JSON access ------------------------------------------------------------
 
-    [[noreturn]] void fail(const std::string& path, const std::string& why) const {
+    [[noreturn]] void fail(const std::string& path, const std::string& why) const
+    {
         throw InputError(file_.string() + ": " + (path.empty() ? "" : path + ": ") + why);
     }
 
-    json parse_json(const std::string& text) const {
+    json parse_json(const std::string& text) const
+    {
         try {
             return json::parse(text, nullptr, true, /*ignore_comments=*/true);
         } catch (const json::parse_error& e) {
@@ -94,14 +105,16 @@ private:
     }
 
     // Checks that `j` is an object holding only `allowed` keys.
-    void keys(const json& j, const std::string& path, const std::vector<std::string>& allowed) const {
+    void keys(const json& j, const std::string& path, const std::vector<std::string>& allowed) const
+    {
         if (!j.is_object()) fail(path, std::string("expected an object, got ") + j.type_name());
         for (const auto& [key, value] : j.items())
             if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
                 fail(join(path, key), "unknown key (expected one of: " + list(allowed) + ")");
     }
 
-    const json* find(const json& j, const std::string& key, const std::string& path, bool required) const {
+    const json* find(const json& j, const std::string& key, const std::string& path, bool required) const
+    {
         auto it = j.find(key);
         if (it == j.end()) {
             if (required) fail(join(path, key), "missing required key");
@@ -110,7 +123,8 @@ private:
         return &*it;
     }
 
-    const json& array(const json& j, const std::string& key, const std::string& path, bool required) const {
+    const json& array(const json& j, const std::string& key, const std::string& path, bool required) const
+    {
         static const json empty = json::array();
         const json* v = find(j, key, path, required);
         if (!v) return empty;
@@ -119,40 +133,49 @@ private:
     }
 
     double number(const json& j, const std::string& key, const std::string& path, std::optional<double> fallback,
-                  double lo = -1e30, double hi = 1e30) const {
+                  double lo = -1e30, double hi = 1e30) const
+    {
         const json* v = find(j, key, path, !fallback);
         if (!v) return *fallback;
         if (!v->is_number()) fail(join(path, key), std::string("expected a number, got ") + v->type_name());
         double x = v->get<double>();
-        if (!(x >= lo && x <= hi)) fail(join(path, key), "value " + v->dump() + " out of range [" + json(lo).dump() + ", " + json(hi).dump() + "]");
+        if (!(x >= lo && x <= hi))
+            fail(join(path, key),
+                 "value " + v->dump() + " out of range [" + json(lo).dump() + ", " + json(hi).dump() + "]");
         return x;
     }
 
     glm::vec3 vec3(const json& j, const std::string& key, const std::string& path, std::optional<glm::vec3> fallback,
-                   float lo = -1e30f) const {
+                   float lo = -1e30f) const
+    {
         const json* v = find(j, key, path, !fallback);
         if (!v) return *fallback;
-        if (!v->is_array() || v->size() != 3 || !std::all_of(v->begin(), v->end(), [](const json& e) { return e.is_number(); }))
+        if (!v->is_array() || v->size() != 3 ||
+            !std::all_of(v->begin(), v->end(), [](const json& e) { return e.is_number(); }))
             fail(join(path, key), "expected an array of 3 numbers, got " + v->dump());
         glm::vec3 r((*v)[0].get<float>(), (*v)[1].get<float>(), (*v)[2].get<float>());
         if (r.x < lo || r.y < lo || r.z < lo) fail(join(path, key), "components must be >= " + json(lo).dump());
         return r;
     }
 
-    glm::vec3 direction(const json& j, const std::string& key, const std::string& path, std::optional<glm::vec3> fallback) const {
+    glm::vec3 direction(const json& j, const std::string& key, const std::string& path,
+                        std::optional<glm::vec3> fallback) const
+    {
         glm::vec3 d = vec3(j, key, path, fallback);
         if (glm::length(d) < 1e-8f) fail(join(path, key), "direction must not be zero");
         return glm::normalize(d);
     }
 
-    bool boolean(const json& j, const std::string& key, const std::string& path, bool fallback) const {
+    bool boolean(const json& j, const std::string& key, const std::string& path, bool fallback) const
+    {
         const json* v = find(j, key, path, false);
         if (!v) return fallback;
         if (!v->is_boolean()) fail(join(path, key), std::string("expected true or false, got ") + v->type_name());
         return v->get<bool>();
     }
 
-    std::string string(const json& j, const std::string& key, const std::string& path) const {
+    std::string string(const json& j, const std::string& key, const std::string& path) const
+    {
         const json* v = find(j, key, path, true);
         if (!v->is_string()) fail(join(path, key), std::string("expected a string, got ") + v->type_name());
         if (v->get<std::string>().empty()) fail(join(path, key), "must not be empty");
@@ -160,7 +183,8 @@ private:
     }
 
     std::string choice(const json& j, const std::string& key, const std::string& path, const std::string& what,
-                       const std::vector<std::string>& allowed) const {
+                       const std::vector<std::string>& allowed) const
+    {
         std::string s = string(j, key, path);
         if (std::find(allowed.begin(), allowed.end(), s) == allowed.end())
             fail(join(path, key), "unknown " + what + " '" + s + "' (expected " + list(allowed) + ")");
@@ -168,7 +192,8 @@ private:
     }
 
     // A path relative to the scene file's directory that must name an existing file.
-    fs::path existing_file(const json& j, const std::string& key, const std::string& path) const {
+    fs::path existing_file(const json& j, const std::string& key, const std::string& path) const
+    {
         fs::path p = dir_ / string(j, key, path);
         std::error_code ec;
         if (!fs::is_regular_file(p, ec)) fail(join(path, key), "file not found: " + p.string());
@@ -177,7 +202,8 @@ private:
 
     // --- sections ----------------------------------------------------------------------------
 
-    Shot shot(const json& j, const std::string& path) const {
+    Shot shot(const json& j, const std::string& path) const
+    {
         keys(j, path, {"name", "position", "target", "fov", "skinDetailScale"});
         Shot s;
         s.name = string(j, "name", path);
@@ -187,13 +213,15 @@ private:
         s.fovYDegrees = float(number(j, "fov", path, 40.0, 1e-3, 179.0));
         if (j.contains("skinDetailScale")) {
             double k = number(j, "skinDetailScale", path, std::nullopt);
-            if (!(k > 0.0 && k <= 1.0)) fail(join(path, "skinDetailScale"), "must be in (0, 1], got " + j["skinDetailScale"].dump());
+            if (!(k > 0.0 && k <= 1.0))
+                fail(join(path, "skinDetailScale"), "must be in (0, 1], got " + j["skinDetailScale"].dump());
             s.skinDetailScale = float(k);
         }
         return s;
     }
 
-    Light light(const json& j, const std::string& path) const {
+    Light light(const json& j, const std::string& path) const
+    {
         if (!j.is_object()) fail(path, std::string("expected an object, got ") + j.type_name());
         Light l;
         const std::string type = choice(j, "type", path, "light type", {"directional", "spot"});
@@ -212,7 +240,8 @@ private:
         return l;
     }
 
-    Environment environment(const json& j, const std::string& path) {
+    Environment environment(const json& j, const std::string& path)
+    {
         if (!j.is_object()) fail(path, std::string("expected an object, got ") + j.type_name());
         Environment e;
         const std::string type = choice(j, "type", path, "environment type", {"sky", "cube", "equirect"});
@@ -227,7 +256,9 @@ private:
             keys(j, path, {"type", "faces", "intensity"});
             e.kind = EnvironmentKind::CubeFaces;
             const json& faces = array(j, "faces", path, true);
-            if (faces.size() != 6) fail(join(path, "faces"), "expected 6 images (+X, -X, +Y, -Y, +Z, -Z), got " + std::to_string(faces.size()));
+            if (faces.size() != 6)
+                fail(join(path, "faces"),
+                     "expected 6 images (+X, -X, +Y, -Y, +Z, -Z), got " + std::to_string(faces.size()));
             for (size_t i = 0; i < 6; ++i) e.faces[i] = image_file(faces[i], at(join(path, "faces"), i), true);
         } else {
             keys(j, path, {"type", "image", "intensity"});
@@ -238,10 +269,12 @@ private:
         return e;
     }
 
-    std::vector<Object> object(const json& j, const std::string& path) {
+    std::vector<Object> object(const json& j, const std::string& path)
+    {
         keys(j, path, {"name", "mesh", "transform", "castsShadow", "material"});
         const std::string name = string(j, "name", path);
-        const glm::mat4 transform = j.contains("transform") ? parse_transform(j["transform"], join(path, "transform")) : glm::mat4(1.0f);
+        const glm::mat4 transform =
+            j.contains("transform") ? parse_transform(j["transform"], join(path, "transform")) : glm::mat4(1.0f);
         const bool castsShadow = boolean(j, "castsShadow", path, true);
         const std::string meshPath = join(path, "mesh");
         const json& mesh = *find(j, "mesh", path, true);
@@ -249,7 +282,8 @@ private:
 
         std::vector<Object> objects;
         if (mesh.contains("gltf")) {
-            if (mesh.contains("generator") || mesh.contains("params")) fail(meshPath, "give either 'gltf' or 'generator' (with optional 'params'), not both");
+            if (mesh.contains("generator") || mesh.contains("params"))
+                fail(meshPath, "give either 'gltf' or 'generator' (with optional 'params'), not both");
             const fs::path file = existing_file(mesh, "gltf", meshPath);
             auto& cached = gltfs_[file.string()];
             if (cached.empty()) cached = nested(join(meshPath, "gltf"), [&] { return load_gltf(file); });
@@ -277,13 +311,15 @@ private:
     }
 
     // T * Rz * Ry * Rx * S: scaled, rotated about X, then Y, then Z (degrees), then translated.
-    glm::mat4 parse_transform(const json& j, const std::string& path) const {
+    glm::mat4 parse_transform(const json& j, const std::string& path) const
+    {
         keys(j, path, {"translation", "rotation", "scale"});
         const glm::vec3 t = vec3(j, "translation", path, glm::vec3(0.0f));
         const glm::vec3 r = glm::radians(vec3(j, "rotation", path, glm::vec3(0.0f)));
         glm::vec3 s(1.0f);
         if (j.contains("scale")) {
-            s = j["scale"].is_number() ? glm::vec3(float(number(j, "scale", path, std::nullopt))) : vec3(j, "scale", path, std::nullopt);
+            s = j["scale"].is_number() ? glm::vec3(float(number(j, "scale", path, std::nullopt)))
+                                       : vec3(j, "scale", path, std::nullopt);
             if (std::abs(s.x * s.y * s.z) < 1e-12f) fail(join(path, "scale"), "must not be zero");
         }
         glm::mat4 m = glm::translate(glm::mat4(1.0f), t);
@@ -294,20 +330,25 @@ private:
     }
 
     // `base` is the glTF's material (or the default); the scene's keys override it.
-    Material material(const json& j, const std::string& path, Material base) {
+    Material material(const json& j, const std::string& path, Material base)
+    {
         if (!j.is_object()) fail(path, std::string("expected an object, got ") + j.type_name());
-        static const std::vector<std::string> common = {"type", "baseColor", "roughness", "specular",
-                                                        "baseColorTexture", "normalTexture", "displacement"};
+        static const std::vector<std::string> common = {
+            "type", "baseColor", "roughness", "specular", "baseColorTexture", "normalTexture", "displacement"};
         Material m = std::move(base);
         const std::string type = choice(j, "type", path, "material type", {"standard", "skin", "boa", "crystal"});
-        m.type = type == "skin" ? MaterialType::Skin : type == "boa" ? MaterialType::Boa
-               : type == "crystal" ? MaterialType::Crystal : MaterialType::Standard;
+        m.type = type == "skin"      ? MaterialType::Skin
+                 : type == "boa"     ? MaterialType::Boa
+                 : type == "crystal" ? MaterialType::Crystal
+                                     : MaterialType::Standard;
         if (m.type == MaterialType::Standard) keys(j, path, common);  // no technique parameters to carry
         m.baseColor = vec3(j, "baseColor", path, m.baseColor, 0.0f);
         m.roughness = float(number(j, "roughness", path, m.roughness, 0.0, 1.0));
         m.specular = float(number(j, "specular", path, m.specular, 0.0, 1.0));
-        if (j.contains("baseColorTexture")) m.baseColorTexture = texture(j["baseColorTexture"], join(path, "baseColorTexture"), true, false);
-        if (j.contains("normalTexture")) m.normalTexture = texture(j["normalTexture"], join(path, "normalTexture"), false, false);
+        if (j.contains("baseColorTexture"))
+            m.baseColorTexture = texture(j["baseColorTexture"], join(path, "baseColorTexture"), true, false);
+        if (j.contains("normalTexture"))
+            m.normalTexture = texture(j["normalTexture"], join(path, "normalTexture"), false, false);
         if (j.contains("displacement")) {
             const json& list = array(j, "displacement", path, true);
             m.displacementTextures.clear();
@@ -322,7 +363,8 @@ private:
     }
 
     // A file name (relative to the scene) or {"generator": name, "params": {...}}.
-    std::shared_ptr<ImageData> texture(const json& j, const std::string& path, bool srgb, bool oneChannel) {
+    std::shared_ptr<ImageData> texture(const json& j, const std::string& path, bool srgb, bool oneChannel)
+    {
         std::shared_ptr<ImageData> image;
         std::string key;
         if (j.is_string()) {
@@ -345,12 +387,14 @@ private:
             single = std::make_shared<ImageData>(*image);
             single->channels = 1;
             single->pixels.resize(size_t(image->width) * size_t(image->height));
-            for (size_t i = 0; i < single->pixels.size(); ++i) single->pixels[i] = image->pixels[i * size_t(image->channels)];
+            for (size_t i = 0; i < single->pixels.size(); ++i)
+                single->pixels[i] = image->pixels[i * size_t(image->channels)];
         }
         return single;
     }
 
-    std::shared_ptr<ImageData> image_file(const json& j, const std::string& path, bool srgb) {
+    std::shared_ptr<ImageData> image_file(const json& j, const std::string& path, bool srgb)
+    {
         if (!j.is_string()) fail(path, std::string("expected a file name, got ") + j.type_name());
         const fs::path file = dir_ / j.get<std::string>();
         std::error_code ec;
@@ -362,7 +406,8 @@ private:
 
     // Runs a loader of another file; its error (which names that file) gets our key path in front.
     template <typename F>
-    auto nested(const std::string& path, F&& load) const -> decltype(load()) {
+    auto nested(const std::string& path, F&& load) const -> decltype(load())
+    {
         try {
             return load();
         } catch (const InputError& e) {
@@ -378,7 +423,8 @@ private:
 };
 
 // A glTF file on its own: framed by one shot, lit by a key light from the upper front left.
-Scene scene_from_gltf(const fs::path& file) {
+Scene scene_from_gltf(const fs::path& file)
+{
     Scene scene;
     scene.file = file;
     scene.objects = load_gltf(file);
@@ -414,9 +460,13 @@ Scene scene_from_gltf(const fs::path& file) {
 
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::filesystem::path& file) { return SceneParser(file).parse(text); }
+Scene parse_scene(const std::string& text, const std::filesystem::path& file)
+{
+    return SceneParser(file).parse(text);
+}
 
-Scene load_scene(const std::filesystem::path& file) {
+Scene load_scene(const std::filesystem::path& file)
+{
     if (is_gltf_file(file)) return scene_from_gltf(file);
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) throw InputError(file.string() + ": scene file not found");
@@ -427,7 +477,8 @@ Scene load_scene(const std::filesystem::path& file) {
     return parse_scene(text.str(), file);
 }
 
-size_t find_shot(const Scene& scene, const std::string& nameOrIndex) {
+size_t find_shot(const Scene& scene, const std::string& nameOrIndex)
+{
     for (size_t i = 0; i < scene.shots.size(); ++i)
         if (scene.shots[i].name == nameOrIndex) return i;
     if (!nameOrIndex.empty() && nameOrIndex.size() < 10 &&
@@ -441,12 +492,14 @@ size_t find_shot(const Scene& scene, const std::string& nameOrIndex) {
                      "; or an index 0.." + std::to_string(scene.shots.empty() ? 0 : scene.shots.size() - 1) + ")");
 }
 
-Sphere world_bounding_sphere(const Object& object) {
+Sphere world_bounding_sphere(const Object& object)
+{
     if (!object.mesh) return {glm::vec3(object.transform[3]), 0.0f};
     const glm::vec3 centre = 0.5f * (object.mesh->boundsMin + object.mesh->boundsMax);
     const float halfDiagonal = 0.5f * glm::length(object.mesh->boundsMax - object.mesh->boundsMin);
-    const float scale = std::max({glm::length(glm::vec3(object.transform[0])), glm::length(glm::vec3(object.transform[1])),
-                                  glm::length(glm::vec3(object.transform[2]))});
+    const float scale =
+        std::max({glm::length(glm::vec3(object.transform[0])), glm::length(glm::vec3(object.transform[1])),
+                  glm::length(glm::vec3(object.transform[2]))});
     return {glm::vec3(object.transform * glm::vec4(centre, 1.0f)), halfDiagonal * scale};
 }
 

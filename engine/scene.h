@@ -50,10 +50,10 @@ enum class MaterialType { Standard, Skin, Boa, Crystal };
 struct Material {
     MaterialType type = MaterialType::Standard;
     glm::vec3 baseColor{0.8f};
-    float roughness = 0.5f;        // standard: Blinn-Phong-ish lobe width in [0.05, 1]
-    float specular = 0.04f;        // standard: F0
-    std::shared_ptr<ImageData> baseColorTexture;   // may be null
-    std::shared_ptr<ImageData> normalTexture;      // tangent-space, may be null
+    float roughness = 0.5f;                                        // standard: Blinn-Phong-ish lobe width in [0.05, 1]
+    float specular = 0.04f;                                        // standard: F0
+    std::shared_ptr<ImageData> baseColorTexture;                   // may be null
+    std::shared_ptr<ImageData> normalTexture;                      // tangent-space, may be null
     std::vector<std::shared_ptr<ImageData>> displacementTextures;  // one channel each, may be empty
     // Technique parameters (skin, boa, crystal) exactly as written in the scene file's "material"
     // object; each technique reads and validates its own keys.
@@ -80,8 +80,8 @@ enum class LightType { Directional, Spot };
 
 struct Light {
     LightType type = LightType::Directional;
-    glm::vec3 position{0.0f, 5.0f, 5.0f};   // spot only
-    glm::vec3 direction{0.0f, -1.0f, -1.0f}; // direction the light travels, normalized
+    glm::vec3 position{0.0f, 5.0f, 5.0f};     // spot only
+    glm::vec3 direction{0.0f, -1.0f, -1.0f};  // direction the light travels, normalized
     glm::vec3 color{1.0f};
     float intensity = 3.0f;
     float coneDegrees = 30.0f;  // spot: half-angle

@@ -46,8 +46,9 @@ float param(const Scene& scene, const Object& object, const char* key, float fal
     const nlohmann::json& v = params[key];
     const bool ok = v.is_number() && (openLo ? v.get<double>() > lo : v.get<double>() >= lo) && v.get<double>() <= hi;
     if (!ok)
-        throw InputError(scene.file.string() + ": object '" + object.name + "': material." + key + ": expected a number in " +
-                         (openLo ? "(" : "[") + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + v.dump());
+        throw InputError(scene.file.string() + ": object '" + object.name + "': material." + key +
+                         ": expected a number in " + (openLo ? "(" : "[") + std::to_string(lo) + ", " +
+                         std::to_string(hi) + "], got " + v.dump());
     return v.get<float>();
 }
 

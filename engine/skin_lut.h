@@ -14,8 +14,8 @@ namespace medusa {
 // The six-Gaussian profile: variance in mm^2 and RGB weight of each (each channel sums to 1).
 constexpr std::array<float, 6> kSkinVariances = {0.0064f, 0.0484f, 0.187f, 0.567f, 1.99f, 7.41f};
 constexpr std::array<glm::vec3, 6> kSkinWeights = {glm::vec3(0.233f, 0.455f, 0.649f), glm::vec3(0.100f, 0.336f, 0.344f),
-                                                   glm::vec3(0.118f, 0.198f, 0.0f),     glm::vec3(0.113f, 0.007f, 0.007f),
-                                                   glm::vec3(0.358f, 0.004f, 0.0f),     glm::vec3(0.078f, 0.0f, 0.0f)};
+                                                   glm::vec3(0.118f, 0.198f, 0.0f),   glm::vec3(0.113f, 0.007f, 0.007f),
+                                                   glm::vec3(0.358f, 0.004f, 0.0f),   glm::vec3(0.078f, 0.0f, 0.0f)};
 constexpr float kSkinF0 = 0.028f;  // Schlick F0 of skin (index 1.4)
 
 // Variance (mm^2) of blur step i: the first from the irradiance, then v_i - v_(i-1).
@@ -55,6 +55,6 @@ double skin_rhod(double cosV, double m);
 // Table ranges: x = cosine in [0, 1], y = m in [kLutMinRoughness, 1]; texel centres at the ends.
 constexpr float kLutMinRoughness = 0.05f;
 ImageData beckmann_table(int width = 256, int height = 32);  // one channel, P(N.H, m)
-ImageData rhod_table(int size = 32);                          // one channel, rhodTex(cos, m)
+ImageData rhod_table(int size = 32);                         // one channel, rhodTex(cos, m)
 
 }  // namespace medusa

@@ -7,7 +7,7 @@ namespace medusa {
 const char* result_name(VkResult result)
 {
     switch (result) {
-#define MEDUSA_RESULT(r) \
+#define MEDUSA_RESULT(r)                                                                                               \
     case r: return #r;
         MEDUSA_RESULT(VK_SUCCESS)
         MEDUSA_RESULT(VK_NOT_READY)
@@ -39,7 +39,7 @@ const char* result_name(VkResult result)
         MEDUSA_RESULT(VK_ERROR_OUT_OF_DATE_KHR)
         MEDUSA_RESULT(VK_ERROR_VALIDATION_FAILED_EXT)
 #undef MEDUSA_RESULT
-        default: return "VK_RESULT_UNKNOWN";
+    default: return "VK_RESULT_UNKNOWN";
     }
 }
 

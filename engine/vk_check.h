@@ -19,9 +19,8 @@ const char* result_name(VkResult result);
 
 }  // namespace medusa
 
-#define VK_CHECK(call)                                                         \
-    do {                                                                       \
-        VkResult vk_check_result_ = (call);                                    \
-        if (vk_check_result_ != VK_SUCCESS)                                    \
-            ::medusa::throw_vk_error(vk_check_result_, #call, __FILE__, __LINE__); \
+#define VK_CHECK(call)                                                                                                 \
+    do {                                                                                                               \
+        VkResult vk_check_result_ = (call);                                                                            \
+        if (vk_check_result_ != VK_SUCCESS) ::medusa::throw_vk_error(vk_check_result_, #call, __FILE__, __LINE__);     \
     } while (0)

@@ -7,8 +7,8 @@ namespace medusa {
 
 namespace {
 
-const std::vector<std::string> kBoaKeys = {"gratingSpacingNm", "roughness", "orders", "diffractionStrength",
-                                           "bumpHeight", "uvScale"};
+const std::vector<std::string> kBoaKeys = {"gratingSpacingNm",    "roughness",  "orders",
+                                           "diffractionStrength", "bumpHeight", "uvScale"};
 
 std::string where(const Scene& scene, const Object& object, const std::string& key)
 {
@@ -28,7 +28,8 @@ double number(const Scene& scene, const Object& object, const std::string& key, 
 
 PipelineLayoutHandle boa_layout(Context& context, const GpuScene& scene, VkDescriptorSetLayout bumpLayout)
 {
-    return create_pipeline_layout(context, {scene.frame_layout(), scene.material_layout(), bumpLayout}, sizeof(BoaPush));
+    return create_pipeline_layout(context, {scene.frame_layout(), scene.material_layout(), bumpLayout},
+                                  sizeof(BoaPush));
 }
 
 }  // namespace
@@ -37,8 +38,9 @@ BoaPush boa_parameters(const Scene& scene, const Object& object)
 {
     for (const auto& [key, value] : object.material.params.items())
         if (std::find(kBoaKeys.begin(), kBoaKeys.end(), key) == kBoaKeys.end())
-            throw InputError(where(scene, object, key) + ": unknown boa parameter (expected gratingSpacingNm, roughness, "
-                                                         "orders, diffractionStrength, bumpHeight, uvScale)");
+            throw InputError(where(scene, object, key) +
+                             ": unknown boa parameter (expected gratingSpacingNm, roughness, "
+                             "orders, diffractionStrength, bumpHeight, uvScale)");
     BoaPush p;
     p.spacingNm = float(number(scene, object, "gratingSpacingNm", 1600.0, 200.0, 20000.0));
     const double orders = number(scene, object, "orders", 3.0, 1.0, 16.0);
@@ -64,20 +66,19 @@ BoaPass::BoaPass(Context& context, FrameGraph& graph, const GpuScene& scene)
 void BoaPass::add(FrameGraph& graph, const FrameView& frame)
 {
     if (params_.empty()) return;
-    add_scene_pass(graph, frame, "boa")
-        .record([this, &frame](PassContext& ctx) {
-            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
-            const VkDescriptorSet set = frame.scene.frame_set(ctx, frame.shadowMap);
-            vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set, 0, nullptr);
-            for (const auto& [object, params] : params_) {
-                BoaPush push = params;
-                push.bumpForm = int32_t(frame.options.bumpForm);
-                vkCmdPushConstants(ctx.cmd, layout_, VK_SHADER_STAGE_ALL, 0, sizeof push, &push);
-                const VkDescriptorSet bumpSet = bumpSets_->set(*object);
-                vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 2, 1, &bumpSet, 0, nullptr);
-                frame.scene.draw(ctx.cmd, *object, layout_);
-            }
-        });
+    add_scene_pass(graph, frame, "boa").record([this, &frame](PassContext& ctx) {
+        vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+        const VkDescriptorSet set = frame.scene.frame_set(ctx, frame.shadowMap);
+        vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set, 0, nullptr);
+        for (const auto& [object, params] : params_) {
+            BoaPush push = params;
+            push.bumpForm = int32_t(frame.options.bumpForm);
+            vkCmdPushConstants(ctx.cmd, layout_, VK_SHADER_STAGE_ALL, 0, sizeof push, &push);
+            const VkDescriptorSet bumpSet = bumpSets_->set(*object);
+            vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 2, 1, &bumpSet, 0, nullptr);
+            frame.scene.draw(ctx.cmd, *object, layout_);
+        }
+    });
 }
 
 BoaProbe::BoaProbe(Context& context, FrameGraph& graph)

@@ -49,7 +49,8 @@ public:
             if (!e.is_number()) fail(key, "expected [r, g, b] numbers");
             const double v = e.get<double>();
             if (!std::isfinite(v) || v < lo || v > hi)
-                fail(key, "component " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+                fail(key, "component " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " +
+                              std::to_string(hi) + "]");
             out[c] = float(v);
         }
         return out;
@@ -64,8 +65,8 @@ private:
 
 CrystalParams crystal_params(const Object& object, const std::string& where)
 {
-    static const std::vector<std::string> known = {"ior", "absorption", "attenuationColor", "attenuationDistance",
-                                                   "bounces", "facetSize", "sphereRadius", "roughness"};
+    static const std::vector<std::string> known = {"ior",     "absorption", "attenuationColor", "attenuationDistance",
+                                                   "bounces", "facetSize",  "sphereRadius",     "roughness"};
     const ParamReader r(object, where);
     for (const auto& [key, value] : object.material.params.items())
         if (std::find(known.begin(), known.end(), key) == known.end()) r.fail(key, "unknown key");
@@ -79,7 +80,8 @@ CrystalParams crystal_params(const Object& object, const std::string& where)
         if (!b->is_number_integer()) r.fail("bounces", "expected an integer");
         const auto n = b->get<long long>();
         if (n < 0 || n > CrystalParams::kMaxSegments)
-            r.fail("bounces", std::to_string(n) + " is outside [0, " + std::to_string(CrystalParams::kMaxSegments) + "]");
+            r.fail("bounces",
+                   std::to_string(n) + " is outside [0, " + std::to_string(CrystalParams::kMaxSegments) + "]");
         p.segments = int(n);
     }
     const bool volume = r.find("attenuationColor") || r.find("attenuationDistance");
@@ -126,21 +128,20 @@ CrystalPass::CrystalPass(Context& context, FrameGraph& graph, const GpuScene& sc
 void CrystalPass::add(FrameGraph& graph, const FrameView& frame)
 {
     if (items_.empty()) return;
-    add_scene_pass(graph, frame, "crystal")
-        .record([this, &frame](PassContext& ctx) {
-            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
-            const VkDescriptorSet set = frame.scene.frame_set(ctx, frame.shadowMap);
-            vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set, 0, nullptr);
-            for (const Item& item : items_) {
-                const float r4 = std::pow(item.params.roughness, 4.0f);
-                const CrystalPush push{glm::vec4(item.sphere.center, item.sphere.radius),
-                                       glm::vec4(item.params.absorption, item.params.ior),
-                                       glm::vec4(item.params.facetSize, float(item.params.segments),
-                                                 frame.options.exactFresnel ? 1.0f : 0.0f, 2.0f / r4 - 2.0f)};
-                vkCmdPushConstants(ctx.cmd, layout_, VK_SHADER_STAGE_ALL, 0, sizeof push, &push);
-                frame.scene.draw(ctx.cmd, *item.object, layout_);
-            }
-        });
+    add_scene_pass(graph, frame, "crystal").record([this, &frame](PassContext& ctx) {
+        vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+        const VkDescriptorSet set = frame.scene.frame_set(ctx, frame.shadowMap);
+        vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set, 0, nullptr);
+        for (const Item& item : items_) {
+            const float r4 = std::pow(item.params.roughness, 4.0f);
+            const CrystalPush push{glm::vec4(item.sphere.center, item.sphere.radius),
+                                   glm::vec4(item.params.absorption, item.params.ior),
+                                   glm::vec4(item.params.facetSize, float(item.params.segments),
+                                             frame.options.exactFresnel ? 1.0f : 0.0f, 2.0f / r4 - 2.0f)};
+            vkCmdPushConstants(ctx.cmd, layout_, VK_SHADER_STAGE_ALL, 0, sizeof push, &push);
+            frame.scene.draw(ctx.cmd, *item.object, layout_);
+        }
+    });
 }
 
 }  // namespace medusa

@@ -14,11 +14,11 @@ namespace medusa {
 // A crystal material's parameters, validated (see docs/crystal.md for the keys).
 struct CrystalParams {
     float ior = 1.5f;
-    glm::vec3 absorption{0.0f};        // per world unit, per channel
-    int segments = 6;                  // "bounces": internal segments traced, 0..kMaxSegments
-    float facetSize = 0.0f;            // 0 = smooth sphere normals inside
-    std::optional<float> sphereRadius; // overrides the radius computed from the mesh
-    float roughness = 0.1f;            // width of the lights' highlight
+    glm::vec3 absorption{0.0f};         // per world unit, per channel
+    int segments = 6;                   // "bounces": internal segments traced, 0..kMaxSegments
+    float facetSize = 0.0f;             // 0 = smooth sphere normals inside
+    std::optional<float> sphereRadius;  // overrides the radius computed from the mesh
+    float roughness = 0.1f;             // width of the lights' highlight
     static constexpr int kMaxSegments = 6;
 };
 

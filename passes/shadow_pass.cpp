@@ -16,7 +16,7 @@ ShadowPass::ShadowPass(Context& context, FrameGraph& graph, const GpuScene& scen
     desc.positionOnly = true;
     desc.cull = VK_CULL_MODE_NONE;  // the light's projection is not y-flipped, so winding flips
     desc.depthBias = true;
-    desc.depthClamp = true;         // casters in front of the near plane still cast
+    desc.depthClamp = true;  // casters in front of the near plane still cast
     pipeline_ = create_graphics_pipeline(context, desc);
 }
 
@@ -40,15 +40,13 @@ glm::mat4 ShadowPass::light_matrix(const Light& light, const Sphere& bounds, flo
 
 void ShadowPass::add(FrameGraph& graph, const FrameView& frame)
 {
-    graph.add_pass("shadow")
-        .depth(frame.shadowMap, LoadOp::Clear, 1.0f)
-        .record([this, &frame](PassContext& ctx) {
-            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
-            const VkDescriptorSet set = frame.scene.frame_set_without_shadow(ctx);
-            vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set, 0, nullptr);
-            for (const GpuObject& object : frame.scene.objects())
-                if (object.object->castsShadow) frame.scene.draw(ctx.cmd, object, layout_);
-        });
+    graph.add_pass("shadow").depth(frame.shadowMap, LoadOp::Clear, 1.0f).record([this, &frame](PassContext& ctx) {
+        vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+        const VkDescriptorSet set = frame.scene.frame_set_without_shadow(ctx);
+        vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set, 0, nullptr);
+        for (const GpuObject& object : frame.scene.objects())
+            if (object.object->castsShadow) frame.scene.draw(ctx.cmd, object, layout_);
+    });
 }
 
 }  // namespace medusa

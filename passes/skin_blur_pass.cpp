@@ -14,17 +14,20 @@ struct BlurPush {
 
 }  // namespace
 
-SkinBlurPass::SkinBlurPass(Context& context, FrameGraph& graph, const GpuScene& scene) : context_(context), scene_(scene)
+SkinBlurPass::SkinBlurPass(Context& context, FrameGraph& graph, const GpuScene& scene)
+    : context_(context), scene_(scene)
 {
     setLayout_ = create_set_layout(context, {sampler_binding(0), sampler_binding(1)});
     layout_ = create_pipeline_layout(context, {setLayout_}, sizeof(BlurPush));
     pipeline_ = create_graphics_pipeline(
-        context, fullscreen_pipeline_desc("skin_blur.frag", layout_,
-                                          graph.compatible_render_pass({VK_FORMAT_R16G16B16A16_SFLOAT}, VK_FORMAT_UNDEFINED)));
+        context,
+        fullscreen_pipeline_desc("skin_blur.frag", layout_,
+                                 graph.compatible_render_pass({VK_FORMAT_R16G16B16A16_SFLOAT}, VK_FORMAT_UNDEFINED)));
 }
 
-SkinBlurPass::Chain SkinBlurPass::add(FrameGraph& graph, ImageRef irradiance, ImageRef stretch, const std::string& surface,
-                                      float mmPerUnit, uint32_t size, uint32_t texels, KernelKind kind)
+SkinBlurPass::Chain SkinBlurPass::add(FrameGraph& graph, ImageRef irradiance, ImageRef stretch,
+                                      const std::string& surface, float mmPerUnit, uint32_t size, uint32_t texels,
+                                      KernelKind kind)
 {
     ImageDesc desc;
     desc.format = VK_FORMAT_R16G16B16A16_SFLOAT;
@@ -37,8 +40,8 @@ SkinBlurPass::Chain SkinBlurPass::add(FrameGraph& graph, ImageRef irradiance, Im
         const std::string step = std::to_string(i + 1);
         chain.blurs[i] = graph.create("skin/blur" + step + "/" + surface, desc);
         const float sigmaWorld = std::sqrt(skin_step_variance(i)) / mmPerUnit;
-        add_direction(graph, "skin-blur" + step + "-h/" + surface, source, stretch, chain.temp, {1.0f, 0.0f}, sigmaWorld,
-                      kernel, size, texels);
+        add_direction(graph, "skin-blur" + step + "-h/" + surface, source, stretch, chain.temp, {1.0f, 0.0f},
+                      sigmaWorld, kernel, size, texels);
         add_direction(graph, "skin-blur" + step + "-v/" + surface, chain.temp, stretch, chain.blurs[i], {0.0f, 1.0f},
                       sigmaWorld, kernel, size, texels);
         source = chain.blurs[i];

@@ -2,19 +2,21 @@
 
 namespace medusa {
 
-SkinCompositePass::SkinCompositePass(Context& context, FrameGraph& graph, const GpuScene& scene, const SkinShared& shared)
+SkinCompositePass::SkinCompositePass(Context& context, FrameGraph& graph, const GpuScene& scene,
+                                     const SkinShared& shared)
     : context_(context), scene_(scene), shared_(shared)
 {
     std::vector<VkDescriptorSetLayoutBinding> bindings;
     for (uint32_t b = 0; b < 10; ++b) bindings.push_back(sampler_binding(b));
     setLayout_ = create_set_layout(context, bindings);
-    layout_ = create_pipeline_layout(context, {scene.frame_layout(), scene.material_layout(), shared.bump.layout(), setLayout_},
-                                     sizeof(SkinPush));
+    layout_ = create_pipeline_layout(
+        context, {scene.frame_layout(), scene.material_layout(), shared.bump.layout(), setLayout_}, sizeof(SkinPush));
     pipeline_ = create_graphics_pipeline(context, scene_pipeline_desc(graph, "skin_composite.frag", layout_));
 }
 
-void SkinCompositePass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object, const std::string& surface,
-                            ImageRef facialShadow, const std::array<ImageRef, 6>& blurs, const SkinPush& push)
+void SkinCompositePass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
+                            const std::string& surface, ImageRef facialShadow, const std::array<ImageRef, 6>& blurs,
+                            const SkinPush& push)
 {
     PassBuilder pass = add_scene_pass(graph, frame, "skin-composite/" + surface);
     pass.sample(facialShadow);
@@ -26,7 +28,8 @@ void SkinCompositePass::add(FrameGraph& graph, const FrameView& frame, const Gpu
             .image(1, ctx.view(facialShadow), scene_.sampler(SamplerKind::NearestClamp))
             .image(2, shared_.beckmann.view(), scene_.sampler(SamplerKind::LinearClamp))
             .image(3, shared_.rhod.view(), scene_.sampler(SamplerKind::LinearClamp));
-        for (uint32_t i = 0; i < 6; ++i) writer.image(4 + i, ctx.view(blurs[i]), scene_.sampler(SamplerKind::LinearClamp));
+        for (uint32_t i = 0; i < 6; ++i)
+            writer.image(4 + i, ctx.view(blurs[i]), scene_.sampler(SamplerKind::LinearClamp));
         writer.update(context_.device());
         const VkDescriptorSet sets[] = {frame.scene.frame_set(ctx, frame.shadowMap), shared_.bump.set(object), skinSet};
         vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);

@@ -13,7 +13,10 @@ namespace {
 constexpr float kDefaultBumpHeight = 0.0004f;  // world units of a height of 1 (0.4 mm on a bust in metres)
 }
 
-VkDeviceSize texture_space_bytes(const FrameGraph& graph) { return graph.transient_bytes_with_prefix("skin/"); }
+VkDeviceSize texture_space_bytes(const FrameGraph& graph)
+{
+    return graph.transient_bytes_with_prefix("skin/");
+}
 
 SkinPasses::SkinPasses(Context& context, FrameGraph& graph, const GpuScene& scene) : scene_(scene)
 {
@@ -59,14 +62,15 @@ void SkinPasses::add(FrameGraph& graph, const FrameView& frame)
         push.info = glm::vec4(light.orthographic ? 1.0f : 0.0f, light.present ? 1.0f : 0.0f,
                               float(static_cast<int>(frame.options.bumpForm)), float(texels));
         // Offset along the normal against acne: two texels of the facial map's footprint.
-        push.extra = glm::vec4(4.0f * skin[i]->bounds.radius / float(texels), float(size_), frame.options.skinSeamMask ? 1.0f : 0.0f, 0.0f);
+        push.extra = glm::vec4(4.0f * skin[i]->bounds.radius / float(texels), float(size_),
+                               frame.options.skinSeamMask ? 1.0f : 0.0f, 0.0f);
 
         s.shadow = shadow_->add(graph, frame, *skin[i], s.name, light, size_, texels);
         const SkinLightingPass::Output lit = lighting_->add(graph, frame, *skin[i], s.name, s.shadow, push, size_);
         s.irradiance = lit.irradiance;
         s.stretch = lit.stretch;
-        const SkinBlurPass::Chain chain = blur_->add(graph, lit.irradiance, lit.stretch, s.name, s.params.mmPerUnit, size_,
-                                                     texels, kernel_);
+        const SkinBlurPass::Chain chain =
+            blur_->add(graph, lit.irradiance, lit.stretch, s.name, s.params.mmPerUnit, size_, texels, kernel_);
         s.temp = chain.temp;
         s.blurs = chain.blurs;
         composite_->add(graph, frame, *skin[i], s.name, s.shadow, s.blurs, push);

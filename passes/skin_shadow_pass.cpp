@@ -44,8 +44,8 @@ FacialLight SkinShadowPass::facial_light(const Scene& scene, const Sphere& bound
         // The narrower of the cone and the cone that just contains the sphere.
         const float fit = distance > r ? 2.0f * std::asin(r / distance) : glm::radians(2.0f * key->coneDegrees);
         const float fov = std::min(fit, glm::radians(2.0f * key->coneDegrees));
-        out.viewProj = glm::perspective(fov, 1.0f, out.nearPlane, out.farPlane) *
-                       glm::lookAt(key->position, bounds.center, up);
+        out.viewProj =
+            glm::perspective(fov, 1.0f, out.nearPlane, out.farPlane) * glm::lookAt(key->position, bounds.center, up);
         return out;
     }
     out.nearPlane = 0.5f * r;

@@ -8,7 +8,8 @@ TonemapPass::TonemapPass(Context& context, FrameGraph& graph, const GpuScene& sc
     setLayout_ = create_set_layout(context, {sampler_binding(0)});
     layout_ = create_pipeline_layout(context, {setLayout_}, 2 * sizeof(float));
     pipeline_ = create_graphics_pipeline(
-        context, fullscreen_pipeline_desc("tonemap.frag", layout_, graph.compatible_render_pass({outputFormat}, VK_FORMAT_UNDEFINED)));
+        context, fullscreen_pipeline_desc("tonemap.frag", layout_,
+                                          graph.compatible_render_pass({outputFormat}, VK_FORMAT_UNDEFINED)));
 }
 
 void TonemapPass::add(FrameGraph& graph, const FrameView& frame, ImageRef output, ImageRef source)
@@ -20,7 +21,9 @@ void TonemapPass::add(FrameGraph& graph, const FrameView& frame, ImageRef output
         .color(output, LoadOp::DontCare)
         .record([this, input, raw](PassContext& ctx) {
             const VkDescriptorSet set = ctx.allocate_set(setLayout_);
-            DescriptorWriter(set).image(0, ctx.view(input), scene_.sampler(SamplerKind::LinearClamp)).update(context_.device());
+            DescriptorWriter(set)
+                .image(0, ctx.view(input), scene_.sampler(SamplerKind::LinearClamp))
+                .update(context_.device());
             const float params[2] = {exposure, raw ? 1.0f : 0.0f};
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
             vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set, 0, nullptr);

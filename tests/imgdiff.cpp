@@ -49,8 +49,10 @@ int main(int argc, char** argv)
         }
         double threshold = 5.0, fraction = 0.001;
         for (int i = 3; i + 1 < argc; i += 2) {
-            if (std::strcmp(argv[i], "--threshold") == 0) threshold = std::stod(argv[i + 1]);
-            else if (std::strcmp(argv[i], "--fraction") == 0) fraction = std::stod(argv[i + 1]);
+            if (std::strcmp(argv[i], "--threshold") == 0)
+                threshold = std::stod(argv[i + 1]);
+            else if (std::strcmp(argv[i], "--fraction") == 0)
+                fraction = std::stod(argv[i + 1]);
             else {
                 std::fprintf(stderr, "imgdiff: unknown option %s\n", argv[i]);
                 return 2;
@@ -73,8 +75,8 @@ int main(int argc, char** argv)
             if (d > threshold) ++off;
         }
         const double offFraction = double(off) / count;
-        std::printf("imgdiff: %zu of %zu pixels (%.4f%%) differ by more than %.1f/255 (max %.1f); allowed %.4f%%\n", off,
-                    count, 100.0 * offFraction, threshold, worst, 100.0 * fraction);
+        std::printf("imgdiff: %zu of %zu pixels (%.4f%%) differ by more than %.1f/255 (max %.1f); allowed %.4f%%\n",
+                    off, count, 100.0 * offFraction, threshold, worst, 100.0 * fraction);
         return offFraction <= fraction ? 0 : 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "imgdiff: %s\n", e.what());

@@ -33,7 +33,8 @@ inline Context& gpu()
 
 // Runs `declare` (which adds passes to the graph) as one frame and returns the images listed in
 // `readback` as linear float pixels.
-inline std::vector<ImageData> run_frame(FrameGraph& graph, const std::function<std::vector<ImageRef>(FrameGraph&)>& declare)
+inline std::vector<ImageData> run_frame(FrameGraph& graph,
+                                        const std::function<std::vector<ImageRef>(FrameGraph&)>& declare)
 {
     Context& context = gpu();
     graph.begin_frame();
@@ -47,13 +48,14 @@ inline std::vector<ImageData> run_frame(FrameGraph& graph, const std::function<s
             const ImageDesc& d = ctx.desc(image);
             descs.resize(std::max(descs.size(), slot + 1));
             descs[slot] = d;
-            buffers[slot] = std::make_unique<Buffer>(context, VkDeviceSize(d.width) * d.height * bytes_per_texel(d.format),
-                                                     VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+            buffers[slot] =
+                std::make_unique<Buffer>(context, VkDeviceSize(d.width) * d.height * bytes_per_texel(d.format),
+                                         VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
             VkBufferImageCopy region{};
             region.imageSubresource = {aspect_of(d.format), 0, 0, 1};
             region.imageExtent = {d.width, d.height, 1};
-            vkCmdCopyImageToBuffer(ctx.cmd, ctx.image(image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffers[slot]->get(),
-                                   1, &region);
+            vkCmdCopyImageToBuffer(ctx.cmd, ctx.image(image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                   buffers[slot]->get(), 1, &region);
         });
     }
     context.submit_and_wait([&](VkCommandBuffer cmd) { graph.execute(cmd); });

@@ -21,8 +21,8 @@ double lobe(double x, double mu, double below, double above)
 }
 glm::dvec3 wavelength_to_rgb(double nm)
 {
-    const double X = 1.056 * lobe(nm, 599.8, 37.9, 31.0) + 0.362 * lobe(nm, 442.0, 16.0, 26.7) -
-                     0.065 * lobe(nm, 501.1, 20.4, 26.2);
+    const double X =
+        1.056 * lobe(nm, 599.8, 37.9, 31.0) + 0.362 * lobe(nm, 442.0, 16.0, 26.7) - 0.065 * lobe(nm, 501.1, 20.4, 26.2);
     const double Y = 0.821 * lobe(nm, 568.8, 46.9, 40.5) + 0.286 * lobe(nm, 530.9, 16.3, 31.1);
     const double Z = 1.217 * lobe(nm, 437.0, 11.8, 36.0) + 0.681 * lobe(nm, 459.0, 26.0, 13.8);
     return glm::max(glm::dvec3(3.2406 * X - 1.5372 * Y - 0.4986 * Z, -0.9689 * X + 1.8758 * Y + 0.0415 * Z,
@@ -80,10 +80,16 @@ TEST_CASE("boa: each channel peaks at the view angle of the grating equation")
     // Light at theta_l, view swept over a window where T.(L+V) = sin(theta_l) + sin(theta_v) > 0:
     // order n of wavelength lambda lands at sin(theta_v) = n lambda / d - sin(theta_l).
     const double d = 1600.0;
-    struct Case { int orders, order, channel; double light, from, to; };
+    struct Case {
+        int orders, order, channel;
+        double light, from, to;
+    };
     // Windows of theta_v (degrees) where only `order` reaches the visible range (380-780 nm).
-    const Case cases[] = {{1, 1, 0, -20.0, 36.0, 65.0}, {1, 1, 1, -20.0, 36.0, 65.0}, {1, 1, 2, -20.0, 36.0, 65.0},
-                          {2, 2, 1, 0.0, 30.0, 60.0}, {2, 2, 0, 0.0, 30.0, 60.0}};
+    const Case cases[] = {{1, 1, 0, -20.0, 36.0, 65.0},
+                          {1, 1, 1, -20.0, 36.0, 65.0},
+                          {1, 1, 2, -20.0, 36.0, 65.0},
+                          {2, 2, 1, 0.0, 30.0, 60.0},
+                          {2, 2, 0, 0.0, 30.0, 60.0}};
     for (const Case& k : cases) {
         const float lightAngle = glm::radians(float(k.light));
         CAPTURE(k.channel);
@@ -92,7 +98,8 @@ TEST_CASE("boa: each channel peaks at the view angle of the grating equation")
         params.spacingNm = float(d);
         params.orders = k.orders;
         const uint32_t columns = uint32_t((k.to - k.from) * 20.0) + 1;  // 0.05 degree steps
-        const ImageData terms = sweep(params, lightAngle, glm::radians(float(k.from)), glm::radians(float(k.to)), columns)[0];
+        const ImageData terms =
+            sweep(params, lightAngle, glm::radians(float(k.from)), glm::radians(float(k.to)), columns)[0];
         int best = 0;
         for (int x = 1; x < int(columns); ++x)
             if (texel(terms, x, 0, k.channel) > texel(terms, best, 0, k.channel)) best = x;
@@ -117,13 +124,13 @@ TEST_CASE("boa: bad material parameters name the object and the key")
         }
         return std::string("no error");
     };
-    for (const auto& [params, key] : std::vector<std::pair<nlohmann::json, std::string>>{
-             {{{"gratingSpacingNm", 50}}, "gratingSpacingNm"},
-             {{{"gratingSpacingNm", "wide"}}, "gratingSpacingNm"},
-             {{{"orders", 2.5}}, "orders"},
-             {{{"orders", 0}}, "orders"},
-             {{{"diffractionStrength", -1}}, "diffractionStrength"},
-             {{{"gratingSpasing", 1600}}, "gratingSpasing"}}) {
+    for (const auto& [params, key] :
+         std::vector<std::pair<nlohmann::json, std::string>>{{{{"gratingSpacingNm", 50}}, "gratingSpacingNm"},
+                                                             {{{"gratingSpacingNm", "wide"}}, "gratingSpacingNm"},
+                                                             {{{"orders", 2.5}}, "orders"},
+                                                             {{{"orders", 0}}, "orders"},
+                                                             {{{"diffractionStrength", -1}}, "diffractionStrength"},
+                                                             {{{"gratingSpasing", 1600}}, "gratingSpasing"}}) {
         const std::string what = message(params);
         CAPTURE(what);
         CHECK(what.find("snake-7") != std::string::npos);

@@ -21,8 +21,9 @@ constexpr BumpForm kForms[] = {BumpForm::ScreenSpace, BumpForm::SurfaceGradient,
 
 std::string form_name(BumpForm form)
 {
-    return form == BumpForm::ScreenSpace ? std::string("screen-space") : form == BumpForm::SurfaceGradient ? "surface-gradient"
-                                                                                             : "normal-map";
+    return form == BumpForm::ScreenSpace       ? std::string("screen-space")
+           : form == BumpForm::SurfaceGradient ? "surface-gradient"
+                                               : "normal-map";
 }
 
 std::shared_ptr<ImageData> height_map(int width, int height, const std::function<float(float u, float v)>& h)
@@ -38,7 +39,8 @@ std::shared_ptr<ImageData> height_map(int width, int height, const std::function
 }
 
 // A unit plane in z = 0 facing +z: u = x + 0.5 (or 0.5 - x when mirrored), v = 0.5 - y.
-Scene plane_scene(std::vector<std::shared_ptr<ImageData>> heights, std::vector<float> bumpHeights, bool mirrored = false)
+Scene plane_scene(std::vector<std::shared_ptr<ImageData>> heights, std::vector<float> bumpHeights,
+                  bool mirrored = false)
 {
     Scene scene;
     scene.file = "bump-test";
@@ -72,7 +74,8 @@ ImageData probe(const Scene& scene, BumpForm form, uint32_t size)
     u.cameraPosition = glm::vec4(0.0f, 0.0f, 5.0f, 1.0f);
     u.viewport = glm::vec4(float(size), float(size), 1.0f / size, 1.0f / size);
     gpuScene.write_frame(u);
-    return run_frame(graph, [&](FrameGraph& g) { return std::vector<ImageRef>{pass.add(g, gpuScene, form, size, size)}; })[0];
+    return run_frame(graph,
+                     [&](FrameGraph& g) { return std::vector<ImageRef>{pass.add(g, gpuScene, form, size, size)}; })[0];
 }
 
 glm::vec3 normal_at(const ImageData& image, int x, int y)
@@ -170,8 +173,8 @@ TEST_CASE("bump: a sine height matches the three-tap closed form (box-filtered s
     const int size = 128;
     const float f = 4.0f, D = 1.0f / size, pi = glm::pi<float>();
     const float s = 0.5f / (pi * f);  // peak world slope 0.5
-    const Scene scene = plane_scene({height_map(size, size, [&](float u, float) { return 0.5f + 0.5f * std::sin(2.0f * pi * f * u); })},
-                                    {s});
+    const Scene scene = plane_scene(
+        {height_map(size, size, [&](float u, float) { return 0.5f + 0.5f * std::sin(2.0f * pi * f * u); })}, {s});
     const float sinc = std::sin(pi * f * D) / (pi * f * D);
     const float peak = s * pi * f;
     for (BumpForm form : {BumpForm::ScreenSpace, BumpForm::SurfaceGradient}) {

@@ -18,7 +18,10 @@ constexpr uint32_t kSize = 128;
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kHalfTolerance = 1e-3;  // RGBA16F rounding near 1 (ulp 9.8e-4 above 1) and float error
 
-double f0_of(double n) { return std::pow((1.0 - n) / (1.0 + n), 2.0); }
+double f0_of(double n)
+{
+    return std::pow((1.0 - n) / (1.0 + n), 2.0);
+}
 
 double schlick(double cosOutside, double n)
 {
@@ -171,7 +174,10 @@ ImageData probe(float ior, int segments, uint32_t width = 901)
             DescriptorWriter(set).storage_image(0, ctx.view(image)).update(context.device());
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
             vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
-            const struct { float ior; int32_t segments; } push{ior, segments};
+            const struct {
+                float ior;
+                int32_t segments;
+            } push{ior, segments};
             vkCmdPushConstants(ctx.cmd, layout, VK_SHADER_STAGE_ALL, 0, sizeof push, &push);
             vkCmdDispatch(ctx.cmd, (width + 63) / 64, 2, 1);
         });
@@ -179,7 +185,10 @@ ImageData probe(float ior, int segments, uint32_t width = 901)
     })[0];
 }
 
-double probe_angle(const ImageData& image, int x) { return 90.0 * x / (image.width - 1); }
+double probe_angle(const ImageData& image, int x)
+{
+    return 90.0 * x / (image.width - 1);
+}
 
 // Every crystal pixel of a white-furnace render matches 1 - (1 - R) R^N at its angle.
 void check_furnace(const ImageData& hdr, int segments, bool exact)
@@ -213,7 +222,8 @@ void check_furnace(const ImageData& hdr, int segments, bool exact)
 TEST_CASE("crystal: a smooth non-absorbing sphere in a white furnace returns 1 - (1 - R) R^N")
 {
     for (int segments : {1, 2, 6}) {
-        const auto frames = render_hdr(sphere_scene({{"ior", 1.5}, {"bounces", segments}, {"facetSize", 0}}), {false, true});
+        const auto frames =
+            render_hdr(sphere_scene({{"ior", 1.5}, {"bounces", segments}, {"facetSize", 0}}), {false, true});
         check_furnace(frames[0], segments, false);
         check_furnace(frames[1], segments, true);
     }
@@ -314,7 +324,8 @@ TEST_CASE("crystal: the traced loop keeps 1 - (1 - R) R^N of a white furnace at 
             for (int x = 0; x <= 85; ++x) {
                 const double angle = probe_angle(p, x);
                 INFO("segments " << segments << " row " << row << " angle " << angle);
-                CHECK(texel(p, x, row, 3) == doctest::Approx(furnace(angle * kDeg, 1.5, segments, row == 1)).epsilon(1e-5));
+                CHECK(texel(p, x, row, 3) ==
+                      doctest::Approx(furnace(angle * kDeg, 1.5, segments, row == 1)).epsilon(1e-5));
             }
     }
     EXPECT_NO_VALIDATION();
@@ -355,8 +366,8 @@ TEST_CASE("crystal: bad material parameters name the object and the key")
     CHECK_THROWS_AS(CrystalPass(gpu(), graph, gpuScene), InputError);
 
     const double c = std::exp(-1.0);
-    const CrystalParams p =
-        crystal_params(sphere_scene({{"attenuationColor", {c, 1.0, c * c}}, {"attenuationDistance", 2.0}}).objects[0], "s");
+    const CrystalParams p = crystal_params(
+        sphere_scene({{"attenuationColor", {c, 1.0, c * c}}, {"attenuationDistance", 2.0}}).objects[0], "s");
     CHECK(p.absorption.r == doctest::Approx(0.5));
     CHECK(p.absorption.g == doctest::Approx(0.0));
     CHECK(p.absorption.b == doctest::Approx(1.0));

@@ -41,7 +41,7 @@ TEST_CASE("frame graph: transients of one shape with disjoint lifetimes share on
         g.add_pass("write-a").color(a, LoadOp::Clear, glm::vec4(1.0f));
         g.add_pass("a-to-b").sample(a).color(b, LoadOp::Clear);  // a and b overlap here
         g.add_pass("b-to-out").sample(b).color(out, LoadOp::Clear);
-        g.add_pass("write-c").color(c, LoadOp::Clear);           // a is dead: c may take its image
+        g.add_pass("write-c").color(c, LoadOp::Clear);  // a is dead: c may take its image
         return std::vector<ImageRef>{c};
     });
     report = graph.aliasing_report();

@@ -27,7 +27,8 @@ const char* kSky = R"("environment": {"type": "sky", "zenith": [0,0,0], "horizon
 
 std::string scene_json(const std::string& objects, const std::string& lights)
 {
-    return std::string(R"({"shots": [{"name": "a", "position": [0, 0, 5], "target": [0, 0, 0], "fov": 40}], "lights": [)") +
+    return std::string(
+               R"({"shots": [{"name": "a", "position": [0, 0, 5], "target": [0, 0, 0], "fov": 40}], "lights": [)") +
            lights + "], " + kSky + R"(, "objects": [)" + objects + "]}";
 }
 
@@ -79,7 +80,10 @@ struct SkinFrame {
     }
 };
 
-Scene parse(const std::string& json) { return parse_scene(json, "test-skin.json"); }
+Scene parse(const std::string& json)
+{
+    return parse_scene(json, "test-skin.json");
+}
 
 // Clears a rectangle of the bound colour attachment inside the pass (no barrier: a draw-time op).
 void clear_rect(const PassContext& ctx, glm::ivec4 rect, glm::vec4 value)
@@ -158,8 +162,8 @@ TEST_CASE("skin: the blur chain reproduces the profile's variances (point spread
             for (int i = texels == kSize ? 0 : 1; i < 6; ++i) {
                 const Spread got = spread(blurs[i], int(texels));
                 const double want = std::sqrt(kSkinVariances[i]) * texelsPerMm;
-                INFO("kernel " << int(kind) << " texels " << texels << " blur " << i + 1 << ": sigma x " << got.x << " y "
-                               << got.y << " want " << want);
+                INFO("kernel " << int(kind) << " texels " << texels << " blur " << i + 1 << ": sigma x " << got.x
+                               << " y " << got.y << " want " << want);
                 CHECK(std::abs(got.x / want - 1.0) < 0.03);
                 CHECK(std::abs(got.y / want - 1.0) < 0.03);
             }
@@ -172,9 +176,10 @@ TEST_CASE("skin: a uniform irradiance stays uniform inside a chart; without the 
     Scene s = parse(scene_json(std::string(kPlaneSkin) + "}", ""));
     GpuScene scene(gpu(), s);
     constexpr uint32_t kSize = 256;
-    const auto blurs = blur_chain(scene, kSize, kSize, 10.0f / 256.0f, KernelKind::ExactGaussian, [&](const PassContext& ctx) {
-        clear_rect(ctx, {0, 32, 128, 192}, glm::vec4(1.0f));  // the chart: covered, irradiance 1
-    });
+    const auto blurs =
+        blur_chain(scene, kSize, kSize, 10.0f / 256.0f, KernelKind::ExactGaussian, [&](const PassContext& ctx) {
+            clear_rect(ctx, {0, 32, 128, 192}, glm::vec4(1.0f));  // the chart: covered, irradiance 1
+        });
     double worstMasked = 0.0, edgePlain = 1.0;
     for (int y = 32; y < 224; ++y)
         for (int x = 0; x < 128; ++x) {
@@ -193,9 +198,8 @@ TEST_CASE("skin: the stretch map of a 2:1 plane and of a sphere")
     const std::string light = R"({"type": "directional", "direction": [0, 0, -1], "intensity": 1, "shadow": true})";
     {
         SkinFrame f(parse(scene_json(std::string(kPlaneSkin) + "}", light)), kSize);
-        const auto images = f.render(Camera{}, 32, 32, 1.0f, [](const SkinPasses& s) {
-            return std::vector<ImageRef>{s.surfaces()[0].stretch};
-        });
+        const auto images = f.render(
+            Camera{}, 32, 32, 1.0f, [](const SkinPasses& s) { return std::vector<ImageRef>{s.surfaces()[0].stretch}; });
         for (int y = 8; y < 120; y += 7)
             for (int x = 8; x < 120; x += 7) {
                 CHECK(texel(images[2], x, y, 0) == doctest::Approx(0.5).epsilon(0.01));  // 1 / 2 world units
@@ -207,13 +211,13 @@ TEST_CASE("skin: the stretch map of a 2:1 plane and of a sphere")
             "params": {"radius": 1, "segments": 128, "rings": 128}}, "material": {"type": "skin", "mmPerUnit": 1}})",
                                      light)),
                     kSize);
-        const auto images = f.render(Camera{}, 32, 32, 1.0f, [](const SkinPasses& s) {
-            return std::vector<ImageRef>{s.surfaces()[0].stretch};
-        });
+        const auto images = f.render(
+            Camera{}, 32, 32, 1.0f, [](const SkinPasses& s) { return std::vector<ImageRef>{s.surfaces()[0].stretch}; });
         for (int y = 40; y < 88; y += 5)
             for (int x = 4; x < 124; x += 9) {
                 const double v = (y + 0.5) / kSize;
-                CHECK(texel(images[2], x, y, 0) == doctest::Approx(1.0 / (2.0 * M_PI * std::sin(M_PI * v))).epsilon(0.03));
+                CHECK(texel(images[2], x, y, 0) ==
+                      doctest::Approx(1.0 / (2.0 * M_PI * std::sin(M_PI * v))).epsilon(0.03));
                 CHECK(texel(images[2], x, y, 1) == doctest::Approx(1.0 / M_PI).epsilon(0.03));
             }
     }
@@ -222,8 +226,10 @@ TEST_CASE("skin: the stretch map of a 2:1 plane and of a sphere")
 
 TEST_CASE("skin: a sphere's projected radius on screen matches the closed form within a pixel")
 {
-    Scene s = parse(scene_json(R"({"name": "ball", "mesh": {"generator": "sphere", "params": {"radius": 1, "segments": 256,
-        "rings": 128}}, "material": {"type": "standard"}})", ""));
+    Scene s =
+        parse(scene_json(R"({"name": "ball", "mesh": {"generator": "sphere", "params": {"radius": 1, "segments": 256,
+        "rings": 128}}, "material": {"type": "standard"}})",
+                         ""));
     SkinFrame f(std::move(s), 64);
     for (float distance : {4.0f, 7.0f}) {
         Camera camera;
@@ -243,9 +249,10 @@ TEST_CASE("skin: a white non-absorbing skin under a uniform light returns no mor
 {
     // A plane facing +Z lit at normal incidence with irradiance 1; the exitance is the integral
     // of the rendered radiance over view directions (it is isotropic in azimuth).
-    Scene s = parse(scene_json(R"({"name": "plane", "mesh": {"generator": "plane", "params": {"size": [8, 8], "facing": "z"}},
+    Scene s =
+        parse(scene_json(R"({"name": "plane", "mesh": {"generator": "plane", "params": {"size": [8, 8], "facing": "z"}},
         "material": {"type": "skin", "baseColor": [1, 1, 1], "mmPerUnit": 100, "rhoS": 0.18, "roughness": 0.3}})",
-                               R"({"type": "directional", "direction": [0, 0, -1], "intensity": 1, "shadow": true})"));
+                         R"({"type": "directional", "direction": [0, 0, -1], "intensity": 1, "shadow": true})"));
     SkinFrame f(std::move(s), 64);
     constexpr int kAngles = 12;
     double exitance = 0.0, normalRadiance = 0.0;
@@ -269,7 +276,8 @@ TEST_CASE("skin: two skin surfaces use the same texture-space bytes as one")
     const std::string light = R"({"type": "directional", "direction": [0, -1, -1], "intensity": 1, "shadow": true})";
     auto ball = [](const char* name, float x) {
         return std::string(R"({"name": ")") + name + R"(", "mesh": {"generator": "sphere", "params": {"radius": 0.5}},
-            "transform": {"translation": [)" + std::to_string(x) + R"(, 0, 0]}, "material": {"type": "skin"}})";
+            "transform": {"translation": [)" +
+               std::to_string(x) + R"(, 0, 0]}, "material": {"type": "skin"}})";
     };
     SkinFrame one(parse(scene_json(ball("a", 0.0f), light)), 128);
     one.render(Camera{}, 32, 32, 1.0f);
@@ -309,7 +317,10 @@ glm::dvec3 covered_mean(const std::vector<ImageData>& images, size_t& count)
     return count ? sum / double(count) : sum;
 }
 
-Camera shot_camera(const Scene& scene, const std::string& name) { return Camera::from_shot(scene.shots[find_shot(scene, name)]); }
+Camera shot_camera(const Scene& scene, const std::string& name)
+{
+    return Camera::from_shot(scene.shots[find_shot(scene, name)]);
+}
 
 }  // namespace
 
@@ -343,7 +354,8 @@ TEST_CASE("skin: the skin demo bust renders skin-coloured, and scales 0.5 and 1 
 
 TEST_CASE("skin: the Lee Perry-Smith head renders skin-coloured")
 {
-    const std::filesystem::path asset = std::filesystem::path(MEDUSA_SHARED_DIR) / "assets/lee-perry-smith/LeePerrySmith.glb";
+    const std::filesystem::path asset =
+        std::filesystem::path(MEDUSA_SHARED_DIR) / "assets/lee-perry-smith/LeePerrySmith.glb";
     if (!std::filesystem::exists(asset)) {
         MESSAGE("skipped: " << asset.string() << " is absent");
         return;

@@ -21,7 +21,8 @@ using nlohmann::json;
 
 namespace {
 
-std::string base64(const std::vector<uint8_t>& data) {
+std::string base64(const std::vector<uint8_t>& data)
+{
     static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     std::string out;
     for (size_t i = 0; i < data.size(); i += 3) {
@@ -36,7 +37,8 @@ std::string base64(const std::vector<uint8_t>& data) {
     return out;
 }
 
-std::vector<uint8_t> read_bytes(const fs::path& file) {
+std::vector<uint8_t> read_bytes(const fs::path& file)
+{
     std::ifstream in(file, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
@@ -49,7 +51,8 @@ struct GltfBuilder {
     json doc = {{"asset", {{"version", "2.0"}}}, {"bufferViews", json::array()}, {"accessors", json::array()}};
 
     template <typename T>
-    int view(const std::vector<T>& data, int stride = 0) {
+    int view(const std::vector<T>& data, int stride = 0)
+    {
         while (bin.size() % 4) bin.push_back(0);
         json v = {{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", data.size() * sizeof(T)}};
         if (stride) v["byteStride"] = stride;
@@ -58,14 +61,20 @@ struct GltfBuilder {
         doc["bufferViews"].push_back(v);
         return int(doc["bufferViews"].size()) - 1;
     }
-    int accessor(int view, int componentType, int count, const char* type, size_t offset = 0, bool normalized = false) {
-        json a = {{"bufferView", view}, {"componentType", componentType}, {"count", count}, {"type", type}, {"byteOffset", offset}};
+    int accessor(int view, int componentType, int count, const char* type, size_t offset = 0, bool normalized = false)
+    {
+        json a = {{"bufferView", view},
+                  {"componentType", componentType},
+                  {"count", count},
+                  {"type", type},
+                  {"byteOffset", offset}};
         if (normalized) a["normalized"] = true;
         doc["accessors"].push_back(a);
         return int(doc["accessors"].size()) - 1;
     }
     // One mesh with one primitive, on one node.
-    void mesh(const json& attributes, int indices, const json& node = json::object()) {
+    void mesh(const json& attributes, int indices, const json& node = json::object())
+    {
         json prim = {{"attributes", attributes}, {"mode", 4}};
         if (indices >= 0) prim["indices"] = indices;
         if (doc.contains("materials")) prim["material"] = 0;
@@ -76,12 +85,15 @@ struct GltfBuilder {
         doc["scenes"] = json::array({{{"nodes", json::array({0})}}});
         doc["scene"] = 0;
     }
-    std::string gltf() const {
+    std::string gltf() const
+    {
         json d = doc;
-        d["buffers"] = json::array({{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}});
+        d["buffers"] =
+            json::array({{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}});
         return d.dump(1);
     }
-    std::vector<uint8_t> glb() const {
+    std::vector<uint8_t> glb() const
+    {
         json d = doc;
         d["buffers"] = json::array({{{"byteLength", bin.size()}}});
         std::string text = d.dump();
@@ -89,7 +101,9 @@ struct GltfBuilder {
         std::vector<uint8_t> body = bin;
         while (body.size() % 4) body.push_back(0);
         std::vector<uint8_t> out;
-        auto u32 = [&](uint32_t v) { for (int i = 0; i < 4; ++i) out.push_back(uint8_t(v >> (8 * i))); };
+        auto u32 = [&](uint32_t v) {
+            for (int i = 0; i < 4; ++i) out.push_back(uint8_t(v >> (8 * i)));
+        };
         u32(0x46546C67);  // "glTF"
         u32(2);
         u32(uint32_t(12 + 8 + text.size() + 8 + body.size()));
@@ -104,26 +118,30 @@ struct GltfBuilder {
 };
 
 // A right triangle in the XY plane facing +Z, UVs laid like an image (v down).
-GltfBuilder triangle(bool normals = true, bool uvs = true) {
+GltfBuilder triangle(bool normals = true, bool uvs = true)
+{
     GltfBuilder b;
     json attributes;
     int p = b.view(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
     attributes["POSITION"] = b.accessor(p, kFloat, 3, "VEC3");
     b.doc["accessors"][0]["min"] = {0, 0, 0};
     b.doc["accessors"][0]["max"] = {1, 1, 0};
-    if (normals) attributes["NORMAL"] = b.accessor(b.view(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1}), kFloat, 3, "VEC3");
+    if (normals)
+        attributes["NORMAL"] = b.accessor(b.view(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1}), kFloat, 3, "VEC3");
     if (uvs) attributes["TEXCOORD_0"] = b.accessor(b.view(std::vector<float>{0, 1, 1, 1, 0, 0}), kFloat, 3, "VEC2");
     int indices = b.accessor(b.view(std::vector<uint16_t>{0, 1, 2}), kUShort, 3, "SCALAR");
     b.mesh(attributes, indices);
     return b;
 }
 
-fs::path write_text(const fs::path& file, const std::string& text) {
+fs::path write_text(const fs::path& file, const std::string& text)
+{
     std::ofstream(file, std::ios::binary) << text;
     return file;
 }
 
-std::string message_of(const std::function<void()>& f) {
+std::string message_of(const std::function<void()>& f)
+{
     try {
         f();
     } catch (const InputError& e) {
@@ -132,14 +150,19 @@ std::string message_of(const std::function<void()>& f) {
     return "(no InputError thrown)";
 }
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part)
+{
+    return s.find(part) != std::string::npos;
+}
 
 }  // namespace
 
-TEST_CASE("a triangle with normals and UVs loads, tangents generated") {
+TEST_CASE("a triangle with normals and UVs loads, tangents generated")
+{
     TempDir dir("triangle");
     GltfBuilder b = triangle();
-    b.doc["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorFactor", {0.5, 0.25, 1.0, 1.0}}, {"roughnessFactor", 0.3}}}}});
+    b.doc["materials"] = json::array(
+        {{{"pbrMetallicRoughness", {{"baseColorFactor", {0.5, 0.25, 1.0, 1.0}}, {"roughnessFactor", 0.3}}}}});
     b.mesh(b.doc["meshes"][0]["primitives"][0]["attributes"], 3);
     auto objects = load_gltf(write_text(dir.path / "tri.gltf", b.gltf()));
     REQUIRE(objects.size() == 1);
@@ -164,15 +187,18 @@ TEST_CASE("a triangle with normals and UVs loads, tangents generated") {
     CHECK_FALSE(o.material.baseColorTexture);
 }
 
-TEST_CASE("interleaved attributes (byteStride), normalized UVs, no indices, given tangents") {
+TEST_CASE("interleaved attributes (byteStride), normalized UVs, no indices, given tangents")
+{
     TempDir dir("interleaved");
     GltfBuilder b;
     // position xyz + normal xyz per vertex, 24-byte stride
     int pn = b.view(std::vector<float>{0, 0, 0, 0, 0, 1, 2, 0, 0, 0, 0, 1, 0, 2, 0, 0, 0, 1}, 24);
     int uv = b.view(std::vector<uint16_t>{0, 65535, 65535, 65535, 0, 0});
     int tangent = b.view(std::vector<float>{0, 1, 0, -1, 0, 1, 0, -1, 0, 1, 0, -1});
-    json attributes = {{"POSITION", b.accessor(pn, kFloat, 3, "VEC3", 0)}, {"NORMAL", b.accessor(pn, kFloat, 3, "VEC3", 12)},
-                       {"TEXCOORD_0", b.accessor(uv, kUShort, 3, "VEC2", 0, true)}, {"TANGENT", b.accessor(tangent, kFloat, 3, "VEC4")}};
+    json attributes = {{"POSITION", b.accessor(pn, kFloat, 3, "VEC3", 0)},
+                       {"NORMAL", b.accessor(pn, kFloat, 3, "VEC3", 12)},
+                       {"TEXCOORD_0", b.accessor(uv, kUShort, 3, "VEC2", 0, true)},
+                       {"TANGENT", b.accessor(tangent, kFloat, 3, "VEC4")}};
     b.mesh(attributes, -1);
     auto objects = load_gltf(write_text(dir.path / "i.gltf", b.gltf()));
     REQUIRE(objects.size() == 1);
@@ -185,7 +211,8 @@ TEST_CASE("interleaved attributes (byteStride), normalized UVs, no indices, give
     CHECK(m.vertices[0].tangent == glm::vec4(0, 1, 0, -1));  // given tangents are kept
 }
 
-TEST_CASE("node transforms are applied down the hierarchy") {
+TEST_CASE("node transforms are applied down the hierarchy")
+{
     TempDir dir("nodes");
     GltfBuilder b = triangle();
     b.doc["nodes"] = json::array({{{"translation", {1, 2, 3}}, {"scale", {2, 2, 2}}, {"children", {1}}},
@@ -201,7 +228,8 @@ TEST_CASE("node transforms are applied down the hierarchy") {
     CHECK(s.radius == doctest::Approx(std::sqrt(2.0f)));  // half diagonal sqrt(2)/2, scale 2
 }
 
-TEST_CASE("a primitive without NORMAL or TEXCOORD_0 fails naming the file and the attribute") {
+TEST_CASE("a primitive without NORMAL or TEXCOORD_0 fails naming the file and the attribute")
+{
     TempDir dir("missing-attributes");
     const fs::path noNormal = write_text(dir.path / "no-normal.gltf", triangle(false, true).gltf());
     std::string msg = message_of([&] { load_gltf(noNormal); });
@@ -213,7 +241,8 @@ TEST_CASE("a primitive without NORMAL or TEXCOORD_0 fails naming the file and th
     CHECK(contains(msg, "TEXCOORD_0"));
 }
 
-TEST_CASE("a .glb loads; a truncated one fails naming the file") {
+TEST_CASE("a .glb loads; a truncated one fails naming the file")
+{
     TempDir dir("glb");
     std::vector<uint8_t> glb = triangle().glb();
     const fs::path good = dir.path / "tri.glb";
@@ -231,7 +260,8 @@ TEST_CASE("a .glb loads; a truncated one fails naming the file") {
     CHECK(contains(msg, "not found"));
 }
 
-TEST_CASE("textures: embedded PNG decoded as sRGB, a text file or a missing file as texture fails naming it") {
+TEST_CASE("textures: embedded PNG decoded as sRGB, a text file or a missing file as texture fails naming it")
+{
     TempDir dir("textures");
     // A 2x1 PNG: sRGB 128 and 255.
     ImageData png;
@@ -243,7 +273,8 @@ TEST_CASE("textures: embedded PNG decoded as sRGB, a text file or a missing file
     GltfBuilder b = triangle();
     b.doc["images"] = json::array({{{"uri", "data:image/png;base64," + base64(read_bytes(dir.path / "t.png"))}}});
     b.doc["textures"] = json::array({{{"source", 0}}});
-    b.doc["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}, {"normalTexture", {{"index", 0}}}}});
+    b.doc["materials"] = json::array(
+        {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}, {"normalTexture", {{"index", 0}}}}});
     b.mesh(b.doc["meshes"][0]["primitives"][0]["attributes"], 3);
     auto objects = load_gltf(write_text(dir.path / "embedded.gltf", b.gltf()));
     REQUIRE(objects.size() == 1);
@@ -275,12 +306,15 @@ TEST_CASE("textures: embedded PNG decoded as sRGB, a text file or a missing file
     CHECK(contains(msg, (dir.path / "gone.png").string()));
 }
 
-TEST_CASE("KHR_materials_ior and KHR_materials_volume go into params") {
+TEST_CASE("KHR_materials_ior and KHR_materials_volume go into params")
+{
     TempDir dir("ior");
     GltfBuilder b = triangle();
     b.doc["extensionsUsed"] = {"KHR_materials_ior", "KHR_materials_volume"};
-    b.doc["materials"] = json::array({{{"extensions", {{"KHR_materials_ior", {{"ior", 2.4}}},
-                                                       {"KHR_materials_volume", {{"attenuationColor", {0.5, 0.8, 1.0}}, {"attenuationDistance", 0.25}}}}}}});
+    b.doc["materials"] = json::array(
+        {{{"extensions",
+           {{"KHR_materials_ior", {{"ior", 2.4}}},
+            {"KHR_materials_volume", {{"attenuationColor", {0.5, 0.8, 1.0}}, {"attenuationDistance", 0.25}}}}}}});
     b.mesh(b.doc["meshes"][0]["primitives"][0]["attributes"], 3);
     auto objects = load_gltf(write_text(dir.path / "ior.gltf", b.gltf()));
     const json& params = objects[0].material.params;
@@ -289,7 +323,8 @@ TEST_CASE("KHR_materials_ior and KHR_materials_volume go into params") {
     CHECK(params["attenuationDistance"].get<double>() == doctest::Approx(0.25));
 }
 
-TEST_CASE("non-triangle primitives are rejected") {
+TEST_CASE("non-triangle primitives are rejected")
+{
     TempDir dir("lines");
     GltfBuilder b = triangle();
     b.doc["meshes"][0]["primitives"][0]["mode"] = 1;
@@ -297,7 +332,8 @@ TEST_CASE("non-triangle primitives are rejected") {
     CHECK(contains(msg, "only triangles"));
 }
 
-TEST_CASE("LeePerrySmith.glb loads") {
+TEST_CASE("LeePerrySmith.glb loads")
+{
     const fs::path file = fs::path(MEDUSA_SHARED_DIR) / "assets/lee-perry-smith/LeePerrySmith.glb";
     if (!fs::exists(file)) {
         MESSAGE("skipped: " << file.string() << " is not present on this machine");
@@ -311,7 +347,8 @@ TEST_CASE("LeePerrySmith.glb loads") {
         triangles += o.mesh->indices.size() / 3;
         for (const Vertex& v : o.mesh->vertices) REQUIRE(std::abs(glm::length(glm::vec3(v.tangent)) - 1.0f) < 1e-3f);
     }
-    MESSAGE("LeePerrySmith.glb: " << objects.size() << " primitives, " << vertices << " vertices, " << triangles << " triangles");
+    MESSAGE("LeePerrySmith.glb: " << objects.size() << " primitives, " << vertices << " vertices, " << triangles
+                                  << " triangles");
     CHECK(vertices == 9279);
     CHECK(triangles == 17684);
 }

@@ -78,10 +78,11 @@ TEST_CASE("barriers: reads of an image never written on the device need none")
 TEST_CASE("aliasing: same shape and disjoint lifetimes share a slot; overlap or shape does not")
 {
     std::vector<std::string> keys;
-    const std::vector<int> slots = assign_slots({{"A", 0, 1}, {"A", 1, 2}, {"A", 2, 3}, {"B", 3, 4}, {"A", 4, 5}}, keys);
-    CHECK(slots[0] != slots[1]);  // overlap at pass 1
-    CHECK(slots[0] == slots[2]);  // 0 ended at pass 1, 2 starts at pass 2
-    CHECK(slots[3] != slots[0]);  // other shape
+    const std::vector<int> slots =
+        assign_slots({{"A", 0, 1}, {"A", 1, 2}, {"A", 2, 3}, {"B", 3, 4}, {"A", 4, 5}}, keys);
+    CHECK(slots[0] != slots[1]);                            // overlap at pass 1
+    CHECK(slots[0] == slots[2]);                            // 0 ended at pass 1, 2 starts at pass 2
+    CHECK(slots[3] != slots[0]);                            // other shape
     CHECK((slots[4] == slots[0] || slots[4] == slots[1]));  // both are free by pass 4
     CHECK(keys.size() == 3);
 }

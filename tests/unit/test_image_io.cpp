@@ -18,7 +18,8 @@ using medusa::test::TempDir;
 
 namespace {
 
-ImageData gradient(int w, int h, int channels) {
+ImageData gradient(int w, int h, int channels)
+{
     ImageData image;
     image.name = "gradient";
     image.width = w;
@@ -26,12 +27,12 @@ ImageData gradient(int w, int h, int channels) {
     image.channels = channels;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-            for (int c = 0; c < channels; ++c)
-                image.pixels.push_back(float(x + y * w + c) / float(w * h + channels));
+            for (int c = 0; c < channels; ++c) image.pixels.push_back(float(x + y * w + c) / float(w * h + channels));
     return image;
 }
 
-std::string message_of(const std::function<void()>& f) {
+std::string message_of(const std::function<void()>& f)
+{
     try {
         f();
     } catch (const InputError& e) {
@@ -42,7 +43,8 @@ std::string message_of(const std::function<void()>& f) {
 
 }  // namespace
 
-TEST_CASE("png round trip is exact to 8-bit quantization") {
+TEST_CASE("png round trip is exact to 8-bit quantization")
+{
     TempDir dir("png");
     ImageData image = gradient(7, 5, 3);
     const fs::path file = dir.path / "g.png";
@@ -60,7 +62,8 @@ TEST_CASE("png round trip is exact to 8-bit quantization") {
     CHECK(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()) == 1);
 }
 
-TEST_CASE("png clamps out-of-range values") {
+TEST_CASE("png clamps out-of-range values")
+{
     TempDir dir("clamp");
     ImageData image = gradient(2, 1, 1);
     image.pixels = {-0.5f, 3.0f};
@@ -70,7 +73,8 @@ TEST_CASE("png clamps out-of-range values") {
     CHECK(back->pixels[1] == 1.0f);
 }
 
-TEST_CASE("exr round trip keeps half-float precision and values above 1") {
+TEST_CASE("exr round trip keeps half-float precision and values above 1")
+{
     TempDir dir("exr");
     ImageData image = gradient(6, 4, 4);
     for (auto& v : image.pixels) v = v * 40.0f - 3.0f;
@@ -83,7 +87,8 @@ TEST_CASE("exr round trip keeps half-float precision and values above 1") {
         CHECK(std::abs(back->pixels[i] - image.pixels[i]) <= std::abs(image.pixels[i]) * 1e-3f + 1e-3f);
 }
 
-TEST_CASE("sRGB decode of 8-bit 128 gives 0.2158") {
+TEST_CASE("sRGB decode of 8-bit 128 gives 0.2158")
+{
     TempDir dir("srgb");
     ImageData image = gradient(1, 1, 4);
     image.pixels = {128.0f / 255.0f, 0.0f, 1.0f, 128.0f / 255.0f};
@@ -98,7 +103,8 @@ TEST_CASE("sRGB decode of 8-bit 128 gives 0.2158") {
     CHECK(raw->pixels[0] == doctest::Approx(128.0 / 255.0));
 }
 
-TEST_CASE("writing into a missing directory throws and leaves no file") {
+TEST_CASE("writing into a missing directory throws and leaves no file")
+{
     TempDir dir("missing");
     const fs::path file = dir.path / "no-such-dir" / "x.png";
     const std::string msg = message_of([&] { write_image(file, gradient(2, 2, 3)); });
@@ -107,16 +113,19 @@ TEST_CASE("writing into a missing directory throws and leaves no file") {
     CHECK(fs::is_empty(dir.path));
 }
 
-TEST_CASE("unknown extension and bad sizes are errors") {
+TEST_CASE("unknown extension and bad sizes are errors")
+{
     TempDir dir("ext");
-    CHECK(message_of([&] { write_image(dir.path / "x.bmpx", gradient(2, 2, 3)); }).find("unknown extension") != std::string::npos);
+    CHECK(message_of([&] { write_image(dir.path / "x.bmpx", gradient(2, 2, 3)); }).find("unknown extension") !=
+          std::string::npos);
     ImageData bad = gradient(2, 2, 3);
     bad.pixels.pop_back();
     CHECK_THROWS_AS(write_image(dir.path / "x.png", bad), InputError);
     CHECK(fs::is_empty(dir.path));
 }
 
-TEST_CASE("reading a text file or a missing file names the file") {
+TEST_CASE("reading a text file or a missing file names the file")
+{
     TempDir dir("text");
     const fs::path text = dir.path / "notes.png";
     std::ofstream(text) << "this is not an image\n";

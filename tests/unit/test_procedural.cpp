@@ -14,7 +14,8 @@ using nlohmann::json;
 
 namespace {
 
-std::string message_of(const std::function<void()>& f) {
+std::string message_of(const std::function<void()>& f)
+{
     try {
         f();
     } catch (const InputError& e) {
@@ -24,7 +25,8 @@ std::string message_of(const std::function<void()>& f) {
 }
 
 // Checks that hold for every generated mesh; UVs must lie in [0, uvMax].
-void check_well_formed(const MeshData& mesh, float uvMax = 1.0f) {
+void check_well_formed(const MeshData& mesh, float uvMax = 1.0f)
+{
     INFO("mesh: " << mesh.name);
     REQUIRE(!mesh.vertices.empty());
     REQUIRE(!mesh.indices.empty());
@@ -37,7 +39,9 @@ void check_well_formed(const MeshData& mesh, float uvMax = 1.0f) {
             std::abs(glm::dot(glm::vec3(v.tangent), v.normal)) > 1e-3f || std::abs(v.tangent.w) != 1.0f)
             ++badTangent;
         if (v.uv.x < 0.0f || v.uv.y < 0.0f || v.uv.x > uvMax || v.uv.y > uvMax) ++badUv;
-        if (glm::any(glm::lessThan(v.position, mesh.boundsMin)) || glm::any(glm::greaterThan(v.position, mesh.boundsMax))) ++badBounds;
+        if (glm::any(glm::lessThan(v.position, mesh.boundsMin)) ||
+            glm::any(glm::greaterThan(v.position, mesh.boundsMax)))
+            ++badBounds;
     }
     CHECK(badNormal == 0);
     CHECK(badTangent == 0);
@@ -55,7 +59,8 @@ void check_well_formed(const MeshData& mesh, float uvMax = 1.0f) {
 }
 
 // Positive for a closed mesh wound outwards.
-double signed_volume(const MeshData& mesh) {
+double signed_volume(const MeshData& mesh)
+{
     double volume = 0.0;
     for (size_t t = 0; t < mesh.indices.size(); t += 3) {
         glm::dvec3 a(mesh.vertices[mesh.indices[t]].position), b(mesh.vertices[mesh.indices[t + 1]].position),
@@ -66,7 +71,8 @@ double signed_volume(const MeshData& mesh) {
 }
 
 // Connected groups of vertices joined by triangles.
-std::vector<std::vector<uint32_t>> components(const MeshData& mesh) {
+std::vector<std::vector<uint32_t>> components(const MeshData& mesh)
+{
     std::vector<uint32_t> parent(mesh.vertices.size());
     std::iota(parent.begin(), parent.end(), 0u);
     auto root = [&](uint32_t i) {
@@ -84,7 +90,8 @@ std::vector<std::vector<uint32_t>> components(const MeshData& mesh) {
 
 }  // namespace
 
-TEST_CASE("sphere: well formed, outward, radius honoured") {
+TEST_CASE("sphere: well formed, outward, radius honoured")
+{
     auto mesh = generate_mesh("sphere", {{"radius", 2.0}, {"segments", 16}, {"rings", 8}}, "test");
     check_well_formed(*mesh);
     CHECK(mesh->vertices.size() == 17 * 7 + 2 * 16);  // one vertex per pole triangle
@@ -98,7 +105,8 @@ TEST_CASE("sphere: well formed, outward, radius honoured") {
     for (const Vertex& v : mesh->vertices) CHECK(v.tangent.w == 1.0f);
 }
 
-TEST_CASE("plane facing +Y and +Z, floor") {
+TEST_CASE("plane facing +Y and +Z, floor")
+{
     auto y = generate_mesh("plane", {{"size", {2.0, 4.0}}, {"subdivisions", 3}}, "test");
     check_well_formed(*y);
     for (const Vertex& v : y->vertices) {
@@ -120,7 +128,8 @@ TEST_CASE("plane facing +Y and +Z, floor") {
     CHECK(floor->boundsMax.y == 0.0f);
 }
 
-TEST_CASE("bust: head-sized, outward, two separate UV charts") {
+TEST_CASE("bust: head-sized, outward, two separate UV charts")
+{
     auto mesh = generate_mesh("bust", json::object(), "test");
     check_well_formed(*mesh);
     CHECK(mesh->boundsMin.y == doctest::Approx(0.0f));
@@ -158,7 +167,8 @@ TEST_CASE("bust: head-sized, outward, two separate UV charts") {
     CHECK(inward == 0);
 }
 
-TEST_CASE("snake: closed, outward, u along the body, tangent along the body") {
+TEST_CASE("snake: closed, outward, u along the body, tangent along the body")
+{
     auto mesh = generate_mesh("snake", json::object(), "test");
     check_well_formed(*mesh);
     CHECK(signed_volume(*mesh) > 0.0);
@@ -181,7 +191,8 @@ TEST_CASE("snake: closed, outward, u along the body, tangent along the body") {
     CHECK(helix->boundsMax.x == doctest::Approx(0.35f).epsilon(0.05));
 }
 
-TEST_CASE("crystal: faceted, convex and outward") {
+TEST_CASE("crystal: faceted, convex and outward")
+{
     auto mesh = generate_mesh("crystal", {{"radius", 0.15}, {"facets", 6}}, "test");
     check_well_formed(*mesh);
     CHECK(mesh->indices.size() == 6 * (2 + 1 + 1) * 3);
@@ -195,7 +206,8 @@ TEST_CASE("crystal: faceted, convex and outward") {
     }
 }
 
-TEST_CASE("mesh generator errors name the generator and the parameter") {
+TEST_CASE("mesh generator errors name the generator and the parameter")
+{
     std::string msg = message_of([] { generate_mesh("teapot", json::object(), "s.json: objects[3].mesh"); });
     CHECK(msg.find("teapot") != std::string::npos);
     CHECK(msg.find("objects[3].mesh") != std::string::npos);
@@ -208,7 +220,8 @@ TEST_CASE("mesh generator errors name the generator and the parameter") {
     CHECK_THROWS_AS(generate_mesh("sphere", json::array(), "w"), InputError);
 }
 
-TEST_CASE("textures: deterministic, in [0,1], right shape") {
+TEST_CASE("textures: deterministic, in [0,1], right shape")
+{
     struct Case {
         const char* name;
         int channels;
@@ -236,7 +249,8 @@ TEST_CASE("textures: deterministic, in [0,1], right shape") {
     CHECK(wide->height == 32);
 }
 
-TEST_CASE("skin albedo is a warm skin tone") {
+TEST_CASE("skin albedo is a warm skin tone")
+{
     auto skin = generate_texture("skin-albedo", {{"size", 128}}, "test");
     glm::dvec3 mean(0.0);
     for (size_t i = 0; i < skin->pixels.size(); i += 3)
@@ -246,7 +260,8 @@ TEST_CASE("skin albedo is a warm skin tone") {
     CHECK(mean.b == doctest::Approx(0.28).epsilon(0.05));
 }
 
-TEST_CASE("scales tile: the left and right edges match as well as neighbouring columns do") {
+TEST_CASE("scales tile: the left and right edges match as well as neighbouring columns do")
+{
     auto s = generate_texture("scales", {{"size", 128}, {"columns", 8}, {"rows", 8}}, "test");
     double seam = 0.0, inner = 0.0;
     for (int y = 0; y < 128; ++y) {
@@ -256,19 +271,24 @@ TEST_CASE("scales tile: the left and right edges match as well as neighbouring c
     CHECK(seam <= inner * 1.5 + 1e-6);
 }
 
-TEST_CASE("texture generator errors name the generator") {
-    std::string msg = message_of([] { generate_texture("marble", json::object(), "s.json: objects[1].material.baseColorTexture"); });
+TEST_CASE("texture generator errors name the generator")
+{
+    std::string msg =
+        message_of([] { generate_texture("marble", json::object(), "s.json: objects[1].material.baseColorTexture"); });
     CHECK(msg.find("marble") != std::string::npos);
     CHECK(msg.find("objects[1].material.baseColorTexture") != std::string::npos);
     CHECK_THROWS_AS(generate_texture("scales", {{"columns", 7}}, "w"), InputError);
     CHECK_THROWS_AS(generate_texture("checker", {{"squares", 8}, {"colour", {1, 0, 0}}}, "w"), InputError);
 }
 
-TEST_CASE("compute_tangents: w follows glTF (bitangent towards decreasing v)") {
+TEST_CASE("compute_tangents: w follows glTF (bitangent towards decreasing v)")
+{
     MeshData mesh;
     // A quad in XY facing +Z; u along +X, v along -Y (image-like): non-mirrored, w = +1.
-    mesh.vertices = {{{0, 0, 0}, {0, 0, 1}, {0, 1}, {}}, {{1, 0, 0}, {0, 0, 1}, {1, 1}, {}},
-                     {{1, 1, 0}, {0, 0, 1}, {1, 0}, {}}, {{0, 1, 0}, {0, 0, 1}, {0, 0}, {}}};
+    mesh.vertices = {{{0, 0, 0}, {0, 0, 1}, {0, 1}, {}},
+                     {{1, 0, 0}, {0, 0, 1}, {1, 1}, {}},
+                     {{1, 1, 0}, {0, 0, 1}, {1, 0}, {}},
+                     {{0, 1, 0}, {0, 0, 1}, {0, 0}, {}}};
     mesh.indices = {0, 1, 2, 0, 2, 3};
     compute_tangents(mesh);
     for (const Vertex& v : mesh.vertices) {

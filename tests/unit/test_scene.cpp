@@ -21,7 +21,8 @@ using medusa::test::TempDir;
 
 namespace {
 
-std::string message_of(const std::function<void()>& f) {
+std::string message_of(const std::function<void()>& f)
+{
     try {
         f();
     } catch (const InputError& e) {
@@ -30,9 +31,13 @@ std::string message_of(const std::function<void()>& f) {
     return "(no InputError thrown)";
 }
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part)
+{
+    return s.find(part) != std::string::npos;
+}
 
-void write_png(const fs::path& file, float value, int channels = 3) {
+void write_png(const fs::path& file, float value, int channels = 3)
+{
     ImageData image;
     image.width = image.height = 2;
     image.channels = channels;
@@ -43,17 +48,20 @@ void write_png(const fs::path& file, float value, int channels = 3) {
 const char* kMinimal = R"({"shots": [{"name": "a", "position": [0, 0, 5], "target": [0, 0, 0]}]})";
 
 // A minimal scene with `objects` spliced in.
-std::string with_objects(const std::string& objects) {
+std::string with_objects(const std::string& objects)
+{
     return R"({"shots": [{"name": "a", "position": [0, 0, 5], "target": [0, 0, 0]}], "objects": [)" + objects + "]}";
 }
 
-std::string error_of(const std::string& text, const fs::path& file = "scenes/x.json") {
+std::string error_of(const std::string& text, const fs::path& file = "scenes/x.json")
+{
     return message_of([&] { parse_scene(text, file); });
 }
 
 }  // namespace
 
-TEST_CASE("a scene with every field parses to the right values") {
+TEST_CASE("a scene with every field parses to the right values")
+{
     TempDir dir("full");
     write_png(dir.path / "normal.png", 0.5f);
     write_png(dir.path / "bumps.png", 0.25f, 3);
@@ -148,7 +156,8 @@ TEST_CASE("a scene with every field parses to the right values") {
     CHECK(glm::vec3(plain.transform * glm::vec4(1, 1, 1, 1)) == glm::vec3(1, 2, 3));
 }
 
-TEST_CASE("cube and equirect environments load their images") {
+TEST_CASE("cube and equirect environments load their images")
+{
     TempDir dir("env");
     const char* faces[] = {"px.png", "nx.png", "py.png", "ny.png", "pz.png", "nz.png"};
     for (const char* f : faces) write_png(dir.path / f, 0.5f);
@@ -169,19 +178,24 @@ TEST_CASE("cube and equirect environments load their images") {
         CHECK(face->pixels[0] == doctest::Approx(0.2158).epsilon(0.001));
     }
     Scene equirect = parse_scene(R"({"shots": [{"name": "a", "position": [0,0,1], "target": [0,0,0]}],
-        "environment": {"type": "equirect", "image": "sky.exr"}})", dir.path / "e.json");
+        "environment": {"type": "equirect", "image": "sky.exr"}})",
+                                 dir.path / "e.json");
     CHECK(equirect.environment.kind == EnvironmentKind::Equirect);
     REQUIRE(equirect.environment.equirect);
     CHECK(equirect.environment.equirect->pixels[0] == doctest::Approx(5.0f));
     std::string msg = error_of(R"({"shots": [{"name": "a", "position": [0,0,1], "target": [0,0,0]}],
-        "environment": {"type": "cube", "faces": ["px.png","nx.png","py.png","ny.png","pz.png","gone.png"]}})", dir.path / "c.json");
+        "environment": {"type": "cube", "faces": ["px.png","nx.png","py.png","ny.png","pz.png","gone.png"]}})",
+                               dir.path / "c.json");
     CHECK(contains(msg, "environment.faces[5]"));
     CHECK(contains(msg, (dir.path / "gone.png").string()));
     CHECK(contains(error_of(R"({"shots": [{"name": "a", "position": [0,0,1], "target": [0,0,0]}],
-        "environment": {"type": "cube", "faces": ["px.png"]}})", dir.path / "c.json"), "expected 6 images"));
+        "environment": {"type": "cube", "faces": ["px.png"]}})",
+                            dir.path / "c.json"),
+                   "expected 6 images"));
 }
 
-TEST_CASE("the default scene scenes/medusa.json loads") {
+TEST_CASE("the default scene scenes/medusa.json loads")
+{
     const fs::path file = fs::path(MEDUSA_TEST_DATA_DIR) / "../../scenes/medusa.json";
     Scene scene = load_scene(file);
     REQUIRE(scene.shots.size() == 3);
@@ -217,7 +231,8 @@ TEST_CASE("the default scene scenes/medusa.json loads") {
         if (o.name == "floor") continue;
         INFO("object " << o.name);
         for (int corner = 0; corner < 8; ++corner) {
-            glm::vec3 local(corner & 1 ? o.mesh->boundsMax.x : o.mesh->boundsMin.x, corner & 2 ? o.mesh->boundsMax.y : o.mesh->boundsMin.y,
+            glm::vec3 local(corner & 1 ? o.mesh->boundsMax.x : o.mesh->boundsMin.x,
+                            corner & 2 ? o.mesh->boundsMax.y : o.mesh->boundsMin.y,
                             corner & 4 ? o.mesh->boundsMax.z : o.mesh->boundsMin.z);
             glm::vec3 d = glm::vec3(o.transform * glm::vec4(local, 1.0f)) - wide.position;
             float z = glm::dot(d, forward);
@@ -227,13 +242,16 @@ TEST_CASE("the default scene scenes/medusa.json loads") {
         }
     }
     // The bust is in the middle of the frame.
-    const Object& bust = *std::find_if(scene.objects.begin(), scene.objects.end(), [](const Object& o) { return o.name == "bust"; });
+    const Object& bust =
+        *std::find_if(scene.objects.begin(), scene.objects.end(), [](const Object& o) { return o.name == "bust"; });
     const glm::vec3 b = world_bounding_sphere(bust).center - wide.position;
     CHECK(std::abs(glm::dot(b, right)) < 0.05f * glm::dot(b, forward));
 }
 
-TEST_CASE("malformed JSON names the file and the line") {
-    const std::string text = "{\n  \"shots\": [\n    {\"name\": \"a\",\n     \"position\": [0, 0, 5] \"target\": [0, 0, 0]}\n  ]\n}\n";
+TEST_CASE("malformed JSON names the file and the line")
+{
+    const std::string text =
+        "{\n  \"shots\": [\n    {\"name\": \"a\",\n     \"position\": [0, 0, 5] \"target\": [0, 0, 0]}\n  ]\n}\n";
     const std::string msg = error_of(text, "scenes/broken.json");
     CHECK(contains(msg, "scenes/broken.json"));
     CHECK(contains(msg, "line 4"));
@@ -242,55 +260,81 @@ TEST_CASE("malformed JSON names the file and the line") {
     CHECK(contains(error_of("\n\n\n", "e.json"), "line 4"));
 }
 
-TEST_CASE("unknown material type names the key path") {
+TEST_CASE("unknown material type names the key path")
+{
     const std::string msg = error_of(with_objects(R"({"name": "a", "mesh": {"generator": "sphere"}},
         {"name": "b", "mesh": {"generator": "sphere"}},
         {"name": "c", "mesh": {"generator": "sphere"}, "material": {"type": "foo"}})"));
-    CHECK(msg == "scenes/x.json: objects[2].material.type: unknown material type 'foo' (expected standard, skin, boa, crystal)");
+    CHECK(
+        msg ==
+        "scenes/x.json: objects[2].material.type: unknown material type 'foo' (expected standard, skin, boa, crystal)");
 }
 
-TEST_CASE("wrong types name the key") {
+TEST_CASE("wrong types name the key")
+{
     CHECK(contains(error_of(R"({"shots": [{"name": "a", "position": [0,0,5], "target": [0,0,0], "fov": "wide"}]})"),
                    "scenes/x.json: shots[0].fov: expected a number, got string"));
-    CHECK(contains(error_of(R"({"shots": [{"name": "a", "position": [0,0], "target": [0,0,0]}]})"), "shots[0].position: expected an array of 3 numbers"));
+    CHECK(contains(error_of(R"({"shots": [{"name": "a", "position": [0,0], "target": [0,0,0]}]})"),
+                   "shots[0].position: expected an array of 3 numbers"));
     CHECK(contains(error_of(R"({"shots": {"name": "a"}})"), "shots: expected an array"));
-    CHECK(contains(error_of(with_objects(R"({"name": "a", "mesh": {"generator": "sphere"}, "castsShadow": 1})")), "objects[0].castsShadow: expected true or false"));
-    CHECK(contains(error_of(with_objects(R"({"name": "a", "mesh": {"generator": "sphere"}, "material": {"type": "skin", "displacement": "x.png"}})")),
-                   "objects[0].material.displacement: expected an array"));
-    CHECK(contains(error_of(with_objects(R"({"name": "a", "mesh": {"generator": "sphere", "params": {"radius": "big"}}})")),
-                   "objects[0].mesh.params.radius: expected a number"));
-    CHECK(contains(error_of(with_objects(R"({"name": "a", "mesh": {"generator": "cube"}})")), "objects[0].mesh: unknown mesh generator 'cube'"));
+    CHECK(contains(error_of(with_objects(R"({"name": "a", "mesh": {"generator": "sphere"}, "castsShadow": 1})")),
+                   "objects[0].castsShadow: expected true or false"));
+    CHECK(contains(
+        error_of(with_objects(
+            R"({"name": "a", "mesh": {"generator": "sphere"}, "material": {"type": "skin", "displacement": "x.png"}})")),
+        "objects[0].material.displacement: expected an array"));
+    CHECK(contains(
+        error_of(with_objects(R"({"name": "a", "mesh": {"generator": "sphere", "params": {"radius": "big"}}})")),
+        "objects[0].mesh.params.radius: expected a number"));
+    CHECK(contains(error_of(with_objects(R"({"name": "a", "mesh": {"generator": "cube"}})")),
+                   "objects[0].mesh: unknown mesh generator 'cube'"));
 }
 
-TEST_CASE("unknown and missing keys are errors") {
+TEST_CASE("unknown and missing keys are errors")
+{
     CHECK(contains(error_of(R"({"shots": [{"name": "a", "position": [0,0,5], "target": [0,0,0], "fovv": 30}]})"),
                    "shots[0].fovv: unknown key"));
-    CHECK(contains(error_of(R"({"shots": [{"name": "a", "position": [0,0,5], "target": [0,0,0]}], "light": []})"), "scenes/x.json: light: unknown key"));
-    CHECK(contains(error_of(R"({"shots": [{"name": "a", "target": [0,0,0]}]})"), "shots[0].position: missing required key"));
+    CHECK(contains(error_of(R"({"shots": [{"name": "a", "position": [0,0,5], "target": [0,0,0]}], "light": []})"),
+                   "scenes/x.json: light: unknown key"));
+    CHECK(contains(error_of(R"({"shots": [{"name": "a", "target": [0,0,0]}]})"),
+                   "shots[0].position: missing required key"));
     CHECK(contains(error_of(R"({"objects": []})"), "shots: missing required key"));
     CHECK(contains(error_of(R"({"shots": []})"), "shots: needs at least one shot"));
     CHECK(contains(error_of(R"({"shots": [{"name": "a", "position": [0,0,5], "target": [0,0,0]}],
-        "lights": [{"type": "directional", "direction": [0,-1,0], "cone": 10}]})"), "lights[0].cone: unknown key"));
+        "lights": [{"type": "directional", "direction": [0,-1,0], "cone": 10}]})"),
+                   "lights[0].cone: unknown key"));
     CHECK(contains(error_of(R"({"shots": [{"name": "a", "position": [0,0,5], "target": [0,0,0]}],
-        "lights": [{"type": "spot", "direction": [0,-1,0]}]})"), "lights[0].position: missing required key"));
-    CHECK(contains(error_of(with_objects(R"({"name": "a", "mesh": {"generator": "sphere"}, "material": {"type": "standard", "roughnes": 0.5}})")),
-                   "objects[0].material.roughnes: unknown key"));
-    CHECK(contains(error_of(with_objects(R"({"name": "a", "mesh": {"generator": "sphere"}, "transform": {"rotate": [0,0,0]}})")),
-                   "objects[0].transform.rotate: unknown key"));
-    CHECK(contains(error_of(with_objects(R"({"mesh": {"generator": "sphere"}})")), "objects[0].name: missing required key"));
-    CHECK(contains(error_of(with_objects(R"({"name": "a", "mesh": {"generator": "sphere"}}, {"name": "a", "mesh": {"generator": "plane"}})")),
-                   "objects[1].name: duplicate object name 'a'"));
+        "lights": [{"type": "spot", "direction": [0,-1,0]}]})"),
+                   "lights[0].position: missing required key"));
+    CHECK(contains(
+        error_of(with_objects(
+            R"({"name": "a", "mesh": {"generator": "sphere"}, "material": {"type": "standard", "roughnes": 0.5}})")),
+        "objects[0].material.roughnes: unknown key"));
+    CHECK(contains(
+        error_of(with_objects(R"({"name": "a", "mesh": {"generator": "sphere"}, "transform": {"rotate": [0,0,0]}})")),
+        "objects[0].transform.rotate: unknown key"));
+    CHECK(contains(error_of(with_objects(R"({"mesh": {"generator": "sphere"}})")),
+                   "objects[0].name: missing required key"));
+    CHECK(contains(
+        error_of(with_objects(
+            R"({"name": "a", "mesh": {"generator": "sphere"}}, {"name": "a", "mesh": {"generator": "plane"}})")),
+        "objects[1].name: duplicate object name 'a'"));
 }
 
-TEST_CASE("skinDetailScale must be in (0, 1]") {
+TEST_CASE("skinDetailScale must be in (0, 1]")
+{
     for (const char* bad : {"0", "1.5", "-0.2"}) {
-        const std::string msg = error_of(std::string(R"({"shots": [{"name": "a", "position": [0,0,5], "target": [0,0,0], "skinDetailScale": )") + bad + "}]}");
+        const std::string msg = error_of(
+            std::string(R"({"shots": [{"name": "a", "position": [0,0,5], "target": [0,0,0], "skinDetailScale": )") +
+            bad + "}]}");
         CHECK(contains(msg, "shots[0].skinDetailScale: must be in (0, 1]"));
     }
-    CHECK_NOTHROW(parse_scene(R"({"shots": [{"name": "a", "position": [0,0,5], "target": [0,0,0], "skinDetailScale": 1}]})", "x.json"));
+    CHECK_NOTHROW(parse_scene(
+        R"({"shots": [{"name": "a", "position": [0,0,5], "target": [0,0,0], "skinDetailScale": 1}]})", "x.json"));
 }
 
-TEST_CASE("missing files are named") {
+TEST_CASE("missing files are named")
+{
     TempDir dir("missing");
     const fs::path scene = dir.path / "nothing.json";
     std::string msg = message_of([&] { load_scene(scene); });
@@ -299,16 +343,21 @@ TEST_CASE("missing files are named") {
     msg = error_of(with_objects(R"({"name": "head", "mesh": {"gltf": "models/head.glb"}})"), dir.path / "s.json");
     CHECK(contains(msg, "objects[0].mesh.gltf"));
     CHECK(contains(msg, (dir.path / "models/head.glb").string()));
-    msg = error_of(with_objects(R"({"name": "a", "mesh": {"generator": "sphere"}, "material": {"type": "skin", "baseColorTexture": "albedo.png"}})"),
-                   dir.path / "s.json");
+    msg = error_of(
+        with_objects(
+            R"({"name": "a", "mesh": {"generator": "sphere"}, "material": {"type": "skin", "baseColorTexture": "albedo.png"}})"),
+        dir.path / "s.json");
     CHECK(contains(msg, "objects[0].material.baseColorTexture"));
     CHECK(contains(msg, (dir.path / "albedo.png").string()));
 }
 
-TEST_CASE("a glTF object: one Object per primitive, transforms multiplied, material overridden but textures kept") {
+TEST_CASE("a glTF object: one Object per primitive, transforms multiplied, material overridden but textures kept")
+{
     const fs::path data = MEDUSA_TEST_DATA_DIR;
-    Scene scene = parse_scene(with_objects(R"({"name": "tri", "mesh": {"gltf": "triangle.gltf"}, "transform": {"translation": [5, 0, 0]}},
-        {"name": "tri2", "mesh": {"gltf": "triangle.gltf"}, "material": {"type": "crystal", "ior": 1.7}})"), data / "s.json");
+    Scene scene = parse_scene(
+        with_objects(R"({"name": "tri", "mesh": {"gltf": "triangle.gltf"}, "transform": {"translation": [5, 0, 0]}},
+        {"name": "tri2", "mesh": {"gltf": "triangle.gltf"}, "material": {"type": "crystal", "ior": 1.7}})"),
+        data / "s.json");
     REQUIRE(scene.objects.size() == 2);
     CHECK(scene.objects[0].name == "tri/triangle");
     CHECK(glm::vec3(scene.objects[0].transform[3]) == glm::vec3(5, 1, 0));  // scene translation * node translation
@@ -320,7 +369,8 @@ TEST_CASE("a glTF object: one Object per primitive, transforms multiplied, mater
     CHECK(scene.objects[0].mesh == scene.objects[1].mesh);                  // loaded once
 }
 
-TEST_CASE("load_scene on a glTF file frames it with a default shot, key light and sky") {
+TEST_CASE("load_scene on a glTF file frames it with a default shot, key light and sky")
+{
     Scene scene = load_scene(fs::path(MEDUSA_TEST_DATA_DIR) / "triangle.gltf");
     REQUIRE(scene.objects.size() == 1);
     REQUIRE(scene.shots.size() == 1);
@@ -336,9 +386,11 @@ TEST_CASE("load_scene on a glTF file frames it with a default shot, key light an
     CHECK(scene.environment.kind == EnvironmentKind::Sky);
 }
 
-TEST_CASE("find_shot by name, by index, and a bad one") {
+TEST_CASE("find_shot by name, by index, and a bad one")
+{
     Scene scene = parse_scene(R"({"shots": [{"name": "wide", "position": [0,0,5], "target": [0,0,0]},
-                                            {"name": "close", "position": [0,0,1], "target": [0,0,0]}]})", "s.json");
+                                            {"name": "close", "position": [0,0,1], "target": [0,0,0]}]})",
+                              "s.json");
     CHECK(find_shot(scene, "close") == 1);
     CHECK(find_shot(scene, "0") == 0);
     CHECK(find_shot(scene, "1") == 1);
@@ -349,9 +401,11 @@ TEST_CASE("find_shot by name, by index, and a bad one") {
     CHECK_THROWS_AS(find_shot(scene, "-1"), InputError);
 }
 
-TEST_CASE("world_bounding_sphere of a scaled, translated sphere") {
+TEST_CASE("world_bounding_sphere of a scaled, translated sphere")
+{
     Scene scene = parse_scene(with_objects(R"({"name": "s", "mesh": {"generator": "sphere", "params": {"radius": 1}},
-        "transform": {"translation": [1, 2, 3], "scale": [1, 3, 2]}})"), "s.json");
+        "transform": {"translation": [1, 2, 3], "scale": [1, 3, 2]}})"),
+                              "s.json");
     const Sphere s = world_bounding_sphere(scene.objects[0]);
     CHECK(s.center.x == doctest::Approx(1.0f));
     CHECK(s.center.y == doctest::Approx(2.0f));
@@ -359,7 +413,8 @@ TEST_CASE("world_bounding_sphere of a scaled, translated sphere") {
     CHECK(s.radius == doctest::Approx(std::sqrt(3.0f) * 3.0f).epsilon(1e-3));  // half diagonal * largest scale
 }
 
-TEST_CASE("parse_scene of kMinimal has defaults") {
+TEST_CASE("parse_scene of kMinimal has defaults")
+{
     Scene scene = parse_scene(kMinimal, "m.json");
     CHECK(scene.lights.empty());
     CHECK(scene.objects.empty());

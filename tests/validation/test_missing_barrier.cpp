@@ -26,8 +26,9 @@ void run(Context& context, bool dropBarrier)
     FrameGraph graph(context);
     const PipelineLayoutHandle layout = create_pipeline_layout(context, {});
     const PipelineHandle pipeline = create_graphics_pipeline(
-        context, fullscreen_pipeline_desc("test-solid.frag", layout,
-                                          graph.compatible_render_pass({VK_FORMAT_R16G16B16A16_SFLOAT}, VK_FORMAT_UNDEFINED)));
+        context,
+        fullscreen_pipeline_desc("test-solid.frag", layout,
+                                 graph.compatible_render_pass({VK_FORMAT_R16G16B16A16_SFLOAT}, VK_FORMAT_UNDEFINED)));
     auto draw = [&](PassContext& ctx) {
         vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
@@ -80,6 +81,7 @@ TEST_CASE("validation: with derived barriers no message; with one missing, a rea
     const std::vector<std::string> messages = Context::validation_message_texts();
     REQUIRE(!messages.empty());
     bool hazard = false;
-    for (const std::string& m : messages) hazard = hazard || m.find("SYNC-HAZARD-READ-AFTER-WRITE") != std::string::npos;
+    for (const std::string& m : messages)
+        hazard = hazard || m.find("SYNC-HAZARD-READ-AFTER-WRITE") != std::string::npos;
     CHECK(hazard);
 }
