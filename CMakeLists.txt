@@ -25,24 +25,29 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
 set(MEDUSA_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers)
 
+# engine/: Vulkan, memory, the frame graph, scenes, the technique interface. It knows no technique.
 file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS engine/*.cpp)
-file(GLOB PASS_SOURCES CONFIGURE_DEPENDS passes/*.cpp)
-
-add_library(medusa_core STATIC ${ENGINE_SOURCES} ${PASS_SOURCES})
-target_include_directories(medusa_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/engine)
-target_compile_options(medusa_core PRIVATE ${MEDUSA_WARNINGS})
-target_compile_definitions(medusa_core PUBLIC
+add_library(medusa_engine STATIC ${ENGINE_SOURCES})
+target_include_directories(medusa_engine PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/engine)
+target_compile_options(medusa_engine PRIVATE ${MEDUSA_WARNINGS})
+target_compile_definitions(medusa_engine PUBLIC
   MEDUSA_GLSL_DIR="${CMAKE_SOURCE_DIR}/glsl"
   MEDUSA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
-target_link_libraries(medusa_core PUBLIC
+target_link_libraries(medusa_engine PUBLIC
   Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
-  glm::glm glfw TinyGLTF::TinyGLTF PkgConfig::OIIO nlohmann_json::nlohmann_json
-  PkgConfig::IMGUI Threads::Threads)
+  glm::glm TinyGLTF::TinyGLTF PkgConfig::OIIO nlohmann_json::nlohmann_json Threads::Threads)
 
-add_executable(medusa app/main.cpp app/headless.cpp app/render_cmd.cpp app/demo_cmd.cpp app/bench_cmd.cpp)
+# passes/: the techniques, one folder each, and their registry.
+file(GLOB_RECURSE PASS_SOURCES CONFIGURE_DEPENDS passes/*.cpp)
+add_library(medusa_passes STATIC ${PASS_SOURCES})
+target_compile_options(medusa_passes PRIVATE ${MEDUSA_WARNINGS})
+target_link_libraries(medusa_passes PUBLIC medusa_engine)
+
+file(GLOB APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
+add_executable(medusa ${APP_SOURCES})
 target_compile_options(medusa PRIVATE ${MEDUSA_WARNINGS})
-target_link_libraries(medusa PRIVATE medusa_core CLI11::CLI11)
+target_link_libraries(medusa PRIVATE medusa_passes CLI11::CLI11 glfw PkgConfig::IMGUI)
 
 enable_testing()
 add_subdirectory(tests)

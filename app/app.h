@@ -3,11 +3,13 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "engine/frame_commands.h"
 #include "engine/frame_graph.h"
 #include "engine/gpu_scene.h"
 #include "engine/renderer.h"
@@ -20,18 +22,15 @@ struct CommonOptions {
     std::string scene = std::string(MEDUSA_SOURCE_DIR) + "/scenes/medusa.json";
     std::string shot = "0";
     std::string device;
-    std::string detailScale = "auto";  // "auto" or a number in (0, 1]
-    BumpForm bumpForm = BumpForm::ScreenSpace;
-    bool exactFresnel = false;
-    bool skinSeamMask = true;
     bool validation = false;
+    // The technique options given on the command line (by Option::name), already checked.
+    std::map<std::string, std::string> techniqueOptions;
 };
 
-// FrameOptions from the command line's switches (the shot's own skinDetailScale is added by the caller).
-FrameOptions frame_options(const CommonOptions& options);
-
-// Parses --detail-scale: nullopt for "auto"; throws InputError for anything else that is not in (0, 1].
-std::optional<float> parse_detail_scale(const std::string& text);
+// Loads the scene file with the registry's schema (materials checked by their techniques).
+Scene load_registered_scene(const std::string& file);
+// Every registered option at its default, then `shot`'s values, then the command line's.
+OptionValues frame_options(const CommonOptions& options, const Shot& shot);
 
 // Everything needed to render frames offscreen into an sRGB image and read it back.
 class Headless {
@@ -46,13 +45,14 @@ public:
     FrameResult render(bool dumpPasses = false);
     // The last frame's pixels: sRGB-encoded (for PNG) or linear (for EXR) floats, RGBA.
     ImageData pixels(bool linear) const;
+    // What the techniques report of the last frame.
+    std::vector<TechniqueReport> report() const { return renderer_->report(*graph_); }
 
     Context& context() { return *context_; }
-    float detail_scale() const { return renderer_->frame().skinDetailScale; }  // of the last frame
     FrameGraph& graph() { return *graph_; }
     const Scene& scene() const { return scene_; }
     Camera camera;
-    FrameOptions frameOptions;
+    OptionValues options;
 
 private:
     Scene scene_;
@@ -63,9 +63,7 @@ private:
     std::unique_ptr<Renderer> renderer_;
     std::unique_ptr<Image> output_;
     std::unique_ptr<Buffer> readback_;
-    CommandPoolHandle pool_;
-    VkCommandBuffer cmd_ = VK_NULL_HANDLE;
-    FenceHandle fence_;
+    std::unique_ptr<FrameCommands> commands_;
 };
 
 // Prints the validation count and turns it into the exit code (3) when any were reported.

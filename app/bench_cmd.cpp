@@ -1,15 +1,16 @@
 // medusa bench: per-pass GPU times (median and 95th percentile from timestamps), the frame's wall
-// time (submit to fence) as a cross-check, and side-by-side sweeps of the techniques' variants.
+// time (submit to fence) as a cross-check, each technique's bench groups, and every option's
+// declared variants (Option::sweep) measured side by side in this one run.
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
-#include <map>
 
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include "app.h"
+#include "passes/registry.h"
 
 namespace medusa::app {
 
@@ -26,26 +27,22 @@ double percentile(std::vector<double> values, double p)
 }
 
 struct PassStats {
-    std::string name;
+    PassTiming pass;  // name, group and technique (gpuMs unused)
     std::vector<double> ms;
+    double median() const { return percentile(ms, 0.5); }
 };
 
 struct RunStats {
     std::vector<PassStats> passes;  // in execution order
     std::vector<double> frameMs;
-    double median_of(const std::string& name) const
-    {
-        for (const PassStats& p : passes)
-            if (p.name == name) return percentile(p.ms, 0.5);
-        return 0.0;
-    }
-    // Sum over passes whose name satisfies `match` of their median times.
-    template <typename Match>
-    double median_sum(Match match) const
+    std::vector<TechniqueReport> reports;  // of the last frame
+
+    // Sum of the median times of the passes in `groups`.
+    double group_total(const std::vector<std::string>& groups) const
     {
         double total = 0.0;
         for (const PassStats& p : passes)
-            if (match(p.name)) total += percentile(p.ms, 0.5);
+            if (std::find(groups.begin(), groups.end(), p.pass.group) != groups.end()) total += p.median();
         return total;
     }
 };
@@ -58,31 +55,114 @@ RunStats measure(Headless& headless, int frames, int warmup)
         const Headless::FrameResult frame = headless.render();
         stats.frameMs.push_back(frame.wallMs);
         for (size_t p = 0; p < frame.passes.size(); ++p) {
-            if (stats.passes.size() <= p) stats.passes.push_back({frame.passes[p].name, {}});
+            if (stats.passes.size() <= p) stats.passes.push_back({frame.passes[p], {}});
             stats.passes[p].ms.push_back(frame.passes[p].gpuMs);
         }
     }
+    stats.reports = headless.report();
     return stats;
 }
 
-bool is_texture_space_skin_pass(const std::string& name)
+nlohmann::json reports_json(const std::vector<TechniqueReport>& reports)
 {
-    return name.rfind("skin-", 0) == 0 && name.rfind("skin-composite", 0) != 0;
+    nlohmann::json out = nlohmann::json::object();
+    for (const TechniqueReport& report : reports)
+        for (const ReportLine& line : report.lines) out[report.technique][line.name] = line.value;
+    return out;
 }
 
-bool uses_bump(const std::string& name)
+std::string reports_text(const std::vector<TechniqueReport>& reports, const std::string& technique)
 {
-    return name == "forward" || name == "boa" || name.rfind("skin-composite", 0) == 0;
+    std::string text;
+    for (const TechniqueReport& report : reports)
+        if (report.technique == technique)
+            for (const ReportLine& line : report.lines) text += (text.empty() ? "" : ", ") + line.name + " " + line.value;
+    return text;
 }
 
-const char* bump_form_name(BumpForm form)
+nlohmann::json print_passes(const RunStats& run)
 {
-    switch (form) {
-    case BumpForm::ScreenSpace: return "screen-space";
-    case BumpForm::SurfaceGradient: return "surface-gradient";
-    case BumpForm::NormalMap: return "normal-map";
+    std::printf("%-32s %-20s %12s %12s\n", "pass", "group", "median ms", "p95 ms");
+    nlohmann::json passes = nlohmann::json::array();
+    double total = 0.0;
+    for (const PassStats& p : run.passes) {
+        const double median = p.median(), p95 = percentile(p.ms, 0.95);
+        total += median;
+        std::printf("%-32s %-20s %12.3f %12.3f\n", p.pass.name.c_str(), p.pass.group.c_str(), median, p95);
+        passes.push_back({{"name", p.pass.name},
+                          {"group", p.pass.group},
+                          {"technique", p.pass.technique},
+                          {"gpu_ms_median", median},
+                          {"gpu_ms_p95", p95}});
     }
-    return "?";
+    std::printf("%-53s %12.3f\n", "sum of pass medians", total);
+    std::printf("%-53s %12.3f %12.3f   (submit to fence)\n", "frame wall time", percentile(run.frameMs, 0.5),
+                percentile(run.frameMs, 0.95));
+    return passes;
+}
+
+nlohmann::json print_groups(const RunStats& run)
+{
+    std::printf("\n%-32s %-20s %12s\n", "technique", "bench group", "median ms");
+    nlohmann::json groups = nlohmann::json::array();
+    for (const TechniqueInfo* info : technique_registry())
+        for (const BenchGroup& group : info->benchGroups) {
+            const double ms = run.group_total({group.id});
+            std::printf("%-32s %-20s %12.3f\n", info->name.c_str(), group.id.c_str(), ms);
+            groups.push_back({{"technique", info->name}, {"id", group.id}, {"label", group.label}, {"gpu_ms", ms}});
+        }
+    for (const TechniqueReport& report : run.reports)
+        for (const ReportLine& line : report.lines)
+            std::printf("%-32s %s: %s\n", report.technique.c_str(), line.name.c_str(), line.value.c_str());
+    return groups;
+}
+
+std::string join(const std::vector<std::string>& items)
+{
+    std::string out;
+    for (const std::string& item : items) out += (out.empty() ? "" : ", ") + item;
+    return out;
+}
+
+// Every value of `option`'s sweep in turn (the other options as in `base`), as a ratio to the
+// first value on the total of the sweep's pass groups.
+nlohmann::json sweep(Headless& headless, const OptionValues& base, const TechniqueInfo& info, const Option& option,
+                     int frames)
+{
+    std::printf("\n--%s (%d frames each): %s, ratio to %s\n", option.name.c_str(), frames,
+                join(option.sweep.groups).c_str(), option.sweep.values.front().c_str());
+    nlohmann::json variants = nlohmann::json::array();
+    double baseline = 0.0;
+    for (const std::string& value : option.sweep.values) {
+        headless.options = base;
+        headless.options.set(option, value);
+        const RunStats run = measure(headless, frames, 1);
+        const double ms = run.group_total(option.sweep.groups);
+        if (variants.empty()) baseline = ms;
+        const double ratio = baseline > 0.0 ? ms / baseline : 0.0;
+        const double frameMs = percentile(run.frameMs, 0.5);
+        std::printf("  %-18s %10.3f ms   x%.3f   frame %.1f ms   %s\n", value.c_str(), ms, ratio, frameMs,
+                    reports_text(run.reports, info.name).c_str());
+        variants.push_back({{"value", value},
+                            {"gpu_ms", ms},
+                            {"ratio", ratio},
+                            {"frame_ms_median", frameMs},
+                            {"reports", reports_json(run.reports)}});
+    }
+    headless.options = base;
+    return {{"option", option.name}, {"technique", info.name}, {"groups", option.sweep.groups}, {"variants", variants}};
+}
+
+void write_json(const std::string& file, const nlohmann::json& out)
+{
+    const std::string temp = file + ".tmp";
+    {
+        std::ofstream stream(temp);
+        stream << out.dump(2) << "\n";
+        if (!stream) throw InputError(file + ": cannot write the --json file");
+    }
+    std::filesystem::rename(temp, file);
+    std::printf("\nmedusa: wrote %s\n", file.c_str());
 }
 
 }  // namespace
@@ -96,109 +176,29 @@ int run_bench(const CommonOptions& common, uint32_t width, uint32_t height, int 
             throw InputError(json + ": --json folder " + folder.string() + " does not exist or is not writable");
     }
     Headless headless(common, width, height);
-    const FrameOptions base = headless.frameOptions;
+    const OptionValues base = headless.options;
     const RunStats main = measure(headless, frames, warmup);
 
     std::printf("\nmedusa bench: %s, %ux%u, %d frames after %d warm-up\n\n", headless.context().device_name().c_str(),
                 width, height, frames, warmup);
-    std::printf("%-32s %12s %12s\n", "pass", "median ms", "p95 ms");
-    nlohmann::json passes = nlohmann::json::array();
-    double gpuTotal = 0.0;
-    for (const PassStats& p : main.passes) {
-        const double median = percentile(p.ms, 0.5), p95 = percentile(p.ms, 0.95);
-        gpuTotal += median;
-        std::printf("%-32s %12.3f %12.3f\n", p.name.c_str(), median, p95);
-        passes.push_back({{"name", p.name}, {"gpu_ms_median", median}, {"gpu_ms_p95", p95}});
-    }
-    const double frameMedian = percentile(main.frameMs, 0.5);
-    std::printf("%-32s %12.3f\n", "sum of pass medians", gpuTotal);
-    std::printf("%-32s %12.3f %12.3f   (submit to fence)\n", "frame wall time", frameMedian,
-                percentile(main.frameMs, 0.95));
-    const double skinBytes = double(headless.graph().transient_bytes_with_prefix("skin"));
-    const size_t skinSurfaces = std::count_if(headless.scene().objects.begin(), headless.scene().objects.end(),
-                                              [](const Object& o) { return o.material.type == MaterialType::Skin; });
-    std::printf("%-32s %12.1f MiB for %zu skin surface(s) (all transient targets: %.1f MiB)\n",
-                "skin texture-space targets", skinBytes / (1 << 20), skinSurfaces,
-                double(headless.graph().transient_bytes()) / (1 << 20));
+    nlohmann::json out = {{"device", headless.context().device_name()},
+                          {"width", width},
+                          {"height", height},
+                          {"frames", frames},
+                          {"passes", print_passes(main)},
+                          {"frame_ms_median", percentile(main.frameMs, 0.5)},
+                          {"frame_ms_p95", percentile(main.frameMs, 0.95)},
+                          {"transient_bytes", headless.graph().transient_bytes()},
+                          {"groups", print_groups(main)},
+                          {"reports", reports_json(main.reports)}};
 
-    // Variant sweeps, each measured in this run so the ratios compare like with like.
     const int sweepFrames = std::max(3, frames / 3);
-    nlohmann::json detail = nlohmann::json::array();
-    std::printf("\nskinDetailScale sweep (%d frames each): texture-space skin passes, ratio to scale 1\n", sweepFrames);
-    double scaleOne = 0.0;
-    for (const std::optional<float> scale : {std::optional<float>(1.0f), std::optional<float>(0.5f),
-                                             std::optional<float>(0.25f), std::optional<float>()}) {
-        headless.frameOptions = base;
-        headless.frameOptions.detailScale = scale;
-        if (!scale) headless.frameOptions.shotDetailScale.reset();
-        const RunStats run = measure(headless, sweepFrames, 1);
-        const double ms = run.median_sum(is_texture_space_skin_pass);
-        if (scale && *scale == 1.0f) scaleOne = ms;
-        const std::string label = scale ? std::to_string(*scale).substr(0, 4) : "auto";
-        const float used = headless.detail_scale();
-        const double ratio = scaleOne > 0.0 ? ms / scaleOne : 0.0;
-        std::printf("  scale %-6s (%.3f) %10.3f ms   x%.3f   frame %.1f ms\n", label.c_str(), used, ms, ratio,
-                    percentile(run.frameMs, 0.5));
-        detail.push_back({{"scale", label},
-                          {"scale_used", used},
-                          {"texture_space_ms", ms},
-                          {"ratio_to_scale_1", ratio},
-                          {"frame_ms_median", percentile(run.frameMs, 0.5)}});
-    }
-
-    nlohmann::json bump = nlohmann::json::array();
-    std::printf("\nbump forms (%d frames each): passes that bump (forward, skin composite, boa)\n", sweepFrames);
-    double screenSpace = 0.0;
-    for (BumpForm form : {BumpForm::ScreenSpace, BumpForm::SurfaceGradient, BumpForm::NormalMap}) {
-        headless.frameOptions = base;
-        headless.frameOptions.bumpForm = form;
-        const RunStats run = measure(headless, sweepFrames, 1);
-        const double ms = run.median_sum(uses_bump);
-        if (form == BumpForm::ScreenSpace) screenSpace = ms;
-        std::printf("  %-18s %10.3f ms   x%.3f   (boa %.3f ms)\n", bump_form_name(form), ms,
-                    screenSpace > 0 ? ms / screenSpace : 0.0, run.median_of("boa"));
-        bump.push_back({{"form", bump_form_name(form)},
-                        {"bumped_passes_ms", ms},
-                        {"boa_ms", run.median_of("boa")},
-                        {"ratio_to_screen_space", screenSpace > 0 ? ms / screenSpace : 0.0}});
-    }
-
-    nlohmann::json fresnel = nlohmann::json::array();
-    std::printf("\ncrystal Fresnel (%d frames each)\n", sweepFrames);
-    double schlick = 0.0;
-    for (bool exact : {false, true}) {
-        headless.frameOptions = base;
-        headless.frameOptions.exactFresnel = exact;
-        const RunStats run = measure(headless, sweepFrames, 1);
-        const double ms = run.median_of("crystal");
-        if (!exact) schlick = ms;
-        std::printf("  %-18s %10.3f ms   x%.3f\n", exact ? "exact" : "schlick", ms, schlick > 0 ? ms / schlick : 0.0);
-        fresnel.push_back({{"fresnel", exact ? "exact" : "schlick"},
-                           {"crystal_ms", ms},
-                           {"ratio_to_schlick", schlick > 0 ? ms / schlick : 0.0}});
-    }
-
-    if (!json.empty()) {
-        const nlohmann::json out = {{"device", headless.context().device_name()},
-                                    {"width", width},
-                                    {"height", height},
-                                    {"frames", frames},
-                                    {"passes", passes},
-                                    {"frame_ms_median", frameMedian},
-                                    {"skin_texture_space_bytes", skinBytes},
-                                    {"skin_surfaces", skinSurfaces},
-                                    {"detail_scale_sweep", detail},
-                                    {"bump_forms", bump},
-                                    {"fresnel_forms", fresnel}};
-        const std::string temp = json + ".tmp";
-        {
-            std::ofstream file(temp);
-            file << out.dump(2) << "\n";
-            if (!file) throw InputError(json + ": cannot write the --json file");
-        }
-        std::filesystem::rename(temp, json);
-        std::printf("\nmedusa: wrote %s\n", json.c_str());
-    }
+    nlohmann::json sweeps = nlohmann::json::array();
+    for (const TechniqueInfo* info : technique_registry())
+        for (const Option* option : info->options)
+            if (!option->sweep.values.empty()) sweeps.push_back(sweep(headless, base, *info, *option, sweepFrames));
+    out["sweeps"] = sweeps;
+    if (!json.empty()) write_json(json, out);
     return kOk;
 }
 

@@ -1,27 +1,20 @@
-// medusa demo: a GLFW window with a swapchain, mouse orbit/zoom/pan, keys for shots, and a
-// Dear ImGui overlay with per-pass GPU times, the shot, skinDetailScale and an image viewer.
+// medusa demo: a GLFW window with a swapchain, mouse orbit/zoom/pan, keys for shots, and the
+// Dear ImGui overlay (demo_overlay.h). Input, overlay and frame are separate steps of one loop.
 #include <cmath>
 #include <cstdio>
 #include <map>
 
-#define GLFW_INCLUDE_VULKAN
-#include <GLFW/glfw3.h>
-#include <imgui.h>
-#include <backends/imgui_impl_glfw.h>
-#include <backends/imgui_impl_vulkan.h>
-
 #include "app.h"
+#include "demo_overlay.h"
+#include "demo_window.h"
 #include "engine/image_io.h"
+#include "engine/texels.h"
 #include "engine/vk_check.h"
+#include "passes/registry.h"
 
 namespace medusa::app {
 
 namespace {
-
-void check_imgui(VkResult result)
-{
-    if (result != VK_SUCCESS) throw_vk_error(result, "Dear ImGui Vulkan backend", __FILE__, __LINE__);
-}
 
 // Orbit camera state derived from a shot: yaw/pitch/distance around the target.
 struct Orbit {
@@ -47,105 +40,265 @@ struct Orbit {
     }
 };
 
-class Window {
-public:
-    Window()
-    {
-        if (!glfwInit())
-            throw DeviceError("demo: cannot initialise GLFW (no display? run under xvfb-run or set DISPLAY)");
-        if (!glfwVulkanSupported()) throw DeviceError("demo: GLFW finds no Vulkan loader");
-        glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
-        window_ = glfwCreateWindow(1280, 720, "medusa", nullptr, nullptr);
-        if (!window_) throw DeviceError("demo: cannot create a window");
-    }
-    ~Window()
-    {
-        if (window_) glfwDestroyWindow(window_);
-        glfwTerminate();
-    }
-    GLFWwindow* get() const { return window_; }
+// Radians of orbit per pixel dragged, the share of the distance panned per pixel, and the zoom
+// factor per wheel step.
+constexpr float kOrbitPerPixel = 0.005f;
+constexpr float kPanPerPixel = 0.0015f;
+constexpr float kZoomPerStep = 0.9f;
 
-private:
-    GLFWwindow* window_ = nullptr;
+struct ScreenshotCopy {
+    ImageRef image;
+    VkBuffer buffer;
 };
 
-class Swapchain {
+void record_screenshot(PassContext& ctx, const ScreenshotCopy& copy)
+{
+    const ImageDesc& desc = ctx.desc(copy.image);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {desc.width, desc.height, 1};
+    vkCmdCopyImageToBuffer(ctx.cmd, ctx.image(copy.image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, copy.buffer, 1,
+                           &region);
+}
+
+void record_overlay(PassContext& ctx, const int&) { Overlay::record(ctx.cmd); }
+
+ContextOptions demo_context_options(const CommonOptions& common)
+{
+    ContextOptions options;
+    options.validation = common.validation;
+    options.deviceName = common.device;
+    options.swapchain = true;
+    options.instanceExtensions = Window::required_extensions();
+    return options;
+}
+
+class Demo {
 public:
-    Swapchain(Context& context, VkSurfaceKHR surface) : context_(context), surface_(surface) {}
-    ~Swapchain() { destroy(); }
-
-    void create(VkExtent2D wanted)
+    Demo(const CommonOptions& common, const std::string& screenshot)
+        : scene_(load_registered_scene(common.scene)), shot_(find_shot(scene_, common.shot)),
+          options_(frame_options(common, scene_.shots[shot_])), screenshotFile_(screenshot),
+          context_(demo_context_options(common)), surface_(context_, window_), swapchain_(context_, surface_.get())
     {
-        VkSurfaceCapabilitiesKHR caps;
-        VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(context_.physical(), surface_, &caps));
-        extent = caps.currentExtent.width != UINT32_MAX ? caps.currentExtent : wanted;
-        uint32_t count = 0;
-        VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(context_.physical(), surface_, &count, nullptr));
-        std::vector<VkSurfaceFormatKHR> formats(count);
-        VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(context_.physical(), surface_, &count, formats.data()));
-        format = formats[0].format;
-        VkColorSpaceKHR space = formats[0].colorSpace;
-        for (const VkSurfaceFormatKHR& f : formats)
-            if (f.format == VK_FORMAT_B8G8R8A8_SRGB || f.format == VK_FORMAT_R8G8B8A8_SRGB) {
-                format = f.format;
-                space = f.colorSpace;
-                break;
-            }
-        VkSwapchainCreateInfoKHR info{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
-        info.surface = surface_;
-        info.minImageCount = std::max(caps.minImageCount, 2u);
-        if (caps.maxImageCount) info.minImageCount = std::min(info.minImageCount + 1, caps.maxImageCount);
-        info.imageFormat = format;
-        info.imageColorSpace = space;
-        info.imageExtent = extent;
-        info.imageArrayLayers = 1;
-        info.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-        info.preTransform = caps.currentTransform;
-        info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
-        info.presentMode = VK_PRESENT_MODE_FIFO_KHR;
-        info.clipped = VK_TRUE;
-        info.oldSwapchain = swapchain_;
-        VkSwapchainKHR created;
-        VK_CHECK(vkCreateSwapchainKHR(context_.device(), &info, nullptr, &created));
-        destroy();
-        swapchain_ = created;
-        VK_CHECK(vkGetSwapchainImagesKHR(context_.device(), swapchain_, &count, nullptr));
-        images.resize(count);
-        VK_CHECK(vkGetSwapchainImagesKHR(context_.device(), swapchain_, &count, images.data()));
-        for (VkImage image : images) {
-            VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-            viewInfo.image = image;
-            viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
-            viewInfo.format = format;
-            viewInfo.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-            VkImageView view;
-            VK_CHECK(vkCreateImageView(context_.device(), &viewInfo, nullptr, &view));
-            views.emplace_back(context_.device(), view);
-            VkSemaphoreCreateInfo semInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-            VkSemaphore sem;
-            VK_CHECK(vkCreateSemaphore(context_.device(), &semInfo, nullptr, &sem));
-            rendered.emplace_back(context_.device(), sem);
+        swapchain_.create({1280, 720});
+        gpuScene_ = std::make_unique<GpuScene>(context_, scene_);
+        graph_ = std::make_unique<FrameGraph>(context_);
+        renderer_ = std::make_unique<Renderer>(context_, *graph_, *gpuScene_, swapchain_.format, technique_registry());
+        overlay_ = std::make_unique<Overlay>(context_, window_,
+                                             graph_->compatible_render_pass({swapchain_.format}, VK_FORMAT_UNDEFINED),
+                                             uint32_t(swapchain_.images.size()));
+        commands_ = std::make_unique<FrameCommands>(context_);
+        VkSemaphoreCreateInfo info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+        VkSemaphore semaphore;
+        VK_CHECK(vkCreateSemaphore(context_.device(), &info, nullptr, &semaphore));
+        acquired_ = SemaphoreHandle(context_.device(), semaphore);
+        orbit_.from(scene_.shots[shot_]);
+    }
+
+    ~Demo()
+    {
+        if (context_.device()) vkDeviceWaitIdle(context_.device());
+    }
+
+    // Renders until the window closes, or `frames` frames when that is not 0.
+    void run(int frames)
+    {
+        for (int frame = 0; !glfwWindowShouldClose(window_.get()) && (frames == 0 || frame < frames);) {
+            glfwPollEvents();
+            if (!window_visible()) continue;
+            overlay_->begin_frame();
+            read_input();
+            build_overlay();
+            if (render(frames > 0 && frame == frames - 1)) ++frame;
         }
+        VK_CHECK(vkDeviceWaitIdle(context_.device()));
+        if (screenshotBuffer_) write_screenshot();
     }
-    void destroy()
-    {
-        views.clear();
-        rendered.clear();
-        if (swapchain_) vkDestroySwapchainKHR(context_.device(), swapchain_, nullptr);
-        swapchain_ = VK_NULL_HANDLE;
-    }
-    VkSwapchainKHR get() const { return swapchain_; }
-
-    VkExtent2D extent{};
-    VkFormat format = VK_FORMAT_UNDEFINED;
-    std::vector<VkImage> images;
-    std::vector<ImageViewHandle> views;
-    std::vector<SemaphoreHandle> rendered;  // one per image: present may still wait on it
 
 private:
-    Context& context_;
-    VkSurfaceKHR surface_;
-    VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
+    // False while the window is minimized (it waits for events); recreates the swapchain after
+    // a resize.
+    bool window_visible()
+    {
+        int width = 0, height = 0;
+        glfwGetFramebufferSize(window_.get(), &width, &height);
+        if (width == 0 || height == 0) {
+            glfwWaitEvents();
+            return false;
+        }
+        if (resize_ || width != int(swapchain_.extent.width) || height != int(swapchain_.extent.height)) {
+            VK_CHECK(vkDeviceWaitIdle(context_.device()));
+            graph_->clear_pool();
+            swapchain_.create({uint32_t(width), uint32_t(height)});
+            resize_ = false;
+        }
+        return true;
+    }
+
+    // Orbit (left drag), pan (right drag), zoom (wheel), shots (keys 1-9, N, P), Esc quits.
+    void read_input()
+    {
+        glm::dvec2 cursor;
+        glfwGetCursorPos(window_.get(), &cursor.x, &cursor.y);
+        const glm::vec2 delta = glm::vec2(cursor - lastCursor_);
+        lastCursor_ = cursor;
+        if (!overlay_->wants_mouse()) move_camera(delta);
+        const size_t shots = scene_.shots.size();
+        for (size_t k = 0; k < 9 && k < shots; ++k)
+            if (pressed(GLFW_KEY_1 + int(k))) select_shot(k);
+        if (pressed(GLFW_KEY_N)) select_shot((shot_ + 1) % shots);
+        if (pressed(GLFW_KEY_P)) select_shot((shot_ + shots - 1) % shots);
+        if (pressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window_.get(), GLFW_TRUE);
+    }
+
+    void move_camera(glm::vec2 delta)
+    {
+        if (glfwGetMouseButton(window_.get(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
+            orbit_.yaw -= delta.x * kOrbitPerPixel;
+            orbit_.pitch = glm::clamp(orbit_.pitch + delta.y * kOrbitPerPixel, -1.5f, 1.5f);
+        }
+        if (glfwGetMouseButton(window_.get(), GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS) {
+            const Camera c = orbit_.camera();
+            const glm::vec3 forward = glm::normalize(c.target - c.position);
+            const glm::vec3 right = glm::normalize(glm::cross(forward, c.up));
+            const glm::vec3 up = glm::cross(right, forward);
+            orbit_.target += (-right * delta.x + up * delta.y) * (orbit_.distance * kPanPerPixel);
+        }
+        orbit_.distance *= std::pow(kZoomPerStep, overlay_->mouse_wheel());
+    }
+
+    bool pressed(int key)
+    {
+        const bool down = glfwGetKey(window_.get(), key) == GLFW_PRESS;
+        const bool edge = down && !keyDown_[key];
+        keyDown_[key] = down;
+        return edge && !overlay_->wants_keyboard();
+    }
+
+    void select_shot(size_t shot)
+    {
+        shot_ = shot;
+        orbit_.from(scene_.shots[shot]);
+        options_.set_from_shot(scene_.shots[shot].options);
+    }
+
+    void build_overlay()
+    {
+        overlayState_.shotLabel = "shot " + std::to_string(shot_) + ": " + scene_.shots[shot_].name;
+        overlayState_.options = &options_;
+        overlay_->build(overlayState_, context_.device_name());
+    }
+
+    // One frame into the next swapchain image; false when the image could not be acquired (the
+    // frame is tried again after the resize).
+    bool render(bool lastFrame)
+    {
+        uint32_t imageIndex = 0;
+        const VkResult acquire = vkAcquireNextImageKHR(context_.device(), swapchain_.get(), UINT64_MAX, acquired_,
+                                                       VK_NULL_HANDLE, &imageIndex);
+        if (acquire == VK_ERROR_OUT_OF_DATE_KHR) {
+            resize_ = true;
+            return false;
+        }
+        if (acquire != VK_SUBOPTIMAL_KHR) VK_CHECK(acquire);
+        declare_frame(imageIndex, lastFrame && !screenshotFile_.empty());
+        submit_and_present(imageIndex);
+        overlayState_.timings = graph_->read_timings();
+        overlayState_.reports = renderer_->report(*graph_);
+        return true;
+    }
+
+    void declare_frame(uint32_t imageIndex, bool screenshot)
+    {
+        graph_->begin_frame();
+        ImageDesc desc;
+        desc.format = swapchain_.format;
+        desc.width = swapchain_.extent.width;
+        desc.height = swapchain_.extent.height;
+        desc.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+        ImportOptions import;
+        import.discard = true;
+        import.waitStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;  // the acquire semaphore's wait
+        import.finalUse = Use::Present;
+        FrameRequest request{orbit_.camera(), desc.width, desc.height, {}, options_, shown_image_name()};
+        request.output =
+            graph_->import("swapchain", swapchain_.images[imageIndex], swapchain_.views[imageIndex], desc, import);
+        renderer_->build_frame(*graph_, request);
+        graph_->add_pass("overlay").color(request.output, LoadOp::Load).record(0, record_overlay);
+        if (screenshot) {
+            screenshotBuffer_ = std::make_unique<Buffer>(context_, VkDeviceSize(desc.width) * desc.height * 4,
+                                                         VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+            graph_->add_pass("screenshot")
+                .transfer_src(request.output)
+                .record(ScreenshotCopy{request.output, screenshotBuffer_->get()}, record_screenshot);
+        }
+        overlayState_.imageNames = graph_->written_image_names();
+    }
+
+    std::string shown_image_name() const
+    {
+        const int shown = overlayState_.shownImage;
+        return shown > 0 && shown <= int(overlayState_.imageNames.size()) ? overlayState_.imageNames[shown - 1] : "";
+    }
+
+    void submit_and_present(uint32_t imageIndex)
+    {
+        graph_->execute(commands_->begin());
+        commands_->end();
+        const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+        const VkSemaphore waitSem = acquired_, signalSem = swapchain_.rendered[imageIndex];
+        VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+        submit.waitSemaphoreCount = 1;
+        submit.pWaitSemaphores = &waitSem;
+        submit.pWaitDstStageMask = &waitStage;
+        submit.signalSemaphoreCount = 1;
+        submit.pSignalSemaphores = &signalSem;
+        commands_->submit(submit);
+        VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
+        present.waitSemaphoreCount = 1;
+        present.pWaitSemaphores = &signalSem;
+        present.swapchainCount = 1;
+        const VkSwapchainKHR swapchain = swapchain_.get();
+        present.pSwapchains = &swapchain;
+        present.pImageIndices = &imageIndex;
+        const VkResult presented = vkQueuePresentKHR(context_.queue(), &present);
+        if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR) resize_ = true;
+        else VK_CHECK(presented);
+        commands_->wait();
+    }
+
+    void write_screenshot()
+    {
+        ImageDesc raw;
+        // The bytes as stored (sRGB-encoded, which PNG wants): the same layout read as UNORM.
+        const bool bgra = swapchain_.format == VK_FORMAT_B8G8R8A8_SRGB || swapchain_.format == VK_FORMAT_B8G8R8A8_UNORM;
+        raw.format = bgra ? VK_FORMAT_B8G8R8A8_UNORM : VK_FORMAT_R8G8B8A8_UNORM;
+        raw.width = swapchain_.extent.width;
+        raw.height = swapchain_.extent.height;
+        write_image(screenshotFile_, decode_texels(screenshotBuffer_->mapped(), raw, screenshotFile_));
+        std::printf("medusa: wrote %s\n", screenshotFile_.c_str());
+    }
+
+    Scene scene_;
+    size_t shot_;
+    OptionValues options_;
+    std::string screenshotFile_;
+    Window window_;
+    Context context_;
+    Surface surface_;
+    Swapchain swapchain_;
+    std::unique_ptr<GpuScene> gpuScene_;
+    std::unique_ptr<FrameGraph> graph_;
+    std::unique_ptr<Renderer> renderer_;
+    std::unique_ptr<Overlay> overlay_;
+    std::unique_ptr<FrameCommands> commands_;
+    SemaphoreHandle acquired_;
+    std::unique_ptr<Buffer> screenshotBuffer_;
+    Orbit orbit_;
+    OverlayState overlayState_;
+    glm::dvec2 lastCursor_{0.0};
+    std::map<int, bool> keyDown_;
+    bool resize_ = false;
 };
 
 }  // namespace
@@ -154,265 +307,8 @@ int run_demo(const CommonOptions& common, int frames, const std::string& screens
 {
     if (!screenshot.empty() && std::filesystem::path(screenshot).extension() != ".png")
         throw InputError(screenshot + ": --screenshot must end in .png");
-    Scene scene = load_scene(common.scene);
-    size_t shot = find_shot(scene, common.shot);
-    FrameOptions options = frame_options(common);
-    Window window;
-
-    ContextOptions contextOptions;
-    contextOptions.validation = common.validation;
-    contextOptions.deviceName = common.device;
-    contextOptions.swapchain = true;
-    uint32_t extensionCount = 0;
-    const char** extensions = glfwGetRequiredInstanceExtensions(&extensionCount);
-    for (uint32_t i = 0; i < extensionCount; ++i) contextOptions.instanceExtensions.push_back(extensions[i]);
-    Context context(contextOptions);
-    VkSurfaceKHR surface;
-    VK_CHECK(glfwCreateWindowSurface(context.instance(), window.get(), nullptr, &surface));
-    struct SurfaceOwner {
-        VkInstance instance;
-        VkSurfaceKHR surface;
-        ~SurfaceOwner() { vkDestroySurfaceKHR(instance, surface, nullptr); }
-    } surfaceOwner{context.instance(), surface};
-    VkBool32 presentable = VK_FALSE;
-    VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(context.physical(), context.queue_family(), surface, &presentable));
-    if (!presentable) throw DeviceError(context.device_name() + " cannot present to this window");
-
-    Swapchain swapchain(context, surface);
-    swapchain.create({1280, 720});
-    {
-        GpuScene gpuScene(context, scene);
-        FrameGraph graph(context);
-        Renderer renderer(context, graph, gpuScene, swapchain.format);
-
-        // Dear ImGui draws inside the graph's overlay pass, whose render pass is compatible with this one.
-        const DescriptorPoolHandle imguiPool =
-            create_descriptor_pool(context, 16, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16}},
-                                   VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT);
-        ImGui::CreateContext();
-        ImGui::GetIO().IniFilename = nullptr;
-        ImGui_ImplGlfw_InitForVulkan(window.get(), true);
-        ImGui_ImplVulkan_InitInfo initInfo{};
-        initInfo.Instance = context.instance();
-        initInfo.PhysicalDevice = context.physical();
-        initInfo.Device = context.device();
-        initInfo.QueueFamily = context.queue_family();
-        initInfo.Queue = context.queue();
-        initInfo.DescriptorPool = imguiPool;
-        initInfo.MinImageCount = 2;
-        initInfo.ImageCount = static_cast<uint32_t>(swapchain.images.size());
-        initInfo.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
-        initInfo.CheckVkResultFn = check_imgui;
-        ImGui_ImplVulkan_Init(&initInfo, graph.compatible_render_pass({swapchain.format}, VK_FORMAT_UNDEFINED));
-        context.submit_and_wait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
-        ImGui_ImplVulkan_DestroyFontUploadObjects();
-
-        VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-        poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-        poolInfo.queueFamilyIndex = context.queue_family();
-        VkCommandPool rawPool;
-        VK_CHECK(vkCreateCommandPool(context.device(), &poolInfo, nullptr, &rawPool));
-        CommandPoolHandle commandPool(context.device(), rawPool);
-        VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-        alloc.commandPool = rawPool;
-        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-        alloc.commandBufferCount = 1;
-        VkCommandBuffer cmd;
-        VK_CHECK(vkAllocateCommandBuffers(context.device(), &alloc, &cmd));
-        VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        VkFence rawFence;
-        VK_CHECK(vkCreateFence(context.device(), &fenceInfo, nullptr, &rawFence));
-        FenceHandle fence(context.device(), rawFence);
-        VkSemaphoreCreateInfo semInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-        VkSemaphore rawAcquired;
-        VK_CHECK(vkCreateSemaphore(context.device(), &semInfo, nullptr, &rawAcquired));
-        SemaphoreHandle acquired(context.device(), rawAcquired);
-
-        Orbit orbit;
-        orbit.from(scene.shots[shot]);
-        std::vector<PassTiming> timings;
-        std::vector<std::string> imageNames;
-        int shownImage = 0;  // 0 = the final frame
-        bool autoScale = !options.detailScale;
-        float manualScale = options.detailScale.value_or(1.0f);
-        glm::dvec2 lastCursor(0.0);
-        std::unique_ptr<Buffer> screenshotBuffer;
-        bool resize = false;
-        std::map<int, bool> keyDown;
-
-        for (int frame = 0; !glfwWindowShouldClose(window.get()) && (frames == 0 || frame < frames); ++frame) {
-            glfwPollEvents();
-            int fbWidth = 0, fbHeight = 0;
-            glfwGetFramebufferSize(window.get(), &fbWidth, &fbHeight);
-            if (fbWidth == 0 || fbHeight == 0) {  // minimized: wait until the window is visible again
-                glfwWaitEvents();
-                --frame;
-                continue;
-            }
-            if (resize || fbWidth != int(swapchain.extent.width) || fbHeight != int(swapchain.extent.height)) {
-                VK_CHECK(vkDeviceWaitIdle(context.device()));
-                graph.clear_pool();
-                swapchain.create({uint32_t(fbWidth), uint32_t(fbHeight)});
-                resize = false;
-            }
-
-            // Input: orbit (left drag), pan (right drag), zoom (wheel via ImGui's io), shots (keys 1-9, N/P).
-            ImGui_ImplVulkan_NewFrame();
-            ImGui_ImplGlfw_NewFrame();
-            ImGui::NewFrame();
-            ImGuiIO& io = ImGui::GetIO();
-            glm::dvec2 cursor;
-            glfwGetCursorPos(window.get(), &cursor.x, &cursor.y);
-            const glm::vec2 delta = glm::vec2(cursor - lastCursor);
-            lastCursor = cursor;
-            if (!io.WantCaptureMouse) {
-                if (glfwGetMouseButton(window.get(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
-                    orbit.yaw -= delta.x * 0.005f;
-                    orbit.pitch = glm::clamp(orbit.pitch + delta.y * 0.005f, -1.5f, 1.5f);
-                }
-                if (glfwGetMouseButton(window.get(), GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS) {
-                    const Camera c = orbit.camera();
-                    const glm::vec3 forward = glm::normalize(c.target - c.position);
-                    const glm::vec3 right = glm::normalize(glm::cross(forward, c.up));
-                    const glm::vec3 up = glm::cross(right, forward);
-                    orbit.target += (-right * delta.x + up * delta.y) * (orbit.distance * 0.0015f);
-                }
-                orbit.distance *= std::pow(0.9f, io.MouseWheel);
-            }
-            auto pressed = [&](int key) {
-                const bool down = glfwGetKey(window.get(), key) == GLFW_PRESS;
-                const bool edge = down && !keyDown[key];
-                keyDown[key] = down;
-                return edge && !io.WantCaptureKeyboard;
-            };
-            for (int k = 0; k < 9 && k < int(scene.shots.size()); ++k)
-                if (pressed(GLFW_KEY_1 + k)) orbit.from(scene.shots[shot = k]);
-            if (pressed(GLFW_KEY_N)) orbit.from(scene.shots[shot = (shot + 1) % scene.shots.size()]);
-            if (pressed(GLFW_KEY_P))
-                orbit.from(scene.shots[shot = (shot + scene.shots.size() - 1) % scene.shots.size()]);
-            if (pressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window.get(), GLFW_TRUE);
-
-            ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-            ImGui::Begin("medusa", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-            ImGui::Text("%s", context.device_name().c_str());
-            ImGui::Text("shot %zu: %s  (keys 1-9, N, P)", shot, scene.shots[shot].name.c_str());
-            ImGui::Text("skinDetailScale in use: %.3f",
-                        renderer.frame_count() ? renderer.frame().skinDetailScale : 0.0f);
-            ImGui::Checkbox("automatic skinDetailScale", &autoScale);
-            if (!autoScale) ImGui::SliderFloat("skinDetailScale", &manualScale, 0.125f, 1.0f);
-            int bump = static_cast<int>(options.bumpForm);
-            ImGui::Combo("bump", &bump, "screen-space\0surface gradient\0normal map\0");
-            options.bumpForm = static_cast<BumpForm>(bump);
-            ImGui::Checkbox("exact Fresnel (crystals)", &options.exactFresnel);
-            std::string items = "final frame";
-            items.push_back('\0');
-            for (const std::string& name : imageNames) items += name + '\0';
-            ImGui::Combo("show", &shownImage, items.c_str());
-            ImGui::Separator();
-            double total = 0.0;
-            for (const PassTiming& t : timings) {
-                ImGui::Text("%-28s %8.2f ms", t.name.c_str(), t.gpuMs);
-                total += t.gpuMs;
-            }
-            ImGui::Text("%-28s %8.2f ms", "GPU total", total);
-            ImGui::End();
-            ImGui::Render();
-
-            uint32_t imageIndex = 0;
-            const VkResult acquire = vkAcquireNextImageKHR(context.device(), swapchain.get(), UINT64_MAX, acquired,
-                                                           VK_NULL_HANDLE, &imageIndex);
-            if (acquire == VK_ERROR_OUT_OF_DATE_KHR) {  // this frame does not count: try again after the resize
-                resize = true;
-                --frame;
-                continue;
-            }
-            if (acquire != VK_SUBOPTIMAL_KHR) VK_CHECK(acquire);
-
-            options.detailScale = autoScale ? std::nullopt : std::optional<float>(manualScale);
-            options.shotDetailScale = autoScale ? scene.shots[shot].skinDetailScale : std::nullopt;
-            options.showImage =
-                shownImage > 0 && shownImage <= int(imageNames.size()) ? imageNames[shownImage - 1] : "";
-
-            graph.begin_frame();
-            ImageDesc desc;
-            desc.format = swapchain.format;
-            desc.width = swapchain.extent.width;
-            desc.height = swapchain.extent.height;
-            desc.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-            ImportOptions import;
-            import.discard = true;
-            import.waitStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;  // the acquire semaphore's wait
-            import.finalUse = Use::Present;
-            const ImageRef output =
-                graph.import("swapchain", swapchain.images[imageIndex], swapchain.views[imageIndex], desc, import);
-            renderer.build_frame(graph, orbit.camera(), desc.width, desc.height, output, options);
-            graph.add_pass("overlay").color(output, LoadOp::Load).record([](PassContext& ctx) {
-                ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), ctx.cmd);
-            });
-            const bool lastFrame = frames > 0 && frame == frames - 1;
-            if (lastFrame && !screenshot.empty()) {
-                screenshotBuffer = std::make_unique<Buffer>(context, VkDeviceSize(desc.width) * desc.height * 4,
-                                                            VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-                graph.add_pass("screenshot").transfer_src(output).record([&](PassContext& ctx) {
-                    VkBufferImageCopy region{};
-                    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-                    region.imageExtent = {desc.width, desc.height, 1};
-                    vkCmdCopyImageToBuffer(ctx.cmd, ctx.image(output), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                           screenshotBuffer->get(), 1, &region);
-                });
-            }
-            imageNames = graph.written_image_names();
-
-            VK_CHECK(vkResetCommandBuffer(cmd, 0));
-            VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-            begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-            VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
-            graph.execute(cmd);
-            VK_CHECK(vkEndCommandBuffer(cmd));
-            const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-            const VkSemaphore waitSem = acquired, signalSem = swapchain.rendered[imageIndex];
-            VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-            submit.waitSemaphoreCount = 1;
-            submit.pWaitSemaphores = &waitSem;
-            submit.pWaitDstStageMask = &waitStage;
-            submit.commandBufferCount = 1;
-            submit.pCommandBuffers = &cmd;
-            submit.signalSemaphoreCount = 1;
-            submit.pSignalSemaphores = &signalSem;
-            const VkFence f = fence;
-            VK_CHECK(vkResetFences(context.device(), 1, &f));
-            VK_CHECK(vkQueueSubmit(context.queue(), 1, &submit, f));
-            VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
-            present.waitSemaphoreCount = 1;
-            present.pWaitSemaphores = &signalSem;
-            present.swapchainCount = 1;
-            const VkSwapchainKHR sc = swapchain.get();
-            present.pSwapchains = &sc;
-            present.pImageIndices = &imageIndex;
-            const VkResult presented = vkQueuePresentKHR(context.queue(), &present);
-            if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR)
-                resize = true;
-            else
-                VK_CHECK(presented);
-            VK_CHECK(vkWaitForFences(context.device(), 1, &f, VK_TRUE, UINT64_MAX));
-            timings = graph.read_timings();
-        }
-        VK_CHECK(vkDeviceWaitIdle(context.device()));
-        if (screenshotBuffer) {
-            ImageDesc raw;
-            // The bytes as stored (sRGB-encoded, which PNG wants): the same layout read as UNORM.
-            const bool bgra =
-                swapchain.format == VK_FORMAT_B8G8R8A8_SRGB || swapchain.format == VK_FORMAT_B8G8R8A8_UNORM;
-            raw.format = bgra ? VK_FORMAT_B8G8R8A8_UNORM : VK_FORMAT_R8G8B8A8_UNORM;
-            raw.width = swapchain.extent.width;
-            raw.height = swapchain.extent.height;
-            write_image(screenshot, decode_texels(screenshotBuffer->mapped(), raw, screenshot));
-            std::printf("medusa: wrote %s\n", screenshot.c_str());
-        }
-        ImGui_ImplVulkan_Shutdown();
-        ImGui_ImplGlfw_Shutdown();
-        ImGui::DestroyContext();
-    }
+    Demo demo(common, screenshot);
+    demo.run(frames);
     return kOk;
 }
 

@@ -3,41 +3,51 @@
 #include <cstdio>
 
 #include "engine/vk_check.h"
+#include "passes/registry.h"
 
 namespace medusa::app {
 
-std::optional<float> parse_detail_scale(const std::string& text)
+namespace {
+
+struct Readback {
+    ImageRef image;
+    VkBuffer buffer;
+};
+
+void record_readback(PassContext& ctx, const Readback& readback)
 {
-    if (text == "auto") return std::nullopt;
-    size_t used = 0;
-    float value = 0.0f;
-    try {
-        value = std::stof(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != text.size() || !(value > 0.0f && value <= 1.0f))
-        throw InputError("--detail-scale: '" + text + "' is neither 'auto' nor a number in (0, 1]");
-    return value;
+    const ImageDesc& desc = ctx.desc(readback.image);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {desc.width, desc.height, 1};
+    vkCmdCopyImageToBuffer(ctx.cmd, ctx.image(readback.image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.buffer, 1,
+                           &region);
 }
 
-FrameOptions frame_options(const CommonOptions& options)
+}  // namespace
+
+Scene load_registered_scene(const std::string& file)
 {
-    FrameOptions frame;
-    frame.detailScale = parse_detail_scale(options.detailScale);
-    frame.bumpForm = options.bumpForm;
-    frame.exactFresnel = options.exactFresnel;
-    frame.skinSeamMask = options.skinSeamMask;
-    return frame;
+    return load_scene(file, scene_schema(technique_registry()));
+}
+
+OptionValues frame_options(const CommonOptions& options, const Shot& shot)
+{
+    OptionValues values(all_options(technique_registry()));
+    for (const Option* option : values.options()) {
+        const auto given = options.techniqueOptions.find(option->name);
+        if (given != options.techniqueOptions.end()) values.set(*option, given->second);
+    }
+    values.set_from_shot(shot.options);
+    return values;
 }
 
 Headless::Headless(const CommonOptions& options, uint32_t width, uint32_t height)
-    : scene_(load_scene(options.scene)), width_(width), height_(height)
+    : scene_(load_registered_scene(options.scene)), width_(width), height_(height)
 {
-    const size_t shot = find_shot(scene_, options.shot);
-    camera = Camera::from_shot(scene_.shots[shot]);
-    frameOptions = frame_options(options);
-    frameOptions.shotDetailScale = scene_.shots[shot].skinDetailScale;
+    const Shot& shot = scene_.shots[find_shot(scene_, options.shot)];
+    camera = Camera::from_shot(shot);
+    this->options = frame_options(options, shot);
 
     ContextOptions contextOptions;
     contextOptions.validation = options.validation;
@@ -45,7 +55,8 @@ Headless::Headless(const CommonOptions& options, uint32_t width, uint32_t height
     context_ = std::make_unique<Context>(contextOptions);
     gpuScene_ = std::make_unique<GpuScene>(*context_, scene_);
     graph_ = std::make_unique<FrameGraph>(*context_);
-    renderer_ = std::make_unique<Renderer>(*context_, *graph_, *gpuScene_, VK_FORMAT_R8G8B8A8_SRGB);
+    renderer_ = std::make_unique<Renderer>(*context_, *graph_, *gpuScene_, VK_FORMAT_R8G8B8A8_SRGB,
+                                           technique_registry());
 
     ImageDesc desc;
     desc.format = VK_FORMAT_R8G8B8A8_SRGB;
@@ -56,21 +67,7 @@ Headless::Headless(const CommonOptions& options, uint32_t width, uint32_t height
     readback_ =
         std::make_unique<Buffer>(*context_, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
 
-    VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-    poolInfo.queueFamilyIndex = context_->queue_family();
-    VkCommandPool pool;
-    VK_CHECK(vkCreateCommandPool(context_->device(), &poolInfo, nullptr, &pool));
-    pool_ = CommandPoolHandle(context_->device(), pool);
-    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    alloc.commandPool = pool;
-    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    alloc.commandBufferCount = 1;
-    VK_CHECK(vkAllocateCommandBuffers(context_->device(), &alloc, &cmd_));
-    VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    VkFence fence;
-    VK_CHECK(vkCreateFence(context_->device(), &fenceInfo, nullptr, &fence));
-    fence_ = FenceHandle(context_->device(), fence);
+    commands_ = std::make_unique<FrameCommands>(*context_);
 }
 
 Headless::~Headless()
@@ -82,31 +79,17 @@ Headless::FrameResult Headless::render(bool dumpPasses)
 {
     graph_->begin_frame();
     graph_->set_dump(dumpPasses);
-    const ImageRef output = graph_->import(*output_, ImportOptions{true});
-    renderer_->build_frame(*graph_, camera, width_, height_, output, frameOptions);
-    graph_->add_pass("readback").transfer_src(output).record([this, output](PassContext& ctx) {
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {width_, height_, 1};
-        vkCmdCopyImageToBuffer(ctx.cmd, ctx.image(output), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_->get(), 1,
-                               &region);
-    });
+    FrameRequest request{camera, width_, height_, graph_->import(*output_, ImportOptions{true}), options, ""};
+    renderer_->build_frame(*graph_, request);
+    graph_->add_pass("readback")
+        .transfer_src(request.output)
+        .record(Readback{request.output, readback_->get()}, record_readback);
 
-    VK_CHECK(vkResetCommandBuffer(cmd_, 0));
-    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
-    graph_->execute(cmd_);
-    VK_CHECK(vkEndCommandBuffer(cmd_));
-
-    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-    submit.commandBufferCount = 1;
-    submit.pCommandBuffers = &cmd_;
-    const VkFence fence = fence_;
-    VK_CHECK(vkResetFences(context_->device(), 1, &fence));
+    graph_->execute(commands_->begin());
+    commands_->end();
     const auto start = std::chrono::steady_clock::now();
-    VK_CHECK(vkQueueSubmit(context_->queue(), 1, &submit, fence));
-    VK_CHECK(vkWaitForFences(context_->device(), 1, &fence, VK_TRUE, UINT64_MAX));
+    commands_->submit(VkSubmitInfo{VK_STRUCTURE_TYPE_SUBMIT_INFO});
+    commands_->wait();
     const auto end = std::chrono::steady_clock::now();
 
     FrameResult result;

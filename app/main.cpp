@@ -11,23 +11,43 @@
 #include "app.h"
 #include "engine/shader.h"
 #include "engine/vk_check.h"
+#include "passes/registry.h"
 
 using namespace medusa;
 using namespace medusa::app;
 
 namespace {
 
-// --detail-scale takes 'auto' or a number in (0, 1]; anything else is a usage error.
-const CLI::Validator kDetailScale(
-    [](std::string& value) -> std::string {
-        try {
-            parse_detail_scale(value);
-        } catch (const InputError& e) {
-            return e.what();
-        }
-        return {};
-    },
-    "auto|(0,1]");
+// A technique option's values; the canonical form is stored ("Exact" -> "exact").
+CLI::Validator option_validator(const Option& option)
+{
+    return CLI::Validator(
+        [&option](std::string& value) -> std::string {
+            std::string why;
+            const std::optional<std::string> canonical = option.normalize(value, why);
+            if (!canonical) return why;
+            value = *canonical;
+            return {};
+        },
+        option.value_syntax());
+}
+
+// One flag per registered technique option (--bump-form, --detail-scale, ...); a value given
+// lands in `options.techniqueOptions`.
+void add_technique_options(CLI::App& command, CommonOptions& options)
+{
+    for (const Option* option : all_options(technique_registry())) {
+        const std::string help = option->help + " (default " + option->defaultValue +
+                                 (option->shotKey.empty() ? "" : "; a shot may set it as " + option->shotKey) + ")";
+        command
+            .add_option_function<std::string>(
+                "--" + option->name, [&options, option](const std::string& value) {
+                    options.techniqueOptions[option->name] = value;
+                },
+                help)
+            ->check(option_validator(*option));
+    }
+}
 
 CLI::Validator extension_validator(std::vector<std::string> allowed)
 {
@@ -48,21 +68,7 @@ void add_common(CLI::App& command, CommonOptions& options)
     command.add_option("--scene", options.scene, "scene file (.json) or a glTF file (.gltf/.glb)");
     command.add_option("--shot", options.shot, "shot name or index");
     command.add_option("--device", options.device, "use the Vulkan device whose name contains this");
-    command.add_option("--detail-scale", options.detailScale, "skinDetailScale: 'auto' or a number in (0, 1]")
-        ->check(kDetailScale);
-    const std::map<std::string, BumpForm> bumpForms{{"screen-space", BumpForm::ScreenSpace},
-                                                    {"surface-gradient", BumpForm::SurfaceGradient},
-                                                    {"normal-map", BumpForm::NormalMap}};
-    command.add_option("--bump-form", options.bumpForm, "bump mapping: screen-space, surface-gradient or normal-map")
-        ->transform(CLI::CheckedTransformer(bumpForms, CLI::ignore_case));
-    const std::map<std::string, bool> fresnels{{"schlick", false}, {"exact", true}};
-    command.add_option("--fresnel", options.exactFresnel, "crystal Fresnel: schlick or exact")
-        ->transform(CLI::CheckedTransformer(fresnels, CLI::ignore_case));
-    const std::map<std::string, bool> onOff{{"on", true}, {"off", false}};
-    command
-        .add_option("--seam-mask", options.skinSeamMask,
-                    "skin: mask texels outside the UV charts in the blur (on) or blur them as black (off)")
-        ->transform(CLI::CheckedTransformer(onOff, CLI::ignore_case));
+    add_technique_options(command, options);
     command.add_flag("--validation", options.validation,
                      "Khronos validation with synchronization validation; any message makes the exit code 3");
 }

@@ -8,6 +8,7 @@
 #include <glm/gtc/packing.hpp>
 
 #include "image_io.h"
+#include "texels.h"
 #include "pipeline.h"
 #include "vk_check.h"
 
@@ -15,17 +16,33 @@ namespace medusa {
 
 // ---- PassContext ------------------------------------------------------------------------------
 
+namespace {
+
+void check_declared(const PassDecl& pass, ImageRef image, const std::string& imageName)
+{
+    for (const ImageUse& use : pass.uses)
+        if (use.image.index == image.index) return;
+    throw std::logic_error("pass '" + pass.name + "' uses image '" + imageName + "' it did not declare");
+}
+
+}  // namespace
+
 VkImageView PassContext::view(ImageRef image) const
 {
-    return graph.images_.at(image.index).view;
+    check_declared(pass, image, graph.images_.at(image.index).name);
+    return graph.images_[image.index].view;
 }
+
 VkImage PassContext::image(ImageRef image) const
 {
-    return graph.images_.at(image.index).image;
+    check_declared(pass, image, graph.images_.at(image.index).name);
+    return graph.images_[image.index].image;
 }
+
 const ImageDesc& PassContext::desc(ImageRef image) const
 {
-    return graph.images_.at(image.index).desc;
+    check_declared(pass, image, graph.images_.at(image.index).name);
+    return graph.images_[image.index].desc;
 }
 
 VkDescriptorSet PassContext::allocate_set(VkDescriptorSetLayout layout) const
@@ -107,7 +124,13 @@ PassBuilder& PassBuilder::depth(ImageRef image, LoadOp load, float clear)
     return add(image, Use::DepthAttachment, load, value);
 }
 
-PassBuilder& PassBuilder::record(std::function<void(PassContext&)> fn)
+PassBuilder& PassBuilder::group(const std::string& id)
+{
+    graph_.passes_[index_].group = id;
+    return *this;
+}
+
+PassBuilder& PassBuilder::set_record(std::function<void(PassContext&)> fn)
 {
     graph_.passes_[index_].record = std::move(fn);
     return *this;
@@ -212,7 +235,9 @@ ImageRef FrameGraph::import(const Image& image, const ImportOptions& options)
 
 PassBuilder FrameGraph::add_pass(const std::string& name)
 {
-    passes_.push_back(PassDecl{name, {}, {}, {}, false});
+    PassDecl pass;
+    pass.name = name;
+    passes_.push_back(std::move(pass));
     return PassBuilder(*this, passes_.size() - 1);
 }
 
@@ -252,76 +277,104 @@ std::vector<FrameGraph::Attachment> FrameGraph::attachments_of(const PassDecl& p
     return attachments;
 }
 
+std::string FrameGraph::dump_file_name(int number, const std::string& pass, const std::string& image)
+{
+    std::string file = (number < 10 ? "0" : "") + std::to_string(number) + "-" + pass + "-" + image + ".exr";
+    std::replace_if(file.begin(), file.end(), [](char c) { return c == '/' || c == ' ' || c == ':'; }, '_');
+    return file;
+}
+
+namespace {
+
+struct DumpCopy {
+    ImageRef image;
+    VkBuffer buffer;
+};
+
+void record_dump_copies(PassContext& ctx, const std::vector<DumpCopy>& copies)
+{
+    for (const DumpCopy& copy : copies) {
+        const ImageDesc& d = ctx.desc(copy.image);
+        VkBufferImageCopy region{};
+        region.imageSubresource = {aspect_of(d.format), 0, 0, 1};
+        region.imageExtent = {d.width, d.height, 1};
+        vkCmdCopyImageToBuffer(ctx.cmd, ctx.image(copy.image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, copy.buffer, 1,
+                               &region);
+    }
+}
+
+}  // namespace
+
 void FrameGraph::add_dump_passes()
 {
-    std::vector<PassDecl> withDumps;
-    int number = 0;
-    for (PassDecl& pass : passes_) {
-        std::vector<ImageUse> written;
-        for (const ImageUse& use : pass.uses)
-            if (is_write(use.use)) written.push_back(use);
-        const std::string passName = pass.name;
-        withDumps.push_back(std::move(pass));
-        if (written.empty()) {
-            ++number;
-            continue;
-        }
-        PassDecl dump{"dump:" + passName, {}, {}, {}, true};
-        std::vector<std::pair<ImageRef, size_t>> copies;
-        for (const ImageUse& use : written) {
-            const Logical& image = images_[use.image.index];
-            dump.uses.push_back({use.image, Use::TransferSrc, LoadOp::Load, {}});
-            char file[512];
-            std::snprintf(file, sizeof file, "%02d-%s-%s.exr", number, passName.c_str(), image.name.c_str());
-            std::string safe = file;
-            std::replace_if(
-                safe.begin(), safe.end(), [](char c) { return c == '/' || c == ' ' || c == ':'; }, '_');
+    std::vector<PassDecl> declared = std::move(passes_);
+    passes_.clear();
+    for (size_t number = 0; number < declared.size(); ++number) {
+        std::vector<ImageRef> written;
+        for (const ImageUse& use : declared[number].uses)
+            if (is_write(use.use)) written.push_back(use.image);
+        const std::string name = declared[number].name;
+        passes_.push_back(std::move(declared[number]));
+        if (written.empty()) continue;
+
+        PassBuilder dump = add_pass("dump:" + name);
+        passes_.back().dump = true;
+        std::vector<DumpCopy> copies;
+        for (ImageRef image : written) {
+            const Logical& logical = images_[image.index];
             const VkDeviceSize bytes =
-                VkDeviceSize(image.desc.width) * image.desc.height * bytes_per_texel(image.desc.format);
-            dumps_.push_back(Dump{safe, image.desc,
+                VkDeviceSize(logical.desc.width) * logical.desc.height * bytes_per_texel(logical.desc.format);
+            dumps_.push_back(Dump{dump_file_name(int(number), name, logical.name), logical.desc,
                                   std::make_unique<Buffer>(context_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true)});
-            copies.emplace_back(use.image, dumps_.size() - 1);
+            dump.transfer_src(image);
+            copies.push_back({image, dumps_.back().buffer->get()});
         }
-        dump.record = [this, copies](PassContext& ctx) {
-            for (auto [image, dumpIndex] : copies) {
-                const ImageDesc& d = ctx.desc(image);
-                VkBufferImageCopy region{};
-                region.imageSubresource = {aspect_of(d.format), 0, 0, 1};
-                region.imageExtent = {d.width, d.height, 1};
-                vkCmdCopyImageToBuffer(ctx.cmd, ctx.image(image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                       dumps_[dumpIndex].buffer->get(), 1, &region);
-            }
-        };
-        withDumps.push_back(std::move(dump));
-        ++number;
+        dump.record(copies, record_dump_copies);
     }
-    passes_ = std::move(withDumps);
+}
+
+std::vector<Lifetime> FrameGraph::lifetimes(std::vector<VkImageUsageFlags>& usage) const
+{
+    std::vector<Lifetime> lifetimes(images_.size(), Lifetime{"", -1, -1});
+    usage.assign(images_.size(), 0);
+    for (int p = 0; p < static_cast<int>(passes_.size()); ++p) {
+        for (const ImageUse& use : passes_[p].uses) {
+            const uint32_t i = use.image.index;
+            Lifetime& life = lifetimes[i];
+            if (life.first < 0 && !images_[i].imported && !(is_write(use.use) && use.load != LoadOp::Load))
+                throw std::logic_error("pass '" + passes_[p].name + "' uses image '" + images_[i].name + "' as " +
+                                       use_name(use.use) + " before any pass writes it");
+            if (life.first < 0) life.first = p;
+            life.last = p;
+            usage[i] |= usage_bit(use.use);
+        }
+    }
+    return lifetimes;
+}
+
+int FrameGraph::pool_image_for(const std::string& key, const Logical& owner)
+{
+    for (size_t p = 0; p < pool_.size(); ++p) {
+        if (pool_[p].usedThisFrame || pool_[p].key != key) continue;
+        pool_[p].usedThisFrame = true;
+        return static_cast<int>(p);
+    }
+    PoolImage image;
+    image.key = key;
+    image.image = std::make_unique<Image>(context_, owner.desc, "pool:" + owner.name);
+    image.usedThisFrame = true;
+    pool_.push_back(std::move(image));
+    return static_cast<int>(pool_.size() - 1);
 }
 
 void FrameGraph::plan_slots()
 {
-    std::vector<Lifetime> lifetimes(images_.size());
-    std::vector<VkImageUsageFlags> usage(images_.size(), VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
-    std::vector<int> first(images_.size(), -1), last(images_.size(), -1);
-    for (int p = 0; p < static_cast<int>(passes_.size()); ++p) {
-        for (const ImageUse& use : passes_[p].uses) {
-            const uint32_t i = use.image.index;
-            const Logical& image = images_[i];
-            if (first[i] < 0 && !image.imported) {
-                const bool writesFresh = is_write(use.use) && use.load != LoadOp::Load;
-                if (!writesFresh)
-                    throw std::logic_error("pass '" + passes_[p].name + "' uses image '" + image.name + "' as " +
-                                           use_name(use.use) + " before any pass writes it");
-            }
-            if (first[i] < 0) first[i] = p;
-            last[i] = p;
-            usage[i] |= usage_bit(use.use);
-        }
-    }
+    std::vector<VkImageUsageFlags> usage;
+    const std::vector<Lifetime> lives = lifetimes(usage);
     std::vector<size_t> transient;
     std::vector<Lifetime> toAssign;
     for (size_t i = 0; i < images_.size(); ++i) {
-        if (images_[i].imported || first[i] < 0) continue;  // unused transients get no memory
+        if (images_[i].imported || lives[i].first < 0) continue;  // unused transients get no memory
         // A canonical usage per format class, so that images used in different ways can still
         // share: only storage use (not allowed on every format) makes a separate shape.
         const VkImageUsageFlags common = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
@@ -330,37 +383,21 @@ void FrameGraph::plan_slots()
                                     : common | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
                                           (usage[i] & VK_IMAGE_USAGE_STORAGE_BIT);
         transient.push_back(i);
-        toAssign.push_back({shape_key(images_[i].desc), first[i], last[i]});
+        toAssign.push_back({shape_key(images_[i].desc), lives[i].first, lives[i].last});
     }
     std::vector<std::string> slotKeys;
     const std::vector<int> slots = assign_slots(toAssign, slotKeys);
 
-    // Map this frame's slots onto pool images of the same shape, creating any that are missing.
+    // This frame's slots onto pool images of the same shape, creating any that are missing.
     for (PoolImage& p : pool_) p.usedThisFrame = false;
     std::vector<int> poolOfSlot(slotKeys.size(), -1);
-    for (size_t s = 0; s < slotKeys.size(); ++s) {
-        for (size_t p = 0; p < pool_.size(); ++p) {
-            if (!pool_[p].usedThisFrame && pool_[p].key == slotKeys[s]) {
-                poolOfSlot[s] = static_cast<int>(p);
-                pool_[p].usedThisFrame = true;
-                break;
-            }
-        }
-        if (poolOfSlot[s] < 0) {
-            const size_t owner = transient[std::find(slots.begin(), slots.end(), int(s)) - slots.begin()];
-            PoolImage p;
-            p.key = slotKeys[s];
-            p.image = std::make_unique<Image>(context_, images_[owner].desc, "pool:" + images_[owner].name);
-            p.usedThisFrame = true;
-            pool_.push_back(std::move(p));
-            poolOfSlot[s] = static_cast<int>(pool_.size() - 1);
-        }
-    }
     for (size_t t = 0; t < transient.size(); ++t) {
+        int& pool = poolOfSlot[slots[t]];
+        if (pool < 0) pool = pool_image_for(slotKeys[slots[t]], images_[transient[t]]);
         Logical& image = images_[transient[t]];
-        image.slot = poolOfSlot[slots[t]];
-        image.image = pool_[image.slot].image->get();
-        image.view = pool_[image.slot].image->view();
+        image.slot = pool;
+        image.image = pool_[pool].image->get();
+        image.view = pool_[pool].image->view();
     }
 }
 
@@ -483,7 +520,7 @@ VkFramebuffer FrameGraph::framebuffer_for(VkRenderPass renderPass, const PassDec
 
 void FrameGraph::record_pass(VkCommandBuffer cmd, const PassDecl& pass, uint32_t index)
 {
-    PassContext ctx{cmd, context_, *this};
+    PassContext ctx{cmd, context_, *this, pass};
     std::vector<VkClearValue> clears;
     for (const ImageUse& use : pass.uses) {
         if (!is_attachment(use.use)) continue;
@@ -540,7 +577,8 @@ void FrameGraph::execute(VkCommandBuffer cmd)
     recordedPasses_ = static_cast<uint32_t>(passes_.size());
 
     // Leave imported images in the state their owner asked for (e.g. PRESENT_SRC).
-    PassDecl finals{"final", {}, {}, {}, false};
+    PassDecl finals;
+    finals.name = "final";
     for (uint32_t i = 0; i < images_.size(); ++i)
         if (images_[i].imported && images_[i].importOptions.finalUse && seen[i])
             finals.uses.push_back({ImageRef{i}, *images_[i].importOptions.finalUse, LoadOp::Load, {}});
@@ -569,80 +607,10 @@ std::vector<PassTiming> FrameGraph::read_timings()
     const double period = context_.properties().limits.timestampPeriod;
     for (uint32_t p = 0; p < recordedPasses_; ++p) {
         if (passes_[p].dump) continue;
-        timings.push_back({passes_[p].name, double(stamps[2 * p + 1] - stamps[2 * p]) * period * 1e-6});
+        const double ms = double(stamps[2 * p + 1] - stamps[2 * p]) * period * 1e-6;
+        timings.push_back({passes_[p].name, passes_[p].group, passes_[p].technique, ms});
     }
     return timings;
-}
-
-namespace {
-float srgb_to_linear(float v)
-{
-    return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
-}
-}  // namespace
-
-ImageData decode_texels(const void* data, const ImageDesc& desc, const std::string& name)
-{
-    ImageData out;
-    out.name = name;
-    out.width = static_cast<int>(desc.width);
-    out.height = static_cast<int>(desc.height);
-    const size_t count = size_t(desc.width) * desc.height;
-    const auto* bytes = static_cast<const uint8_t*>(data);
-    auto half = [&](size_t offset) {
-        uint16_t h;
-        std::memcpy(&h, bytes + offset, 2);
-        return glm::unpackHalf1x16(h);
-    };
-    auto f32 = [&](size_t offset) {
-        float f;
-        std::memcpy(&f, bytes + offset, 4);
-        return f;
-    };
-    switch (desc.format) {
-    case VK_FORMAT_R16G16B16A16_SFLOAT:
-        out.channels = 4;
-        for (size_t i = 0; i < count * 4; ++i) out.pixels.push_back(half(i * 2));
-        break;
-    case VK_FORMAT_R16G16_SFLOAT:
-        out.channels = 3;
-        for (size_t i = 0; i < count; ++i) {
-            out.pixels.push_back(half(i * 4));
-            out.pixels.push_back(half(i * 4 + 2));
-            out.pixels.push_back(0.0f);
-        }
-        break;
-    case VK_FORMAT_R16_SFLOAT:
-        out.channels = 1;
-        for (size_t i = 0; i < count; ++i) out.pixels.push_back(half(i * 2));
-        break;
-    case VK_FORMAT_R32_SFLOAT:
-    case VK_FORMAT_D32_SFLOAT:
-        out.channels = 1;
-        for (size_t i = 0; i < count; ++i) out.pixels.push_back(f32(i * 4));
-        break;
-    case VK_FORMAT_R32G32B32A32_SFLOAT:
-        out.channels = 4;
-        for (size_t i = 0; i < count * 4; ++i) out.pixels.push_back(f32(i * 4));
-        break;
-    case VK_FORMAT_R8G8B8A8_UNORM:
-    case VK_FORMAT_R8G8B8A8_SRGB:
-    case VK_FORMAT_B8G8R8A8_UNORM:
-    case VK_FORMAT_B8G8R8A8_SRGB: {
-        out.channels = 4;
-        const bool srgb = desc.format == VK_FORMAT_R8G8B8A8_SRGB || desc.format == VK_FORMAT_B8G8R8A8_SRGB;
-        const bool bgr = desc.format == VK_FORMAT_B8G8R8A8_UNORM || desc.format == VK_FORMAT_B8G8R8A8_SRGB;
-        for (size_t i = 0; i < count; ++i)
-            for (int c = 0; c < 4; ++c) {
-                const int src = (bgr && c < 3) ? 2 - c : c;
-                float v = bytes[i * 4 + src] / 255.0f;
-                out.pixels.push_back(srgb && c < 3 ? srgb_to_linear(v) : v);
-            }
-        break;
-    }
-    default: throw std::logic_error("dump: unsupported format of image " + name);
-    }
-    return out;
 }
 
 void FrameGraph::write_dumps(const std::filesystem::path& directory)
@@ -667,14 +635,15 @@ std::vector<std::vector<std::string>> FrameGraph::aliasing_report() const
     return report;
 }
 
-VkDeviceSize FrameGraph::transient_bytes_with_prefix(const std::string& prefix) const
+VkDeviceSize FrameGraph::pool_bytes(const std::vector<ImageRef>& images) const
 {
     std::vector<bool> counted(pool_.size(), false);
     VkDeviceSize total = 0;
-    for (const Logical& image : images_) {
-        if (image.slot < 0 || counted[image.slot] || image.name.rfind(prefix, 0) != 0) continue;
-        counted[image.slot] = true;
-        total += pool_[image.slot].image->bytes();
+    for (ImageRef ref : images) {
+        const int slot = images_.at(ref.index).slot;
+        if (slot < 0 || counted[slot]) continue;
+        counted[slot] = true;
+        total += pool_[slot].image->bytes();
     }
     return total;
 }

@@ -32,16 +32,15 @@ struct ImageRef {
 };
 
 class FrameGraph;
+struct PassDecl;
 
-// Tightly packed texels of mip 0 (as copied to a buffer) to linear float pixels; sRGB formats are
-// decoded. Supports the formats the passes render to.
-ImageData decode_texels(const void* data, const ImageDesc& desc, const std::string& name);
-
-// What a pass's record function gets.
+// What a pass's record function gets. The images it hands out are only those the pass declared:
+// asking for another is a std::logic_error naming the pass and the image.
 struct PassContext {
     VkCommandBuffer cmd = VK_NULL_HANDLE;
     Context& context;
     FrameGraph& graph;
+    const PassDecl& pass;
     VkRenderPass renderPass = VK_NULL_HANDLE;  // set for passes with attachments (already begun)
     VkExtent2D extent{};                       // attachment size, or 0 for passes without
 
@@ -64,8 +63,10 @@ struct PassDecl {
     std::string name;
     std::vector<ImageUse> uses;
     std::function<void(PassContext&)> record;
-    VkExtent2D area{};  // 0: the attachments' full size
-    bool dump = false;  // synthetic pass inserted for --dump-passes
+    VkExtent2D area{};      // 0: the attachments' full size
+    bool dump = false;      // synthetic pass inserted for --dump-passes
+    std::string group;      // bench group (TechniqueInfo::benchGroups), "" outside techniques
+    std::string technique;  // the technique that declared it (set by the renderer)
 };
 
 class PassBuilder {
@@ -82,16 +83,28 @@ public:
     // Renders only the top-left `width` x `height` of the attachments (clears included): the
     // texture-space passes at a reduced skinDetailScale.
     PassBuilder& render_area(uint32_t width, uint32_t height);
-    PassBuilder& record(std::function<void(PassContext&)> fn);
+    // The bench group the pass's GPU time counts towards.
+    PassBuilder& group(const std::string& id);
+    // The pass's commands: `fn` gets the context and a copy of `data` that the graph keeps until
+    // the frame is recorded. `fn` is a plain function (a lambda without captures), so the record
+    // step cannot reach the declaring code's locals, which are gone by then.
+    template <typename Data>
+    PassBuilder& record(Data data, void (*fn)(PassContext&, const Data&))
+    {
+        return set_record([data = std::move(data), fn](PassContext& ctx) { fn(ctx, data); });
+    }
 
 private:
     PassBuilder& add(ImageRef image, Use use, LoadOp load = LoadOp::Load, VkClearValue clear = {});
+    PassBuilder& set_record(std::function<void(PassContext&)> fn);
     FrameGraph& graph_;
     size_t index_;
 };
 
 struct PassTiming {
     std::string name;
+    std::string group;
+    std::string technique;
     double gpuMs = 0.0;
 };
 
@@ -121,6 +134,8 @@ public:
     PassBuilder add_pass(const std::string& name);
     // The image of this frame with this name (created or imported), or an invalid ref.
     ImageRef find(const std::string& name) const;
+    // What an image of this frame was created or imported with.
+    const ImageDesc& desc(ImageRef image) const { return images_.at(image.index).desc; }
     // Names of this frame's images that some pass writes, in creation order.
     std::vector<std::string> written_image_names() const;
 
@@ -145,13 +160,14 @@ public:
     size_t transient_images() const { return pool_.size(); }
     // Names of the logical images of the last frame that were given each physical image.
     std::vector<std::vector<std::string>> aliasing_report() const;
-    // Total bytes of the pool images whose logical names start with `prefix` in the last frame.
-    VkDeviceSize transient_bytes_with_prefix(const std::string& prefix) const;
+    // Bytes of the distinct pool images that held `images` in the last frame.
+    VkDeviceSize pool_bytes(const std::vector<ImageRef>& images) const;
     // Drops the pool, cached framebuffers and what is known of imported images (for a resize,
     // when swapchain images are replaced).
     void clear_pool();
 
     const std::vector<PassDecl>& passes() const { return passes_; }
+    PassDecl& pass(size_t index) { return passes_.at(index); }
 
     // Fault injection for the test that proves validation catches hazards: the barriers that
     // should precede the named pass are not recorded.
@@ -178,6 +194,9 @@ private:
     };
 
     void add_dump_passes();
+    static std::string dump_file_name(int number, const std::string& pass, const std::string& image);
+    std::vector<Lifetime> lifetimes(std::vector<VkImageUsageFlags>& usage) const;
+    int pool_image_for(const std::string& key, const Logical& owner);
     void plan_slots();
     ImageState& state_of(uint32_t logical);
     void record_barriers(VkCommandBuffer cmd, const PassDecl& pass, std::vector<bool>& seen);

@@ -236,8 +236,10 @@ private:
         out.roughness = float(pbr.roughnessFactor);
         out.baseColorTexture = texture(pbr.baseColorTexture.index, true);
         out.normalTexture = texture(m.normalTexture.index, false);
-        if (auto it = m.extensions.find("KHR_materials_ior"); it != m.extensions.end() && it->second.Has("ior"))
+        if (auto it = m.extensions.find("KHR_materials_ior"); it != m.extensions.end() && it->second.Has("ior")) {
             out.params["ior"] = it->second.Get("ior").GetNumberAsDouble();
+            out.gltfParams.insert("ior");
+        }
         if (auto it = m.extensions.find("KHR_materials_volume"); it != m.extensions.end()) {
             const tinygltf::Value& volume = it->second;
             if (volume.Has("attenuationColor") && volume.Get("attenuationColor").IsArray()) {
@@ -245,9 +247,12 @@ private:
                 for (size_t i = 0; i < volume.Get("attenuationColor").ArrayLen(); ++i)
                     colour.push_back(volume.Get("attenuationColor").Get(int(i)).GetNumberAsDouble());
                 out.params["attenuationColor"] = colour;
+                out.gltfParams.insert("attenuationColor");
             }
-            if (volume.Has("attenuationDistance"))
+            if (volume.Has("attenuationDistance")) {
                 out.params["attenuationDistance"] = volume.Get("attenuationDistance").GetNumberAsDouble();
+                out.gltfParams.insert("attenuationDistance");
+            }
         }
         return out;
     }

@@ -140,9 +140,11 @@ GpuScene::GpuScene(Context& context, const Scene& scene) : context_(context), sc
         ObjectUniforms u{};
         u.model = object.transform;
         u.normalMatrix = glm::mat4(glm::inverseTranspose(glm::mat3(object.transform)));
-        u.baseColor = glm::vec4(object.material.baseColor, object.material.roughness);
-        u.material = glm::vec4(object.material.specular, float(object.material.displacementTextures.size()),
-                               object.material.normalTexture ? 1.0f : 0.0f, 0.0f);
+        u.baseColor = object.material.baseColor;
+        u.roughness = object.material.roughness;
+        u.specularF0 = object.material.specular;
+        u.displacementCount = uint32_t(object.material.displacementTextures.size());
+        u.hasNormalMap = object.material.normalTexture ? 1u : 0u;
         const uint32_t offset = static_cast<uint32_t>(i * stride);
         objectBuffer_.write(&u, sizeof u, offset);
 
@@ -164,14 +166,19 @@ void GpuScene::create_layouts()
     constexpr VkShaderStageFlags all =
         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
     frameLayout_ = create_set_layout(
-        context_, {uniform_binding(0, all), sampler_binding(1, all), sampler_binding(2, all), sampler_binding(3, all)});
+        context_, {uniform_binding(FRAME_BINDING_UNIFORMS, all), sampler_binding(FRAME_BINDING_SHADOW_MAP, all),
+                   sampler_binding(FRAME_BINDING_ENVIRONMENT, all), sampler_binding(FRAME_BINDING_SHADOW_DEPTH, all)});
     materialLayout_ = create_set_layout(
-        context_, {uniform_binding(0, all), sampler_binding(1, all), sampler_binding(2, all), sampler_binding(3, all),
-                   sampler_binding(4, all), sampler_binding(5, all), sampler_binding(6, all)});
+        context_,
+        {uniform_binding(MATERIAL_BINDING_UNIFORMS, all), sampler_binding(MATERIAL_BINDING_BASE_COLOR, all),
+         sampler_binding(MATERIAL_BINDING_NORMAL, all), sampler_binding(MATERIAL_BINDING_DISPLACEMENT0, all),
+         sampler_binding(MATERIAL_BINDING_DISPLACEMENT1, all), sampler_binding(MATERIAL_BINDING_DISPLACEMENT0_TRILINEAR, all),
+         sampler_binding(MATERIAL_BINDING_DISPLACEMENT1_TRILINEAR, all)});
+    constexpr uint32_t kMaterialSamplers = 6;
     const uint32_t sets = static_cast<uint32_t>(std::max<size_t>(1, scene_.objects.size()));
-    materialPool_ = create_descriptor_pool(
-        context_, sets,
-        {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets * 6}});
+    materialPool_ = create_descriptor_pool(context_, sets,
+                                           {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets},
+                                            {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets * kMaterialSamplers}});
 }
 
 void GpuScene::upload_environment()
@@ -211,13 +218,8 @@ const Image& GpuScene::texture_for(const ImageData* data, VkFormat format, const
     if (!data) return fallback;
     auto found = textureOf_.find(data);
     if (found != textureOf_.end()) return *found->second;
-    return add_texture(*data, format, true);
-}
-
-const Image& GpuScene::add_texture(const ImageData& pixels, VkFormat format, bool mipmapped)
-{
-    textures_.push_back(std::make_unique<Image>(upload_texture(context_, pixels, format, mipmapped)));
-    textureOf_[&pixels] = textures_.back().get();
+    textures_.push_back(std::make_unique<Image>(upload_texture(context_, *data, format, true)));
+    textureOf_[data] = textures_.back().get();
     return *textures_.back();
 }
 
@@ -241,22 +243,22 @@ VkDescriptorSet GpuScene::create_material_set(const Object& object, uint32_t uni
     const VkSampler aniso = sampler(SamplerKind::TrilinearAnisoRepeat);
     const VkSampler trilinear = sampler(SamplerKind::LinearRepeat);
     DescriptorWriter(set)
-        .buffer(0, objectBuffer_.get(), uniformOffset, sizeof(ObjectUniforms))
-        .image(1, base.view(), aniso)
-        .image(2, normal.view(), aniso)
-        .image(3, disp0.view(), aniso)
-        .image(4, disp1.view(), aniso)
-        .image(5, disp0.view(), trilinear)
-        .image(6, disp1.view(), trilinear)
+        .buffer(MATERIAL_BINDING_UNIFORMS, objectBuffer_.get(), uniformOffset, sizeof(ObjectUniforms))
+        .image(MATERIAL_BINDING_BASE_COLOR, base.view(), aniso)
+        .image(MATERIAL_BINDING_NORMAL, normal.view(), aniso)
+        .image(MATERIAL_BINDING_DISPLACEMENT0, disp0.view(), aniso)
+        .image(MATERIAL_BINDING_DISPLACEMENT1, disp1.view(), aniso)
+        .image(MATERIAL_BINDING_DISPLACEMENT0_TRILINEAR, disp0.view(), trilinear)
+        .image(MATERIAL_BINDING_DISPLACEMENT1_TRILINEAR, disp1.view(), trilinear)
         .update(context_.device());
     return set;
 }
 
-std::vector<const GpuObject*> GpuScene::objects_of(MaterialType type) const
+std::vector<const GpuObject*> GpuScene::objects_of(const std::string& materialType) const
 {
     std::vector<const GpuObject*> out;
     for (const GpuObject& o : objects_)
-        if (o.object->material.type == type) out.push_back(&o);
+        if (o.object->material.type == materialType) out.push_back(&o);
     return out;
 }
 
@@ -264,10 +266,10 @@ VkDescriptorSet GpuScene::frame_set(const PassContext& ctx, ImageRef shadowMap) 
 {
     const VkDescriptorSet set = ctx.allocate_set(frameLayout_);
     DescriptorWriter(set)
-        .buffer(0, frameBuffer_.get(), 0, sizeof(FrameUniforms))
-        .image(1, ctx.view(shadowMap), sampler(SamplerKind::ShadowCompare))
-        .image(2, environment_.view(), sampler(SamplerKind::LinearClamp))
-        .image(3, ctx.view(shadowMap), sampler(SamplerKind::NearestClamp))
+        .buffer(FRAME_BINDING_UNIFORMS, frameBuffer_.get(), 0, sizeof(FrameUniforms))
+        .image(FRAME_BINDING_SHADOW_MAP, ctx.view(shadowMap), sampler(SamplerKind::ShadowCompare))
+        .image(FRAME_BINDING_ENVIRONMENT, environment_.view(), sampler(SamplerKind::LinearClamp))
+        .image(FRAME_BINDING_SHADOW_DEPTH, ctx.view(shadowMap), sampler(SamplerKind::NearestClamp))
         .update(context_.device());
     return set;
 }
@@ -276,10 +278,10 @@ VkDescriptorSet GpuScene::frame_set_without_shadow(const PassContext& ctx) const
 {
     const VkDescriptorSet set = ctx.allocate_set(frameLayout_);
     DescriptorWriter(set)
-        .buffer(0, frameBuffer_.get(), 0, sizeof(FrameUniforms))
-        .image(1, dummyDepth_.view(), sampler(SamplerKind::ShadowCompare))
-        .image(2, environment_.view(), sampler(SamplerKind::LinearClamp))
-        .image(3, dummyDepth_.view(), sampler(SamplerKind::NearestClamp))
+        .buffer(FRAME_BINDING_UNIFORMS, frameBuffer_.get(), 0, sizeof(FrameUniforms))
+        .image(FRAME_BINDING_SHADOW_MAP, dummyDepth_.view(), sampler(SamplerKind::ShadowCompare))
+        .image(FRAME_BINDING_ENVIRONMENT, environment_.view(), sampler(SamplerKind::LinearClamp))
+        .image(FRAME_BINDING_SHADOW_DEPTH, dummyDepth_.view(), sampler(SamplerKind::NearestClamp))
         .update(context_.device());
     return set;
 }
@@ -316,13 +318,13 @@ void GpuScene::create_dummy_depth()
     });
 }
 
-void GpuScene::draw(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayout layout, uint32_t materialSet) const
+void GpuScene::draw(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayout layout) const
 {
     const VkDeviceSize offset = 0;
     const VkBuffer vertices = object.mesh->vertices.get();
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
     vkCmdBindIndexBuffer(cmd, object.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, materialSet, 1, &object.materialSet, 0,
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, MATERIAL_SET, 1, &object.materialSet, 0,
                             nullptr);
     vkCmdDrawIndexed(cmd, object.mesh->indexCount, 1, 0, 0, 0);
 }

@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include "camera.h"
+#include "glsl/common/frame_shared.h"
 #include "context.h"
 #include "frame_graph.h"
 #include "pipeline.h"
@@ -23,14 +24,6 @@ struct GpuMesh {
     uint32_t indexCount = 0;
 };
 
-// Matches `Object` in glsl/common.glsl.
-struct ObjectUniforms {
-    glm::mat4 model;
-    glm::mat4 normalMatrix;
-    glm::vec4 baseColor;  // rgb, w = roughness
-    glm::vec4 material;   // x = specular F0, y = displacement texture count, z = normal map present
-};
-
 struct GpuObject {
     const Object* object = nullptr;
     GpuMesh* mesh = nullptr;
@@ -39,27 +32,11 @@ struct GpuObject {
     Sphere bounds;
 };
 
-// Matches `Frame` in glsl/common.glsl.
-constexpr int kMaxLights = 4;
-struct GpuLight {
-    glm::vec4 positionType;  // xyz position (spot), w: 0 directional, 1 spot
-    glm::vec4 directionCos;  // xyz direction light travels, w: cos(cone half-angle)
-    glm::vec4 color;         // rgb * intensity, w: 1 if this is the shadowed key light
-};
-struct FrameUniforms {
-    glm::mat4 view;
-    glm::mat4 proj;
-    glm::mat4 viewProj;
-    glm::mat4 invViewProj;
-    glm::mat4 shadowViewProj;
-    glm::vec4 cameraPosition;
-    glm::vec4 viewport;         // width, height, 1/width, 1/height
-    glm::vec4 shadowInfo;       // x 1/size, y shadow present, z key light index, w depth range (world units)
-    glm::vec4 environmentInfo;  // x intensity, y mip levels
-    glm::ivec4 lightCount;
-    GpuLight lights[kMaxLights];
-    glm::vec4 irradianceSH[9];  // the environment's irradiance, order-2 spherical harmonics (rgb)
-};
+using FrameUniforms = glsl::FrameUniforms;
+using ObjectUniforms = glsl::ObjectUniforms;
+static_assert(sizeof(glsl::GpuLight) == 48, "glsl/common/frame_shared.h: GpuLight layout");
+static_assert(sizeof(FrameUniforms) == 704, "glsl/common/frame_shared.h: FrameUniforms layout");
+static_assert(sizeof(ObjectUniforms) == 160, "glsl/common/frame_shared.h: ObjectUniforms layout");
 
 class GpuScene {
 public:
@@ -69,7 +46,7 @@ public:
 
     const Scene& scene() const { return scene_; }
     const std::vector<GpuObject>& objects() const { return objects_; }
-    std::vector<const GpuObject*> objects_of(MaterialType type) const;
+    std::vector<const GpuObject*> objects_of(const std::string& materialType) const;
     Sphere bounds() const { return bounds_; }
 
     VkDescriptorSetLayout frame_layout() const { return frameLayout_; }
@@ -87,11 +64,8 @@ public:
     // Set 0 with a 1x1 stand-in for the shadow map, for passes that run before it is written.
     VkDescriptorSet frame_set_without_shadow(const PassContext& ctx) const;
 
-    // Binds the object's buffers and material set (at `materialSet`) and draws it.
-    void draw(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayout layout, uint32_t materialSet = 1) const;
-
-    // Uploads an extra texture owned by the scene (techniques use this for lookup tables).
-    const Image& add_texture(const ImageData& pixels, VkFormat format, bool mipmapped);
+    // Binds the object's buffers and material set and draws it.
+    void draw(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayout layout) const;
 
 private:
     void create_layouts();

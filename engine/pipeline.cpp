@@ -8,35 +8,38 @@
 
 namespace medusa {
 
-PipelineHandle create_graphics_pipeline(Context& context, const GraphicsPipelineDesc& desc)
-{
-    ShaderModuleHandle vs = load_shader(context, desc.vertexShader, desc.defines);
-    ShaderModuleHandle fs = load_shader(context, desc.fragmentShader, desc.defines);
-    VkPipelineShaderStageCreateInfo stages[2]{};
-    stages[0] = {
-        VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main"};
-    stages[1] = {
-        VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main"};
+namespace {
 
-    const VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
-    const VkVertexInputAttributeDescription attributes[] = {
+// Depth bias of the shadow passes (desc.depthBias) against acne: 1.5 units plus 2 units of slope,
+// a common starting point, kept as the shadow passes were first tuned with it (changing it moves
+// every shadow edge of the golden frames).
+constexpr float kDepthBiasConstant = 1.5f;
+constexpr float kDepthBiasSlope = 2.0f;
+
+// The mesh layout of engine/scene.h's Vertex: position, normal, uv, tangent at locations 0-3.
+struct VertexInput {
+    VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
+    VkVertexInputAttributeDescription attributes[4] = {
         {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
         {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
         {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)},
         {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, tangent)},
     };
-    VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    if (desc.meshVertices) {
-        vertexInput.vertexBindingDescriptionCount = 1;
-        vertexInput.pVertexBindingDescriptions = &binding;
-        vertexInput.vertexAttributeDescriptionCount = desc.positionOnly ? 1 : 4;
-        vertexInput.pVertexAttributeDescriptions = attributes;
+    VkPipelineVertexInputStateCreateInfo state{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+
+    explicit VertexInput(const GraphicsPipelineDesc& desc)
+    {
+        if (!desc.meshVertices) return;
+        state.vertexBindingDescriptionCount = 1;
+        state.pVertexBindingDescriptions = &binding;
+        state.vertexAttributeDescriptionCount = desc.positionOnly ? 1 : 4;
+        state.pVertexAttributeDescriptions = attributes;
     }
-    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-    viewport.viewportCount = 1;
-    viewport.scissorCount = 1;
+    VertexInput(const VertexInput&) = delete;  // `state` points into this object
+};
+
+VkPipelineRasterizationStateCreateInfo rasterization_state(const GraphicsPipelineDesc& desc)
+{
     VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
     raster.polygonMode = VK_POLYGON_MODE_FILL;
     raster.cullMode = desc.cull;
@@ -44,28 +47,44 @@ PipelineHandle create_graphics_pipeline(Context& context, const GraphicsPipeline
     raster.lineWidth = 1.0f;
     raster.depthClampEnable = desc.depthClamp;
     raster.depthBiasEnable = desc.depthBias;
-    raster.depthBiasConstantFactor = 1.5f;
-    raster.depthBiasSlopeFactor = 2.0f;
-    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    raster.depthBiasConstantFactor = kDepthBiasConstant;
+    raster.depthBiasSlopeFactor = kDepthBiasSlope;
+    return raster;
+}
+
+VkPipelineDepthStencilStateCreateInfo depth_state(const GraphicsPipelineDesc& desc)
+{
     VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
     depth.depthTestEnable = desc.depthTest;
     depth.depthWriteEnable = desc.depthWrite;
     depth.depthCompareOp = desc.depthCompare;
-    std::vector<VkPipelineColorBlendAttachmentState> blends(desc.colorAttachments);
-    for (auto& b : blends) {
-        b = {};
-        b.colorWriteMask = 0xF;
-        if (desc.additiveBlend || desc.alphaBlend) {
-            b.blendEnable = VK_TRUE;
-            b.srcColorBlendFactor = desc.additiveBlend ? VK_BLEND_FACTOR_ONE : VK_BLEND_FACTOR_SRC_ALPHA;
-            b.dstColorBlendFactor = desc.additiveBlend ? VK_BLEND_FACTOR_ONE : VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-            b.colorBlendOp = VK_BLEND_OP_ADD;
-            b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-            b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-            b.alphaBlendOp = VK_BLEND_OP_ADD;
-        }
-    }
+    return depth;
+}
+
+}  // namespace
+
+PipelineHandle create_graphics_pipeline(Context& context, const GraphicsPipelineDesc& desc)
+{
+    ShaderModuleHandle vs = load_shader(context, desc.vertexShader, desc.defines);
+    ShaderModuleHandle fs = load_shader(context, desc.fragmentShader, desc.defines);
+    VkPipelineShaderStageCreateInfo stages[2]{};
+    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main"};
+    stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs,
+                 "main"};
+
+    const VertexInput vertexInput(desc);
+    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    viewport.viewportCount = 1;
+    viewport.scissorCount = 1;
+    const VkPipelineRasterizationStateCreateInfo raster = rasterization_state(desc);
+    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    const VkPipelineDepthStencilStateCreateInfo depth = depth_state(desc);
+    VkPipelineColorBlendAttachmentState opaque{};
+    opaque.colorWriteMask = 0xF;
+    const std::vector<VkPipelineColorBlendAttachmentState> blends(desc.colorAttachments, opaque);
     VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     blend.attachmentCount = desc.colorAttachments;
     blend.pAttachments = blends.data();
@@ -77,7 +96,7 @@ PipelineHandle create_graphics_pipeline(Context& context, const GraphicsPipeline
     VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
     info.stageCount = 2;
     info.pStages = stages;
-    info.pVertexInputState = &vertexInput;
+    info.pVertexInputState = &vertexInput.state;
     info.pInputAssemblyState = &assembly;
     info.pViewportState = &viewport;
     info.pRasterizationState = &raster;
@@ -96,7 +115,7 @@ GraphicsPipelineDesc fullscreen_pipeline_desc(const std::string& fragmentShader,
                                               VkRenderPass renderPass)
 {
     GraphicsPipelineDesc desc;
-    desc.vertexShader = "fullscreen.vert";
+    desc.vertexShader = "common/fullscreen.vert";
     desc.fragmentShader = fragmentShader;
     desc.meshVertices = false;
     desc.layout = layout;

@@ -12,7 +12,7 @@
 namespace medusa {
 
 struct GraphicsPipelineDesc {
-    std::string vertexShader;  // under glsl/
+    std::string vertexShader;  // a path under the shader directory (glsl/), or an absolute path
     std::string fragmentShader;
     std::vector<std::string> defines;
     bool meshVertices = true;   // false: no vertex input (full-screen triangle)
@@ -26,8 +26,6 @@ struct GraphicsPipelineDesc {
     VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
     bool depthBias = false;  // slope-scaled bias, for shadow maps
     bool depthClamp = false;
-    bool additiveBlend = false;
-    bool alphaBlend = false;
 };
 
 PipelineHandle create_graphics_pipeline(Context& context, const GraphicsPipelineDesc& desc);

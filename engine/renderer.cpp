@@ -1,94 +1,86 @@
 #include "renderer.h"
 
-#include <cmath>
+#include <stdexcept>
 
-#include "passes/boa_pass.h"
-#include "passes/crystal_pass.h"
-#include "passes/forward_pass.h"
-#include "passes/skin_passes.h"
-#include "passes/shadow_pass.h"
-#include "passes/sky_pass.h"
-#include "passes/tonemap_pass.h"
+#include "frame_uniforms.h"
 
 namespace medusa {
 
-Renderer::Renderer(Context& context, FrameGraph& graph, GpuScene& scene, VkFormat outputFormat)
-    : context_(context), scene_(scene)
+Renderer::Renderer(Context& context, FrameGraph& graph, GpuScene& scene, VkFormat outputFormat,
+                   const TechniqueList& techniques)
+    : scene_(scene), list_(techniques)
 {
-    shadow_ = std::make_unique<ShadowPass>(context, graph, scene);
-    forward_ = std::make_unique<ForwardPass>(context, graph, scene);
-    skin_ = std::make_unique<SkinPasses>(context, graph, scene);
-    boa_ = std::make_unique<BoaPass>(context, graph, scene);
-    crystal_ = std::make_unique<CrystalPass>(context, graph, scene);
-    sky_ = std::make_unique<SkyPass>(context, graph, scene);
-    tonemap_ = std::make_unique<TonemapPass>(context, graph, scene, outputFormat);
+    const TechniqueSetup setup{context, graph, scene, outputFormat};
+    for (const TechniqueInfo* info : techniques)
+        if (info->create) entries_.push_back({info, info->create(setup)});
 }
 
 Renderer::~Renderer() = default;
 
-FrameUniforms make_frame_uniforms(const GpuScene& gpuScene, const Camera& camera, uint32_t width, uint32_t height)
+void Renderer::build_frame(FrameGraph& graph, const FrameRequest& request)
 {
-    const Scene& scene = gpuScene.scene();
-    FrameUniforms u{};
-    u.view = camera.view();
-    u.proj = camera.projection(float(width) / float(height));
-    u.viewProj = u.proj * u.view;
-    u.invViewProj = glm::inverse(u.viewProj);
-    u.cameraPosition = glm::vec4(camera.position, 1.0f);
-    u.viewport = glm::vec4(float(width), float(height), 1.0f / width, 1.0f / height);
-    u.environmentInfo = glm::vec4(scene.environment.kind == EnvironmentKind::Sky ? 1.0f : scene.environment.intensity,
-                                  float(gpuScene.environment().desc().mipLevels), 0.0f, 0.0f);
-    int keyLight = -1;
-    const int count = std::min<int>(kMaxLights, static_cast<int>(scene.lights.size()));
-    for (int i = 0; i < count; ++i) {
-        const Light& light = scene.lights[i];
-        const bool key = light.castsShadow && keyLight < 0;
-        if (key) keyLight = i;
-        u.lights[i].positionType = glm::vec4(light.position, light.type == LightType::Spot ? 1.0f : 0.0f);
-        u.lights[i].directionCos =
-            glm::vec4(glm::normalize(light.direction), std::cos(glm::radians(light.coneDegrees)));
-        u.lights[i].color = glm::vec4(light.color * light.intensity, key ? 1.0f : 0.0f);
-    }
-    u.lightCount = glm::ivec4(count, 0, 0, 0);
-    for (int i = 0; i < 9; ++i) u.irradianceSH[i] = glm::vec4(gpuScene.irradiance_sh()[i], 0.0f);
-    if (keyLight >= 0) {
-        float depthRange = 1.0f;
-        u.shadowViewProj = ShadowPass::light_matrix(scene.lights[keyLight], gpuScene.bounds(), depthRange);
-        u.shadowInfo = glm::vec4(1.0f / ShadowPass::kSize, 1.0f, float(keyLight), depthRange);
-    }
-    return u;
-}
-
-void Renderer::build_frame(FrameGraph& graph, const Camera& camera, uint32_t width, uint32_t height, ImageRef output,
-                           const FrameOptions& options)
-{
-    scene_.write_frame(make_frame_uniforms(scene_, camera, width, height));
+    scene_.write_frame(make_frame_uniforms(scene_, request.camera, request.width, request.height));
 
     ImageDesc shadowDesc;
     shadowDesc.format = kDepthFormat;
-    shadowDesc.width = shadowDesc.height = ShadowPass::kSize;
+    shadowDesc.width = shadowDesc.height = kShadowMapSize;
     ImageDesc hdrDesc;
     hdrDesc.format = kHdrFormat;
-    hdrDesc.width = width;
-    hdrDesc.height = height;
+    hdrDesc.width = request.width;
+    hdrDesc.height = request.height;
     ImageDesc depthDesc = hdrDesc;
     depthDesc.format = kDepthFormat;
 
-    frame_ = std::make_unique<FrameView>(FrameView{scene_, camera, width, height});
-    frame_->shadowMap = graph.create("shadow-map", shadowDesc);
-    frame_->hdr = graph.create("hdr", hdrDesc);
-    frame_->depth = graph.create("depth", depthDesc);
-    frame_->options = options;
-    frame_->skinDetailScale = SkinPasses::choose_detail_scale(options, scene_, camera, height);
+    FrameView frame;
+    frame.scene = &scene_;
+    frame.camera = request.camera;
+    frame.width = request.width;
+    frame.height = request.height;
+    frame.shadowMap = graph.create("shadow-map", shadowDesc);
+    frame.hdr = graph.create("hdr", hdrDesc);
+    frame.depth = graph.create("depth", depthDesc);
+    frame.output = request.output;
+    frame.options = request.options;
+    if (!request.showImage.empty()) frame.shownImage = graph.find(request.showImage);
 
-    shadow_->add(graph, *frame_);
-    forward_->add(graph, *frame_);
-    skin_->add(graph, *frame_);  // every skin surface in turn, sharing one set of targets
-    boa_->add(graph, *frame_);
-    crystal_->add(graph, *frame_);
-    sky_->add(graph, *frame_);
-    tonemap_->exposure = scene_.scene().exposure;
-    tonemap_->add(graph, *frame_, output, options.showImage.empty() ? ImageRef{} : graph.find(options.showImage));
+    for (const Entry& entry : entries_) {
+        const size_t firstPass = graph.passes().size();
+        entry.technique->declare(graph, frame);
+        label_passes(graph, firstPass, *entry.info);
+    }
+}
+
+// Every pass a technique declares counts towards one of its bench groups: a pass that names none
+// gets the technique's only group; naming another technique's group is a programming error.
+void Renderer::label_passes(FrameGraph& graph, size_t firstPass, const TechniqueInfo& info) const
+{
+    for (size_t p = firstPass; p < graph.passes().size(); ++p) {
+        PassDecl& pass = graph.pass(p);
+        pass.technique = info.name;
+        if (pass.group.empty() && info.benchGroups.size() == 1) pass.group = info.benchGroups[0].id;
+        bool known = false;
+        for (const BenchGroup& group : info.benchGroups) known |= group.id == pass.group;
+        if (!known)
+            throw std::logic_error("pass '" + pass.name + "' of technique '" + info.name + "' is in bench group '" +
+                                   pass.group + "', which the technique does not declare");
+    }
+}
+
+Technique* Renderer::technique(const std::string& name) const
+{
+    for (const Entry& entry : entries_)
+        if (entry.info->name == name) return entry.technique.get();
+    return nullptr;
+}
+
+std::vector<TechniqueReport> Renderer::report(const FrameGraph& graph) const
+{
+    std::vector<TechniqueReport> reports;
+    for (const Entry& entry : entries_) {
+        std::vector<ReportLine> lines = entry.technique->report(graph);
+        if (!lines.empty()) reports.push_back({entry.info->name, std::move(lines)});
+    }
+    return reports;
 }
 
 }  // namespace medusa

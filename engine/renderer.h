@@ -1,50 +1,58 @@
-// Chains the frame's passes: shadow, forward, the technique passes, sky and tonemap. One core for
-// the three entry points; they differ only in the output image and what they do with it.
+// Builds each frame from the registered techniques: writes the frame uniforms, creates the
+// frame's shared targets (shadow map, HDR, depth) and lets every technique declare its passes, in
+// the list's order. One core for the three entry points; they differ only in the output image and
+// what they do with it.
 #pragma once
 
 #include <memory>
-#include <optional>
+#include <string>
+#include <vector>
 
-#include "frame_view.h"
+#include "technique.h"
 
 namespace medusa {
 
-class ShadowPass;
-class ForwardPass;
-class SkyPass;
-class TonemapPass;
-class SkinPasses;
-class BoaPass;
-class CrystalPass;
+// What one frame is asked for.
+struct FrameRequest {
+    Camera camera;
+    uint32_t width = 0;
+    uint32_t height = 0;
+    ImageRef output;        // the display image, in the renderer's output format
+    OptionValues options;   // every technique's options
+    std::string showImage;  // the demo's viewer: show this graph image instead of the frame ("" = none)
+};
 
-// The per-frame uniforms for `camera` and a `width` x `height` target: matrices, lights and the
-// key light's shadow matrix. Tests that build frames from single passes use it too.
-FrameUniforms make_frame_uniforms(const GpuScene& scene, const Camera& camera, uint32_t width, uint32_t height);
+struct TechniqueReport {
+    std::string technique;
+    std::vector<ReportLine> lines;
+};
 
 class Renderer {
 public:
-    Renderer(Context& context, FrameGraph& graph, GpuScene& scene, VkFormat outputFormat);
+    // Creates every technique of `techniques` for `scene` (the ones with passes).
+    Renderer(Context& context, FrameGraph& graph, GpuScene& scene, VkFormat outputFormat,
+             const TechniqueList& techniques);
     ~Renderer();
 
-    // Declares every pass of one frame, ending with the tonemap into `output`. The FrameView it
-    // builds stays valid until the next call.
-    void build_frame(FrameGraph& graph, const Camera& camera, uint32_t width, uint32_t height, ImageRef output,
-                     const FrameOptions& options);
-
-    const FrameView& frame() const { return *frame_; }
-    bool frame_count() const { return frame_ != nullptr; }
+    // Declares every pass of one frame into `graph` (after its begin_frame()).
+    void build_frame(FrameGraph& graph, const FrameRequest& request);
+    // What each technique reports of the last frame (after it was executed).
+    std::vector<TechniqueReport> report(const FrameGraph& graph) const;
+    const TechniqueList& techniques() const { return list_; }
+    // The renderer's object of the technique named `name` (nullptr when it has none): for tests
+    // and tools that need a technique's own switches.
+    Technique* technique(const std::string& name) const;
 
 private:
-    Context& context_;
+    struct Entry {
+        const TechniqueInfo* info;
+        std::unique_ptr<Technique> technique;
+    };
+    void label_passes(FrameGraph& graph, size_t firstPass, const TechniqueInfo& info) const;
+
     GpuScene& scene_;
-    std::unique_ptr<ShadowPass> shadow_;
-    std::unique_ptr<ForwardPass> forward_;
-    std::unique_ptr<SkyPass> sky_;
-    std::unique_ptr<SkinPasses> skin_;
-    std::unique_ptr<BoaPass> boa_;
-    std::unique_ptr<CrystalPass> crystal_;
-    std::unique_ptr<TonemapPass> tonemap_;
-    std::unique_ptr<FrameView> frame_;
+    TechniqueList list_;
+    std::vector<Entry> entries_;
 };
 
 }  // namespace medusa

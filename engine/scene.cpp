@@ -13,6 +13,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "image_io.h"
+#include "options.h"
+#include "params.h"
 #include "procedural.h"
 
 namespace medusa {
@@ -46,7 +48,10 @@ bool is_gltf_file(const fs::path& file)
 
 class SceneParser {
 public:
-    explicit SceneParser(fs::path file) : file_(std::move(file)), dir_(file_.parent_path()) {}
+    SceneParser(fs::path file, const SceneSchema& schema)
+        : file_(std::move(file)), dir_(file_.parent_path()), schema_(schema)
+    {
+    }
 
     Scene parse(const std::string& text)
     {
@@ -204,18 +209,24 @@ private:
 
     Shot shot(const json& j, const std::string& path) const
     {
-        keys(j, path, {"name", "position", "target", "fov", "skinDetailScale"});
+        std::vector<std::string> allowed = {"name", "position", "target", "fov"};
+        for (const Option* option : schema_.shotOptions) allowed.push_back(option->shotKey);
+        keys(j, path, allowed);
         Shot s;
         s.name = string(j, "name", path);
         s.position = vec3(j, "position", path, std::nullopt);
         s.target = vec3(j, "target", path, std::nullopt);
         if (glm::length(s.target - s.position) < 1e-6f) fail(join(path, "target"), "must differ from position");
         s.fovYDegrees = float(number(j, "fov", path, 40.0, 1e-3, 179.0));
-        if (j.contains("skinDetailScale")) {
-            double k = number(j, "skinDetailScale", path, std::nullopt);
-            if (!(k > 0.0 && k <= 1.0))
-                fail(join(path, "skinDetailScale"), "must be in (0, 1], got " + j["skinDetailScale"].dump());
-            s.skinDetailScale = float(k);
+        for (const Option* option : schema_.shotOptions) {
+            if (!j.contains(option->shotKey)) continue;
+            const std::string key = join(path, option->shotKey);
+            try {
+                option_value_from_json(*option, j[option->shotKey], key);
+            } catch (const InputError& e) {
+                fail("", e.what());
+            }
+            s.options[option->shotKey] = j[option->shotKey];
         }
         return s;
     }
@@ -304,10 +315,20 @@ private:
             objects.push_back(std::move(o));
         }
         for (Object& o : objects) {
+            o.keyPath = path;
             o.castsShadow = castsShadow;
             if (j.contains("material")) o.material = material(j["material"], join(path, "material"), o.material);
+            validate_material(o);
         }
         return objects;
+    }
+
+    // The technique's reader of the object's material parameters (its errors name this file).
+    void validate_material(const Object& object) const
+    {
+        for (const MaterialSchema& material : schema_.materials)
+            if (material.type == object.material.type && material.validate)
+                material.validate(ParamReader(file_.string(), object));
     }
 
     // T * Rz * Ry * Rx * S: scaled, rotated about X, then Y, then Z (degrees), then translated.
@@ -336,12 +357,9 @@ private:
         static const std::vector<std::string> common = {
             "type", "baseColor", "roughness", "specular", "baseColorTexture", "normalTexture", "displacement"};
         Material m = std::move(base);
-        const std::string type = choice(j, "type", path, "material type", {"standard", "skin", "boa", "crystal"});
-        m.type = type == "skin"      ? MaterialType::Skin
-                 : type == "boa"     ? MaterialType::Boa
-                 : type == "crystal" ? MaterialType::Crystal
-                                     : MaterialType::Standard;
-        if (m.type == MaterialType::Standard) keys(j, path, common);  // no technique parameters to carry
+        std::vector<std::string> types;
+        for (const MaterialSchema& material : schema_.materials) types.push_back(material.type);
+        m.type = choice(j, "type", path, "material type", types);
         m.baseColor = vec3(j, "baseColor", path, m.baseColor, 0.0f);
         m.roughness = float(number(j, "roughness", path, m.roughness, 0.0, 1.0));
         m.specular = float(number(j, "specular", path, m.specular, 0.0, 1.0));
@@ -356,8 +374,11 @@ private:
                 m.displacementTextures.push_back(texture(list[i], at(join(path, "displacement"), i), false, true));
         }
         // The glTF's own parameters (KHR ior, volume) stay unless the scene gives the same key.
-        for (const auto& [key, value] : j.items())
-            if (std::find(common.begin(), common.end(), key) == common.end()) m.params[key] = value;
+        for (const auto& [key, value] : j.items()) {
+            if (std::find(common.begin(), common.end(), key) != common.end()) continue;
+            m.params[key] = value;
+            m.gltfParams.erase(key);
+        }
         if (j.contains("roughness")) m.params["roughness"] = j["roughness"];  // skin and boa read it too
         return m;
     }
@@ -416,6 +437,7 @@ private:
     }
 
     fs::path file_, dir_;
+    const SceneSchema& schema_;
     std::map<std::string, std::shared_ptr<MeshData>> meshes_;
     std::map<std::string, std::shared_ptr<ImageData>> textures_;
     std::map<std::pair<std::string, bool>, std::shared_ptr<ImageData>> images_;
@@ -460,12 +482,12 @@ Scene scene_from_gltf(const fs::path& file)
 
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::filesystem::path& file)
+Scene parse_scene(const std::string& text, const std::filesystem::path& file, const SceneSchema& schema)
 {
-    return SceneParser(file).parse(text);
+    return SceneParser(file, schema).parse(text);
 }
 
-Scene load_scene(const std::filesystem::path& file)
+Scene load_scene(const std::filesystem::path& file, const SceneSchema& schema)
 {
     if (is_gltf_file(file)) return scene_from_gltf(file);
     std::error_code ec;
@@ -474,7 +496,7 @@ Scene load_scene(const std::filesystem::path& file)
     std::stringstream text;
     text << in.rdbuf();
     if (!in && !in.eof()) throw InputError(file.string() + ": cannot read scene file");
-    return parse_scene(text.str(), file);
+    return parse_scene(text.str(), file, schema);
 }
 
 size_t find_shot(const Scene& scene, const std::string& nameOrIndex)

@@ -4,8 +4,10 @@
 
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -45,23 +47,27 @@ struct ImageData {
     std::vector<float> pixels;
 };
 
-enum class MaterialType { Standard, Skin, Boa, Crystal };
+// The material every object has unless its scene says otherwise.
+inline const std::string kStandardMaterial = "standard";
 
 struct Material {
-    MaterialType type = MaterialType::Standard;
+    std::string type = kStandardMaterial;  // the technique that shades it (TechniqueInfo::material)
     glm::vec3 baseColor{0.8f};
     float roughness = 0.5f;                                        // standard: Blinn-Phong-ish lobe width in [0.05, 1]
     float specular = 0.04f;                                        // standard: F0
     std::shared_ptr<ImageData> baseColorTexture;                   // may be null
     std::shared_ptr<ImageData> normalTexture;                      // tangent-space, may be null
     std::vector<std::shared_ptr<ImageData>> displacementTextures;  // one channel each, may be empty
-    // Technique parameters (skin, boa, crystal) exactly as written in the scene file's "material"
-    // object; each technique reads and validates its own keys.
+    // Technique parameters exactly as written in the scene file's "material" object (and those a
+    // glTF extension gives); each technique reads and validates its own keys (engine/params.h).
     nlohmann::json params = nlohmann::json::object();
+    // Keys of `params` that came from a glTF file, not the scene: a technique may ignore them.
+    std::set<std::string> gltfParams;
 };
 
 struct Object {
     std::string name;
+    std::string keyPath;  // where the scene file declares it ("objects[2]"), for messages
     std::shared_ptr<MeshData> mesh;
     glm::mat4 transform{1.0f};
     Material material;
@@ -73,7 +79,9 @@ struct Shot {
     glm::vec3 position{0.0f, 0.0f, 5.0f};
     glm::vec3 target{0.0f};
     float fovYDegrees = 40.0f;
-    std::optional<float> skinDetailScale;  // in (0, 1]; unset = chosen per frame
+    // Technique options the shot sets, by their shot key ({"skinDetailScale": 0.5}); the keys a
+    // shot may carry are given by the SceneSchema, their values checked by validate_scene().
+    nlohmann::json options = nlohmann::json::object();
 };
 
 enum class LightType { Directional, Spot };
@@ -113,12 +121,27 @@ struct Scene {
     float exposure = 1.0f;  // scale on scene radiance before the tonemap curve
 };
 
+class ParamReader;
+struct Option;
+
+// What the techniques add to the scene format: the material types they shade, with the function
+// that reads (and so validates) each one's parameters, and the options a shot may set. Built from
+// the technique registry (engine/technique.h).
+struct MaterialSchema {
+    std::string type;
+    std::function<void(const ParamReader&)> validate;  // may be empty: parameters are not checked
+};
+struct SceneSchema {
+    std::vector<MaterialSchema> materials{{kStandardMaterial, {}}};
+    std::vector<const Option*> shotOptions;  // set in a shot under Option::shotKey
+};
+
 // Loads a scene file (.json) or a glTF file (.gltf/.glb, framed by a default shot, light and sky).
 // Throws InputError naming the file and the line or key on any problem.
-Scene load_scene(const std::filesystem::path& file);
+Scene load_scene(const std::filesystem::path& file, const SceneSchema& schema);
 
 // Parses scene JSON text; `file` is used for messages and to resolve relative paths.
-Scene parse_scene(const std::string& text, const std::filesystem::path& file);
+Scene parse_scene(const std::string& text, const std::filesystem::path& file, const SceneSchema& schema);
 
 // Loads every mesh primitive of a glTF 2.0 file with its node transform and material
 // (base colour and normal textures). Tangents are generated when absent.

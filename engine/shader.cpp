@@ -35,11 +35,28 @@ EShLanguage stage_of(const std::string& name)
     throw ShaderError(name + ": unknown shader stage (expected .vert, .frag or .comp)");
 }
 
+// Where `#include "header"` in `includer` is found: beside the including file, else under the
+// shader root (so "common/common.glsl" works from any folder). Empty when neither exists.
+std::filesystem::path resolve_include(const std::filesystem::path& root, const std::filesystem::path& includer,
+                                      const std::string& header)
+{
+    std::error_code ec;
+    for (const std::filesystem::path& candidate : {includer.parent_path() / header, root / header})
+        if (std::filesystem::is_regular_file(candidate, ec)) return candidate;
+    return {};
+}
+
 class Includer : public glslang::TShader::Includer {
 public:
-    explicit Includer(std::filesystem::path dir) : dir_(std::move(dir)) {}
-    IncludeResult* includeLocal(const char* header, const char*, size_t) override { return include(header); }
-    IncludeResult* includeSystem(const char* header, const char*, size_t) override { return include(header); }
+    explicit Includer(std::filesystem::path root) : root_(std::move(root)) {}
+    IncludeResult* includeLocal(const char* header, const char* includer, size_t) override
+    {
+        return include(header, includer);
+    }
+    IncludeResult* includeSystem(const char* header, const char* includer, size_t) override
+    {
+        return include(header, includer);
+    }
     void releaseInclude(IncludeResult* result) override
     {
         if (!result) return;
@@ -48,33 +65,28 @@ public:
     }
 
 private:
-    IncludeResult* include(const char* header)
+    IncludeResult* include(const char* header, const char* includer)
     {
-        const std::filesystem::path file = dir_ / header;
-        std::ifstream in(file, std::ios::binary);
-        if (!in) return nullptr;  // glslang reports "could not process include directive"
-        std::stringstream s;
-        s << in.rdbuf();
-        auto* text = new std::string(s.str());
+        const std::filesystem::path file = resolve_include(root_, includer, header);
+        if (file.empty()) return nullptr;  // glslang reports "could not process include directive"
+        auto* text = new std::string(read_text(file));
         return new IncludeResult(file.string(), text->data(), text->size(), text);
     }
-    std::filesystem::path dir_;
+    std::filesystem::path root_;
 };
 
 // Every source file a shader pulls in through #include, for the cache key.
-void collect_sources(const std::filesystem::path& dir, const std::string& name, std::set<std::string>& seen,
-                     std::string& all)
+void collect_sources(const std::filesystem::path& root, const std::filesystem::path& file,
+                     std::set<std::string>& seen, std::string& all)
 {
-    if (!seen.insert(name).second) return;
-    std::ifstream in(dir / name, std::ios::binary);
-    if (!in) return;
-    std::stringstream s;
-    s << in.rdbuf();
-    const std::string text = s.str();
-    all += name + '\n' + text;
+    if (!seen.insert(file.string()).second) return;
+    const std::string text = read_text(file);
+    all += file.string() + '\n' + text;
     static const std::regex include(R"(#\s*include\s*"([^"]+)\")");
-    for (std::sregex_iterator it(text.begin(), text.end(), include), end; it != end; ++it)
-        collect_sources(dir, (*it)[1].str(), seen, all);
+    for (std::sregex_iterator it(text.begin(), text.end(), include), end; it != end; ++it) {
+        const std::filesystem::path found = resolve_include(root, file, (*it)[1].str());
+        if (!found.empty()) collect_sources(root, found, seen, all);
+    }
 }
 
 uint64_t fnv1a(const std::string& text)
@@ -138,7 +150,7 @@ std::vector<uint32_t> compile_source(const std::filesystem::path& file, const st
     shader.setEnvInput(glslang::EShSourceGlsl, stage, glslang::EShClientVulkan, 100);
     shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_3);
     shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_6);
-    Includer includer(file.parent_path());
+    Includer includer(shader_directory());
     const EShMessages messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
     if (!shader.parse(GetDefaultResources(), 460, false, messages, includer))
         throw ShaderError(std::string(shader.getInfoLog()) + "(compiling " + fileName + ")");
@@ -174,7 +186,7 @@ std::vector<uint32_t> compile_glsl(const std::string& name, const std::vector<st
 
     std::set<std::string> seen;
     std::string all = preamble;
-    collect_sources(dir, name, seen, all);
+    collect_sources(dir, file, seen, all);
     const std::filesystem::path cacheDir = cache_directory();
     std::filesystem::path cached;
     if (!cacheDir.empty()) {

@@ -2,7 +2,7 @@
 file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(unit_tests ${UNIT_TEST_SOURCES})
 target_compile_options(unit_tests PRIVATE ${MEDUSA_WARNINGS})
-target_link_libraries(unit_tests PRIVATE medusa_core doctest::doctest)
+target_link_libraries(unit_tests PRIVATE medusa_passes doctest::doctest)
 target_compile_definitions(unit_tests PRIVATE
   MEDUSA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   MEDUSA_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
@@ -13,7 +13,7 @@ set_tests_properties(unit_tests PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_
 file(GLOB GPU_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp)
 add_executable(gpu_tests ${GPU_TEST_SOURCES})
 target_compile_options(gpu_tests PRIVATE ${MEDUSA_WARNINGS})
-target_link_libraries(gpu_tests PRIVATE medusa_core doctest::doctest)
+target_link_libraries(gpu_tests PRIVATE medusa_passes doctest::doctest)
 target_compile_definitions(gpu_tests PRIVATE
   MEDUSA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   MEDUSA_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
@@ -26,13 +26,13 @@ file(CHMOD ${CMAKE_BINARY_DIR}/xdg DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE 
 
 # Proof that synchronization validation sees a missing barrier between render passes.
 add_executable(validation_catch ${CMAKE_CURRENT_SOURCE_DIR}/validation/test_missing_barrier.cpp)
-target_link_libraries(validation_catch PRIVATE medusa_core doctest::doctest)
+target_link_libraries(validation_catch PRIVATE medusa_passes doctest::doctest)
 add_test(NAME validation_catches_missing_barrier COMMAND validation_catch)
 set_tests_properties(validation_catches_missing_barrier PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg")
 
 # Whole-program tests: the entry points, golden frames and bad input, driven by tests/cli/*.sh.
 add_executable(imgdiff ${CMAKE_CURRENT_SOURCE_DIR}/imgdiff.cpp)
-target_link_libraries(imgdiff PRIVATE medusa_core)
+target_link_libraries(imgdiff PRIVATE medusa_passes)
 set(CLI_TEST_ENV
   "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg"
   "MEDUSA=$<TARGET_FILE:medusa>"

@@ -39,8 +39,8 @@ expect_exit 1 "notanimage.png" "$out" -- "$MEDUSA" render --scene "$WORK/badtext
 
 # A shader with a syntax error: the message names the file and the line.
 cp -r "$MEDUSA_SOURCE/glsl" "$WORK/glsl"
-sed -i '0,/void main()/s//void main() syntax error here/' "$WORK/glsl/standard.frag"
-line=$(grep -n "syntax error here" "$WORK/glsl/standard.frag" | cut -d: -f1)
+sed -i '0,/void main()/s//void main() syntax error here/' "$WORK/glsl/base/standard.frag"
+line=$(grep -n "syntax error here" "$WORK/glsl/base/standard.frag" | cut -d: -f1)
 expect_exit 1 "standard.frag:$line" "$out" -- env MEDUSA_GLSL_DIR="$WORK/glsl" MEDUSA_SHADER_CACHE="$WORK/cache" \
     "$MEDUSA" render --out "$out" --width 64 --height 64
 

@@ -12,6 +12,7 @@
 #include "engine/frame_graph.h"
 #include "engine/gpu_scene.h"
 #include "engine/resources.h"
+#include "engine/texels.h"
 #include "engine/vk_check.h"
 
 namespace medusa::test {
@@ -31,6 +32,21 @@ inline Context& gpu()
     return context;
 }
 
+struct Readback {
+    ImageRef image;
+    VkBuffer buffer;
+};
+
+inline void record_readback(PassContext& ctx, const Readback& readback)
+{
+    const ImageDesc& d = ctx.desc(readback.image);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {aspect_of(d.format), 0, 0, 1};
+    region.imageExtent = {d.width, d.height, 1};
+    vkCmdCopyImageToBuffer(ctx.cmd, ctx.image(readback.image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.buffer, 1,
+                           &region);
+}
+
 // Runs `declare` (which adds passes to the graph) as one frame and returns the images listed in
 // `readback` as linear float pixels.
 inline std::vector<ImageData> run_frame(FrameGraph& graph,
@@ -42,21 +58,13 @@ inline std::vector<ImageData> run_frame(FrameGraph& graph,
     std::vector<std::unique_ptr<Buffer>> buffers;
     std::vector<ImageDesc> descs;
     for (ImageRef image : images) {
-        buffers.push_back(nullptr);
-        const size_t slot = buffers.size() - 1;
-        graph.add_pass("test-readback").transfer_src(image).record([&, image, slot](PassContext& ctx) {
-            const ImageDesc& d = ctx.desc(image);
-            descs.resize(std::max(descs.size(), slot + 1));
-            descs[slot] = d;
-            buffers[slot] =
-                std::make_unique<Buffer>(context, VkDeviceSize(d.width) * d.height * bytes_per_texel(d.format),
-                                         VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-            VkBufferImageCopy region{};
-            region.imageSubresource = {aspect_of(d.format), 0, 0, 1};
-            region.imageExtent = {d.width, d.height, 1};
-            vkCmdCopyImageToBuffer(ctx.cmd, ctx.image(image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                   buffers[slot]->get(), 1, &region);
-        });
+        const ImageDesc& d = graph.desc(image);
+        descs.push_back(d);
+        buffers.push_back(std::make_unique<Buffer>(
+            context, VkDeviceSize(d.width) * d.height * bytes_per_texel(d.format), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+            true));
+        graph.add_pass("test-readback").transfer_src(image).record(Readback{image, buffers.back()->get()},
+                                                                    record_readback);
     }
     context.submit_and_wait([&](VkCommandBuffer cmd) { graph.execute(cmd); });
     std::vector<ImageData> out;

@@ -6,7 +6,8 @@
 #include <glm/gtc/constants.hpp>
 
 #include "harness.h"
-#include "passes/boa_pass.h"
+#include "engine/params.h"
+#include "passes/boa/boa_probe.h"
 
 using namespace medusa;
 using namespace medusa::test;
@@ -48,13 +49,22 @@ std::vector<ImageData> sweep(const BoaPush& params, float lightAngle, float firs
     });
 }
 
+// The material's defaults, as read from a boa material without keys.
+BoaPush default_params()
+{
+    Object object;
+    object.name = "defaults";
+    object.material.type = "boa";
+    return read_boa_params(ParamReader("test", object));
+}
+
 Scene boa_scene(const nlohmann::json& params)
 {
     Scene scene;
     scene.file = "boa-test.json";
     Object object;
     object.name = "snake-7";
-    object.material.type = MaterialType::Boa;
+    object.material.type = "boa";
     object.material.params = params;
     scene.objects.push_back(object);
     return scene;
@@ -64,7 +74,7 @@ Scene boa_scene(const nlohmann::json& params)
 
 TEST_CASE("boa: with L = V = N only the order-0 highlight remains")
 {
-    BoaPush params;
+    BoaPush params = default_params();
     params.orders = 5;
     const ImageData terms = sweep(params, 0.0f, -0.2f, 0.2f, 5)[0];  // column 2: V = N = L
     for (int c = 0; c < 3; ++c) CHECK(texel(terms, 2, 0, c) == 0.0f);
@@ -94,7 +104,7 @@ TEST_CASE("boa: each channel peaks at the view angle of the grating equation")
         const float lightAngle = glm::radians(float(k.light));
         CAPTURE(k.channel);
         CAPTURE(k.order);
-        BoaPush params;
+        BoaPush params = default_params();
         params.spacingNm = float(d);
         params.orders = k.orders;
         const uint32_t columns = uint32_t((k.to - k.from) * 20.0) + 1;  // 0.05 degree steps
@@ -118,7 +128,7 @@ TEST_CASE("boa: bad material parameters name the object and the key")
     const auto message = [](const nlohmann::json& params) {
         const Scene scene = boa_scene(params);
         try {
-            boa_parameters(scene, scene.objects[0]);
+            read_boa_params(ParamReader(scene.file.string(), scene.objects[0]));
         } catch (const InputError& e) {
             return std::string(e.what());
         }
@@ -137,7 +147,7 @@ TEST_CASE("boa: bad material parameters name the object and the key")
         CHECK(what.find("material." + key) != std::string::npos);
     }
     const Scene good = boa_scene({{"gratingSpacingNm", 1200}, {"orders", 4}, {"roughness", 0.25}});
-    const BoaPush p = boa_parameters(good, good.objects[0]);
+    const BoaPush p = read_boa_params(ParamReader(good.file.string(), good.objects[0]));
     CHECK(p.spacingNm == 1200.0f);
     CHECK(p.orders == 4);
     CHECK(p.sharpness == doctest::Approx(4.0f));

@@ -6,11 +6,13 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "engine/frame_uniforms.h"
 #include "engine/image_io.h"
 #include "engine/procedural.h"
 #include "engine/renderer.h"
 #include "harness.h"
-#include "passes/bump_probe_pass.h"
+#include "passes/bump/bump_probe.h"
+#include "passes/registry.h"
 
 using namespace medusa;
 using namespace medusa::test;
@@ -19,12 +21,7 @@ namespace {
 
 constexpr BumpForm kForms[] = {BumpForm::ScreenSpace, BumpForm::SurfaceGradient, BumpForm::NormalMap};
 
-std::string form_name(BumpForm form)
-{
-    return form == BumpForm::ScreenSpace       ? std::string("screen-space")
-           : form == BumpForm::SurfaceGradient ? "surface-gradient"
-                                               : "normal-map";
-}
+const std::string& form_name(BumpForm form) { return bump_form_name(form); }
 
 std::shared_ptr<ImageData> height_map(int width, int height, const std::function<float(float u, float v)>& h)
 {
@@ -72,10 +69,10 @@ ImageData probe(const Scene& scene, BumpForm form, uint32_t size)
     u.viewProj[2][2] = 0.0f;
     u.viewProj[3][2] = 0.5f;
     u.cameraPosition = glm::vec4(0.0f, 0.0f, 5.0f, 1.0f);
-    u.viewport = glm::vec4(float(size), float(size), 1.0f / size, 1.0f / size);
+    u.viewportWidth = u.viewportHeight = float(size);
     gpuScene.write_frame(u);
     return run_frame(graph,
-                     [&](FrameGraph& g) { return std::vector<ImageRef>{pass.add(g, gpuScene, form, size, size)}; })[0];
+                     [&](FrameGraph& g) { return std::vector<ImageRef>{pass.add(g, form, size, size)}; })[0];
 }
 
 glm::vec3 normal_at(const ImageData& image, int x, int y)
@@ -204,15 +201,16 @@ TEST_CASE("bump: the three forms shade the boa demo alike")
 {
     const char* docDir = std::getenv("MEDUSA_DOC_IMAGES");
     const uint32_t width = docDir ? 640 : 160, height = docDir ? 360 : 90;
-    const Scene scene = load_scene(std::string(MEDUSA_SOURCE_DIR) + "/scenes/boa-demo.json");
+    const Scene scene =
+        load_scene(std::string(MEDUSA_SOURCE_DIR) + "/scenes/boa-demo.json", scene_schema(technique_registry()));
     GpuScene gpuScene(gpu(), scene);
     FrameGraph graph(gpu());
-    Renderer renderer(gpu(), graph, gpuScene, VK_FORMAT_R8G8B8A8_SRGB);
+    Renderer renderer(gpu(), graph, gpuScene, VK_FORMAT_R8G8B8A8_SRGB, technique_registry());
     const Camera camera = Camera::from_shot(scene.shots[find_shot(scene, "closeup")]);
     std::vector<glm::dvec3> means;
     for (BumpForm form : kForms) {
-        FrameOptions options;
-        options.bumpForm = form;
+        OptionValues options(all_options(technique_registry()));
+        options.set(bump_form_option(), form_name(form));
         std::vector<double> boaMs;
         ImageData image;
         for (int frame = 0; frame < (docDir ? 7 : 1); ++frame) {
@@ -222,7 +220,7 @@ TEST_CASE("bump: the three forms shade the boa demo alike")
                 desc.width = width;
                 desc.height = height;
                 const ImageRef output = g.create("output", desc);
-                renderer.build_frame(g, camera, width, height, output, options);
+                renderer.build_frame(g, FrameRequest{camera, width, height, output, options, ""});
                 return std::vector<ImageRef>{output};
             })[0];
             for (const PassTiming& t : graph.read_timings())

@@ -7,7 +7,8 @@
 #include "harness.h"
 
 #include "engine/procedural.h"
-#include "passes/crystal_pass.h"
+#include "engine/params.h"
+#include "passes/crystal/crystal.h"
 
 using namespace medusa;
 using namespace medusa::test;
@@ -63,7 +64,7 @@ Scene sphere_scene(const nlohmann::json& params)
     crystal.name = "test-crystal";
     static const auto mesh = generate_mesh("sphere", {{"radius", 1.0}, {"segments", 256}, {"rings", 128}}, "test");
     crystal.mesh = mesh;
-    crystal.material.type = MaterialType::Crystal;
+    crystal.material.type = "crystal";
     crystal.material.params = params;
     scene.objects.push_back(crystal);
     return scene;
@@ -91,31 +92,36 @@ std::vector<ImageData> render_hdr(const Scene& scene, const std::vector<bool>& e
 {
     GpuScene gpuScene(gpu(), scene);
     FrameGraph graph(gpu());
-    CrystalPass pass(gpu(), graph, gpuScene);
+    const std::unique_ptr<Technique> pass =
+        crystal_technique().create(TechniqueSetup{gpu(), graph, gpuScene, VK_FORMAT_R8G8B8A8_SRGB});
     const Camera camera = test_camera();
     FrameUniforms u{};
     u.view = camera.view();
     u.proj = camera.projection(1.0f);
     u.viewProj = u.proj * u.view;
     u.invViewProj = glm::inverse(u.viewProj);
-    u.cameraPosition = glm::vec4(camera.position, 1.0f);
-    u.viewport = glm::vec4(float(kSize), float(kSize), 1.0f / kSize, 1.0f / kSize);
-    u.environmentInfo = glm::vec4(1.0f, float(gpuScene.environment().desc().mipLevels), 0.0f, 0.0f);
+    u.cameraPosition = camera.position;
+    u.viewportWidth = u.viewportHeight = float(kSize);
+    u.environmentIntensity = 1.0f;
+    u.environmentMips = float(gpuScene.environment().desc().mipLevels);
     gpuScene.write_frame(u);  // no lights, no shadow
 
     std::vector<ImageData> frames;
     for (bool exact : exactFresnel) {
-        std::unique_ptr<FrameView> frame;  // the pass records after the declarations return
         frames.push_back(run_frame(graph, [&](FrameGraph& g) {
-            frame = std::make_unique<FrameView>(FrameView{gpuScene, camera, kSize, kSize});
-            frame->hdr = g.create("hdr", target_desc(kHdrFormat, kSize));
-            frame->depth = g.create("depth", target_desc(kDepthFormat, kSize));
-            frame->shadowMap = g.create("shadow-map", target_desc(kDepthFormat, 16));
-            frame->options.exactFresnel = exact;
-            g.add_pass("clear").color(frame->hdr, LoadOp::Clear).depth(frame->depth, LoadOp::Clear, 1.0f);
-            g.add_pass("clear-shadow").depth(frame->shadowMap, LoadOp::Clear, 1.0f);
-            pass.add(g, *frame);
-            return std::vector<ImageRef>{frame->hdr};
+            FrameView frame;
+            frame.scene = &gpuScene;
+            frame.camera = camera;
+            frame.width = frame.height = kSize;
+            frame.hdr = g.create("hdr", target_desc(kHdrFormat, kSize));
+            frame.depth = g.create("depth", target_desc(kDepthFormat, kSize));
+            frame.shadowMap = g.create("shadow-map", target_desc(kDepthFormat, 16));
+            frame.options = OptionValues({&fresnel_option()});
+            frame.options.set(fresnel_option(), exact ? "exact" : "schlick");
+            g.add_pass("clear").color(frame.hdr, LoadOp::Clear).depth(frame.depth, LoadOp::Clear, 1.0f);
+            g.add_pass("clear-shadow").depth(frame.shadowMap, LoadOp::Clear, 1.0f);
+            pass->declare(g, frame);
+            return std::vector<ImageRef>{frame.hdr};
         })[0]);
     }
     return frames;
@@ -153,13 +159,33 @@ double absorbing(double theta, double n, double a, int segments)
     return R + (1.0 - R) * (1.0 - R) * tau * sum;
 }
 
-// Runs glsl/crystal_probe.comp: `width` angles from 0 to 90 degrees, row 0 Schlick, row 1 exact.
+struct ProbeDispatch {
+    VkPipeline pipeline;
+    VkPipelineLayout layout;
+    VkDescriptorSetLayout setLayout;
+    ImageRef image;
+    uint32_t width;
+    glsl::CrystalProbePush push;
+};
+
+void record_probe(PassContext& ctx, const ProbeDispatch& probe)
+{
+    const VkDescriptorSet set = ctx.allocate_set(probe.setLayout);
+    DescriptorWriter(set).storage_image(CRYSTAL_PROBE_BINDING_RESULT, ctx.view(probe.image)).update(ctx.context.device());
+    vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, probe.pipeline);
+    vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, probe.layout, 0, 1, &set, 0, nullptr);
+    vkCmdPushConstants(ctx.cmd, probe.layout, VK_SHADER_STAGE_ALL, 0, sizeof probe.push, &probe.push);
+    vkCmdDispatch(ctx.cmd, (probe.width + 63) / 64, 2, 1);
+}
+
+// Runs glsl/crystal/crystal_probe.comp: `width` angles from 0 to 90 degrees, row 0 Schlick, row 1
+// exact.
 ImageData probe(float ior, int segments, uint32_t width = 901)
 {
     Context& context = gpu();
-    DescriptorSetLayoutHandle setLayout = create_set_layout(context, {storage_image_binding(0)});
-    PipelineLayoutHandle layout = create_pipeline_layout(context, {setLayout}, 8);
-    PipelineHandle pipeline = create_compute_pipeline(context, "crystal_probe.comp", layout);
+    DescriptorSetLayoutHandle setLayout = create_set_layout(context, {storage_image_binding(CRYSTAL_PROBE_BINDING_RESULT)});
+    PipelineLayoutHandle layout = create_pipeline_layout(context, {setLayout}, sizeof(glsl::CrystalProbePush));
+    PipelineHandle pipeline = create_compute_pipeline(context, "crystal/crystal_probe.comp", layout);
     FrameGraph graph(context);
     return run_frame(graph, [&](FrameGraph& g) {
         ImageDesc desc;
@@ -169,18 +195,10 @@ ImageData probe(float ior, int segments, uint32_t width = 901)
         const ImageRef image = g.create("probe", desc);
         // A clear first, so that the texels the dispatch leaves alone are defined too.
         g.add_pass("crystal-probe-clear").color(image, LoadOp::Clear);
-        g.add_pass("crystal-probe").storage_write(image).record([&](PassContext& ctx) {
-            const VkDescriptorSet set = ctx.allocate_set(setLayout);
-            DescriptorWriter(set).storage_image(0, ctx.view(image)).update(context.device());
-            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-            vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
-            const struct {
-                float ior;
-                int32_t segments;
-            } push{ior, segments};
-            vkCmdPushConstants(ctx.cmd, layout, VK_SHADER_STAGE_ALL, 0, sizeof push, &push);
-            vkCmdDispatch(ctx.cmd, (width + 63) / 64, 2, 1);
-        });
+        ProbeDispatch dispatch{pipeline, layout, setLayout, image, width, {}};
+        dispatch.push.ior = ior;
+        dispatch.push.segments = uint32_t(segments);
+        g.add_pass("crystal-probe").storage_write(image).record(dispatch, record_probe);
         return std::vector<ImageRef>{image};
     })[0];
 }
@@ -352,22 +370,23 @@ TEST_CASE("crystal: bad material parameters name the object and the key")
         INFO(params.dump());
         std::string message;
         try {
-            crystal_params(scene.objects[0], "scene");
+            read_crystal_params(ParamReader("scene", scene.objects[0]));
         } catch (const InputError& e) {
             message = e.what();
         }
         CHECK(message.find("'test-crystal'") != std::string::npos);
-        CHECK(message.find("'" + key + "'") != std::string::npos);
+        CHECK(message.find("material." + key + ":") != std::string::npos);
     }
     // The pass validates every crystal when it is created.
     const Scene scene = sphere_scene({{"ior", -1.0}});
     GpuScene gpuScene(gpu(), scene);
     FrameGraph graph(gpu());
-    CHECK_THROWS_AS(CrystalPass(gpu(), graph, gpuScene), InputError);
+    CHECK_THROWS_AS(crystal_technique().create(TechniqueSetup{gpu(), graph, gpuScene, VK_FORMAT_R8G8B8A8_SRGB}),
+                    InputError);
 
     const double c = std::exp(-1.0);
-    const CrystalParams p = crystal_params(
-        sphere_scene({{"attenuationColor", {c, 1.0, c * c}}, {"attenuationDistance", 2.0}}).objects[0], "s");
+    const Scene volume = sphere_scene({{"attenuationColor", {c, 1.0, c * c}}, {"attenuationDistance", 2.0}});
+    const CrystalParams p = read_crystal_params(ParamReader("s", volume.objects[0]));
     CHECK(p.absorption.r == doctest::Approx(0.5));
     CHECK(p.absorption.g == doctest::Approx(0.0));
     CHECK(p.absorption.b == doctest::Approx(1.0));

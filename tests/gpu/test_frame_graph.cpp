@@ -67,3 +67,40 @@ TEST_CASE("frame graph: a read of an image nothing wrote is an error")
     CHECK_THROWS_WITH_AS(gpu().submit_and_wait([&](VkCommandBuffer cmd) { graph.execute(cmd); }),
                          doctest::Contains("never-written"), std::logic_error);
 }
+
+namespace {
+
+struct Peek {
+    ImageRef image;
+};
+
+void record_peek(PassContext& ctx, const Peek& peek) { ctx.view(peek.image); }
+
+}  // namespace
+
+TEST_CASE("frame graph: a pass asking for an image it did not declare is an error naming both")
+{
+    FrameGraph graph(gpu());
+    graph.begin_frame();
+    const ImageRef hidden = graph.create("undeclared-image", color_desc(8));
+    const ImageRef out = graph.create("out", color_desc(8));
+    graph.add_pass("write-hidden").color(hidden, LoadOp::Clear);
+    graph.add_pass("peeker").color(out, LoadOp::Clear).record(Peek{hidden}, record_peek);
+    graph.add_pass("read-hidden").sample(hidden).color(out, LoadOp::Load);
+    std::string message;
+    try {
+        gpu().submit_and_wait([&](VkCommandBuffer cmd) { graph.execute(cmd); });
+    } catch (const std::logic_error& e) {
+        message = e.what();
+    }
+    CHECK(message.find("'peeker'") != std::string::npos);
+    CHECK(message.find("'undeclared-image'") != std::string::npos);
+    // The same access from a pass that declared the image is fine.
+    graph.begin_frame();
+    const ImageRef declared = graph.create("declared", color_desc(8));
+    graph.add_pass("writer").color(declared, LoadOp::Clear);
+    graph.add_pass("reader").sample(declared).color(graph.create("out", color_desc(8)), LoadOp::Clear)
+        .record(Peek{declared}, record_peek);
+    CHECK_NOTHROW(gpu().submit_and_wait([&](VkCommandBuffer cmd) { graph.execute(cmd); }));
+    EXPECT_NO_VALIDATION();
+}

@@ -7,15 +7,16 @@
 #include <sstream>
 
 #include "harness.h"
-#include "engine/renderer.h"
 
-#include "engine/detail_scale.h"
-#include "engine/frame_view.h"
-#include "engine/skin_lut.h"
-#include "passes/forward_pass.h"
-#include "passes/shadow_pass.h"
-#include "passes/skin_blur_pass.h"
-#include "passes/skin_passes.h"
+#include "engine/renderer.h"
+#include "passes/base/forward.h"
+#include "passes/base/shadow.h"
+#include "passes/bump/bump.h"
+#include "passes/registry.h"
+#include "passes/skin/detail_scale.h"
+#include "passes/skin/skin.h"
+#include "passes/skin/skin_blur_pass.h"
+#include "passes/skin/skin_profile.h"
 
 using namespace medusa;
 using namespace medusa::test;
@@ -32,49 +33,33 @@ std::string scene_json(const std::string& objects, const std::string& lights)
            lights + "], " + kSky + R"(, "objects": [)" + objects + "]}";
 }
 
-// A scene on the GPU with the passes a skin frame needs: shadow, forward, skin.
+// A scene on the GPU with the techniques a skin frame needs: shadow, standard, skin.
 struct SkinFrame {
     Scene scene;
     std::unique_ptr<GpuScene> gpuScene;
     std::unique_ptr<FrameGraph> graph;
-    std::unique_ptr<ShadowPass> shadow;
-    std::unique_ptr<ForwardPass> forward;
-    std::unique_ptr<SkinPasses> skin;
-    std::unique_ptr<FrameView> view;
+    std::unique_ptr<Renderer> renderer;
+    const TechniqueList techniques = {&shadow_technique(), &standard_technique(), &bump_technique(), &skin_technique()};
 
     explicit SkinFrame(Scene s, uint32_t textureSize) : scene(std::move(s))
     {
         gpuScene = std::make_unique<GpuScene>(gpu(), scene);
         graph = std::make_unique<FrameGraph>(gpu());
-        shadow = std::make_unique<ShadowPass>(gpu(), *graph, *gpuScene);
-        forward = std::make_unique<ForwardPass>(gpu(), *graph, *gpuScene);
-        skin = std::make_unique<SkinPasses>(gpu(), *graph, *gpuScene);
-        skin->set_texture_size(textureSize);
+        renderer = std::make_unique<Renderer>(gpu(), *graph, *gpuScene, VK_FORMAT_R8G8B8A8_SRGB, techniques);
+        skin().set_texture_size(textureSize);
     }
-    // Renders one frame; returns hdr, depth, then `extra(surfaces)` images.
+    SkinTechnique& skin() { return dynamic_cast<SkinTechnique&>(*renderer->technique("skin")); }
+
+    // Renders one frame; returns hdr, depth, then the images named `extra`.
     std::vector<ImageData> render(const Camera& camera, uint32_t w, uint32_t h, float detailScale,
-                                  const std::function<std::vector<ImageRef>(const SkinPasses&)>& extra = {})
+                                  const std::vector<std::string>& extra = {})
     {
-        gpuScene->write_frame(make_frame_uniforms(*gpuScene, camera, w, h));
         return run_frame(*graph, [&](FrameGraph& g) {
-            view = std::make_unique<FrameView>(FrameView{*gpuScene, camera, w, h});
-            ImageDesc d;
-            d.format = kDepthFormat;
-            d.width = d.height = ShadowPass::kSize;
-            view->shadowMap = g.create("shadow-map", d);
-            d.format = kHdrFormat;
-            d.width = w;
-            d.height = h;
-            view->hdr = g.create("hdr", d);
-            d.format = kDepthFormat;
-            view->depth = g.create("depth", d);
-            view->skinDetailScale = detailScale;
-            shadow->add(g, *view);
-            forward->add(g, *view);
-            skin->add(g, *view);
-            std::vector<ImageRef> out{view->hdr, view->depth};
-            if (extra)
-                for (ImageRef r : extra(*skin)) out.push_back(r);
+            FrameRequest request{camera, w, h, {}, OptionValues(all_options(techniques)), ""};
+            request.options.set(detail_scale_option(), std::to_string(detailScale));
+            renderer->build_frame(g, request);
+            std::vector<ImageRef> out{g.find("hdr"), g.find("depth")};
+            for (const std::string& name : extra) out.push_back(g.find(name));
             return out;
         });
     }
@@ -82,16 +67,23 @@ struct SkinFrame {
 
 Scene parse(const std::string& json)
 {
-    return parse_scene(json, "test-skin.json");
+    return parse_scene(json, "test-skin.json", scene_schema(technique_registry()));
 }
 
-// Clears a rectangle of the bound colour attachment inside the pass (no barrier: a draw-time op).
-void clear_rect(const PassContext& ctx, glm::ivec4 rect, glm::vec4 value)
+// A rectangle of the bound colour attachment cleared inside the pass (no barrier: a draw-time op).
+struct RectFill {
+    glm::ivec4 rect;  // x, y, width, height
+    glm::vec4 value;
+};
+
+void record_fills(PassContext& ctx, const std::vector<RectFill>& fills)
 {
-    VkClearAttachment a{VK_IMAGE_ASPECT_COLOR_BIT, 0, {}};
-    std::memcpy(a.clearValue.color.float32, &value, sizeof value);
-    const VkClearRect r{{{rect.x, rect.y}, {uint32_t(rect.z), uint32_t(rect.w)}}, 0, 1};
-    vkCmdClearAttachments(ctx.cmd, 1, &a, 1, &r);
+    for (const RectFill& fill : fills) {
+        VkClearAttachment a{VK_IMAGE_ASPECT_COLOR_BIT, 0, {}};
+        std::memcpy(a.clearValue.color.float32, &fill.value, sizeof fill.value);
+        const VkClearRect r{{{fill.rect.x, fill.rect.y}, {uint32_t(fill.rect.z), uint32_t(fill.rect.w)}}, 0, 1};
+        vkCmdClearAttachments(ctx.cmd, 1, &a, 1, &r);
+    }
 }
 
 struct Spread {
@@ -122,7 +114,7 @@ Spread spread(const ImageData& image, int texels)
 
 // Runs the blur chain on an injected irradiance with a uniform stretch; returns the six blurs.
 std::vector<ImageData> blur_chain(GpuScene& scene, uint32_t size, uint32_t texels, float stretch, KernelKind kind,
-                                  const std::function<void(const PassContext&)>& inject)
+                                  const std::vector<RectFill>& inject)
 {
     FrameGraph graph(gpu());
     SkinBlurPass blur(gpu(), graph, scene);
@@ -132,7 +124,7 @@ std::vector<ImageData> blur_chain(GpuScene& scene, uint32_t size, uint32_t texel
         const ImageRef irradiance = g.create("skin/irradiance/test", d);
         d.format = VK_FORMAT_R16G16_SFLOAT;
         const ImageRef stretchMap = g.create("skin/stretch/test", d);
-        g.add_pass("inject").color(irradiance, LoadOp::Clear, glm::vec4(0.0f)).record(inject);
+        g.add_pass("inject").color(irradiance, LoadOp::Clear, glm::vec4(0.0f)).record(inject, record_fills);
         g.add_pass("stretch").color(stretchMap, LoadOp::Clear, glm::vec4(stretch, stretch, 0.0f, 0.0f));
         const SkinBlurPass::Chain chain = blur.add(g, irradiance, stretchMap, "test", 1.0f, size, texels, kind);
         return std::vector<ImageRef>(chain.blurs.begin(), chain.blurs.end());
@@ -154,10 +146,9 @@ TEST_CASE("skin: the blur chain reproduces the profile's variances (point spread
     for (KernelKind kind : {KernelKind::ExactGaussian, KernelKind::Reference7Tap})
         for (uint32_t texels : {kSize, kSize / 2}) {
             const int c = int(texels / 2);
-            const auto blurs = blur_chain(scene, kSize, texels, stretch, kind, [&](const PassContext& ctx) {
-                clear_rect(ctx, {0, 0, int(texels), int(texels)}, glm::vec4(0, 0, 0, 1));
-                clear_rect(ctx, {c, c, 1, 1}, glm::vec4(1000.0f, 1000.0f, 1000.0f, 1.0f));
-            });
+            const auto blurs = blur_chain(scene, kSize, texels, stretch, kind,
+                                          {{{0, 0, int(texels), int(texels)}, glm::vec4(0, 0, 0, 1)},
+                                           {{c, c, 1, 1}, glm::vec4(1000.0f, 1000.0f, 1000.0f, 1.0f)}});
             const double texelsPerMm = stretch * texels;
             for (int i = texels == kSize ? 0 : 1; i < 6; ++i) {
                 const Spread got = spread(blurs[i], int(texels));
@@ -176,10 +167,9 @@ TEST_CASE("skin: a uniform irradiance stays uniform inside a chart; without the 
     Scene s = parse(scene_json(std::string(kPlaneSkin) + "}", ""));
     GpuScene scene(gpu(), s);
     constexpr uint32_t kSize = 256;
-    const auto blurs =
-        blur_chain(scene, kSize, kSize, 10.0f / 256.0f, KernelKind::ExactGaussian, [&](const PassContext& ctx) {
-            clear_rect(ctx, {0, 32, 128, 192}, glm::vec4(1.0f));  // the chart: covered, irradiance 1
-        });
+    // The chart: covered, irradiance 1.
+    const auto blurs = blur_chain(scene, kSize, kSize, 10.0f / 256.0f, KernelKind::ExactGaussian,
+                                  {{{0, 32, 128, 192}, glm::vec4(1.0f)}});
     double worstMasked = 0.0, edgePlain = 1.0;
     for (int y = 32; y < 224; ++y)
         for (int x = 0; x < 128; ++x) {
@@ -199,7 +189,7 @@ TEST_CASE("skin: the stretch map of a 2:1 plane and of a sphere")
     {
         SkinFrame f(parse(scene_json(std::string(kPlaneSkin) + "}", light)), kSize);
         const auto images = f.render(
-            Camera{}, 32, 32, 1.0f, [](const SkinPasses& s) { return std::vector<ImageRef>{s.surfaces()[0].stretch}; });
+            Camera{}, 32, 32, 1.0f, {"skin/stretch/plane"});
         for (int y = 8; y < 120; y += 7)
             for (int x = 8; x < 120; x += 7) {
                 CHECK(texel(images[2], x, y, 0) == doctest::Approx(0.5).epsilon(0.01));  // 1 / 2 world units
@@ -212,7 +202,7 @@ TEST_CASE("skin: the stretch map of a 2:1 plane and of a sphere")
                                      light)),
                     kSize);
         const auto images = f.render(
-            Camera{}, 32, 32, 1.0f, [](const SkinPasses& s) { return std::vector<ImageRef>{s.surfaces()[0].stretch}; });
+            Camera{}, 32, 32, 1.0f, {"skin/stretch/ball"});
         for (int y = 40; y < 88; y += 5)
             for (int x = 4; x < 124; x += 9) {
                 const double v = (y + 0.5) / kSize;
@@ -281,10 +271,10 @@ TEST_CASE("skin: two skin surfaces use the same texture-space bytes as one")
     };
     SkinFrame one(parse(scene_json(ball("a", 0.0f), light)), 128);
     one.render(Camera{}, 32, 32, 1.0f);
-    const VkDeviceSize bytesOne = texture_space_bytes(*one.graph);
+    const VkDeviceSize bytesOne = one.skin().texture_space_bytes(*one.graph);
     SkinFrame two(parse(scene_json(ball("a", -1.0f) + "," + ball("b", 1.0f), light)), 128);
     two.render(Camera{}, 32, 32, 1.0f);
-    const VkDeviceSize bytesTwo = texture_space_bytes(*two.graph);
+    const VkDeviceSize bytesTwo = two.skin().texture_space_bytes(*two.graph);
     CHECK(bytesOne > 0);
     CHECK(bytesTwo == bytesOne);
     // Every pool image holding surface a's targets also holds surface b's.
@@ -326,7 +316,7 @@ Camera shot_camera(const Scene& scene, const std::string& name)
 
 TEST_CASE("skin: the skin demo bust renders skin-coloured, and scales 0.5 and 1 agree where it is small")
 {
-    SkinFrame f(load_scene(std::filesystem::path(MEDUSA_SOURCE_DIR) / "scenes/skin-demo.json"), 256);
+    SkinFrame f(load_scene(std::filesystem::path(MEDUSA_SOURCE_DIR) / "scenes/skin-demo.json", scene_schema(technique_registry())), 256);
     const auto close = f.render(shot_camera(f.scene, "closeup"), 96, 64, 1.0f);
     size_t count = 0;
     const glm::dvec3 mean = covered_mean(close, count);
@@ -360,7 +350,8 @@ TEST_CASE("skin: the Lee Perry-Smith head renders skin-coloured")
         MESSAGE("skipped: " << asset.string() << " is absent");
         return;
     }
-    SkinFrame f(load_scene(std::filesystem::path(MEDUSA_SOURCE_DIR) / "scenes/lee-perry-smith.json"), 256);
+    SkinFrame f(load_scene(std::filesystem::path(MEDUSA_SOURCE_DIR) / "scenes/lee-perry-smith.json",
+                           scene_schema(technique_registry())), 256);
     const auto images = f.render(shot_camera(f.scene, "front"), 96, 64, 1.0f);
     size_t count = 0;
     const glm::dvec3 mean = covered_mean(images, count);

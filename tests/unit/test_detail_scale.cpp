@@ -1,10 +1,13 @@
-// skinDetailScale math (engine/detail_scale.h) and the skin tables and parameters (engine/skin_lut.h).
+// skinDetailScale math (passes/skin/detail_scale.h) and the skin tables and parameters
+// (passes/skin/skin_profile.h).
 #include <cmath>
 
 #include <doctest/doctest.h>
 
-#include "engine/detail_scale.h"
-#include "engine/skin_lut.h"
+#include "engine/options.h"
+#include "passes/skin/detail_scale.h"
+#include "passes/skin/skin.h"
+#include "passes/skin/skin_profile.h"
 
 using namespace medusa;
 
@@ -30,10 +33,17 @@ TEST_CASE("skin: the detail scale is clamp(2 radius_px / 1024, 1/8, 1) and the s
     camera.position = glm::vec3(0.0f, 0.0f, 5.0f);
     const std::vector<Sphere> skin = {Sphere{glm::vec3(0.0f), 1.0f}};
     const float r = projected_sphere_radius_px(1.0f, 5.0f, glm::radians(camera.fovYDegrees), 720);
-    CHECK(choose_detail_scale(std::nullopt, std::nullopt, skin, camera, 720) == doctest::Approx(2.0f * r / 1024.0f));
-    CHECK(choose_detail_scale(std::nullopt, 0.25f, skin, camera, 720) == 0.25f);
-    CHECK(choose_detail_scale(0.75f, 0.25f, skin, camera, 720) == 0.75f);
-    CHECK(choose_detail_scale(std::nullopt, std::nullopt, {}, camera, 720) == 1.0f);
+    // The option's value: its default (auto), under the shot's skinDetailScale, under --detail-scale.
+    const Option& option = detail_scale_option();
+    OptionValues values({&option});
+    const nlohmann::json shot = {{"skinDetailScale", 0.25}};
+    CHECK(choose_detail_scale(values.scale(option), skin, camera, 720) == doctest::Approx(2.0f * r / 1024.0f));
+    values.set_from_shot(shot);
+    CHECK(choose_detail_scale(values.scale(option), skin, camera, 720) == 0.25f);
+    values.set(option, "0.75");
+    values.set_from_shot(shot);
+    CHECK(choose_detail_scale(values.scale(option), skin, camera, 720) == 0.75f);
+    CHECK(choose_detail_scale(std::nullopt, {}, camera, 720) == 1.0f);
 }
 
 TEST_CASE("skin: blur kernels have the stated variances and the profile's weights sum to 1")
@@ -78,18 +88,17 @@ TEST_CASE("skin: Beckmann and rhodTex")
 
 TEST_CASE("skin: bad material parameters name the object and key")
 {
-    Scene scene;
-    scene.file = "x.json";
     Object object;
     object.name = "bust";
-    object.material.type = MaterialType::Skin;
-    CHECK(read_skin_params(scene, object).mixRatio == 0.5f);
+    object.material.type = "skin";
+    const ParamReader reader("x.json", object);
+    CHECK(read_skin_params(reader).mixRatio == 0.5f);
     object.material.params["mmPerUnit"] = -1.0;
-    CHECK_THROWS_WITH_AS(read_skin_params(scene, object), doctest::Contains("'bust': material.mmPerUnit"), InputError);
+    CHECK_THROWS_WITH_AS(read_skin_params(reader), doctest::Contains("'bust': material.mmPerUnit"), InputError);
     object.material.params = nlohmann::json::object();
     object.material.params["translucency"] = "lots";
-    CHECK_THROWS_WITH_AS(read_skin_params(scene, object), doctest::Contains("material.translucency"), InputError);
+    CHECK_THROWS_WITH_AS(read_skin_params(reader), doctest::Contains("material.translucency"), InputError);
     object.material.params = nlohmann::json::object();
     object.material.params["roughness"] = 0.0;
-    CHECK_THROWS_WITH_AS(read_skin_params(scene, object), doctest::Contains("material.roughness"), InputError);
+    CHECK_THROWS_WITH_AS(read_skin_params(reader), doctest::Contains("material.roughness"), InputError);
 }

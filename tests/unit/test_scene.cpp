@@ -12,14 +12,32 @@
 
 #include <unistd.h>
 
-#include "image_io.h"
-#include "scene.h"
+#include "engine/image_io.h"
+#include "engine/params.h"
+#include "engine/scene.h"
+#include "passes/registry.h"
 
 namespace fs = std::filesystem;
 using namespace medusa;
 using medusa::test::TempDir;
 
 namespace {
+
+// The scene format of the registered techniques (their material types, readers and shot options).
+Scene parse_scene(const std::string& text, const fs::path& file)
+{
+    return medusa::parse_scene(text, file, scene_schema(technique_registry()));
+}
+
+Scene load_scene(const fs::path& file) { return medusa::load_scene(file, scene_schema(technique_registry())); }
+
+// The same format without the techniques' readers: what the parser alone carries.
+Scene parse_scene_without_readers(const std::string& text, const fs::path& file)
+{
+    SceneSchema schema = scene_schema(technique_registry());
+    for (MaterialSchema& material : schema.materials) material.validate = nullptr;
+    return medusa::parse_scene(text, file, schema);
+}
 
 std::string message_of(const std::function<void()>& f)
 {
@@ -88,16 +106,17 @@ TEST_CASE("a scene with every field parses to the right values")
         {"name": "plain", "mesh": {"generator": "plane"}, "transform": {"scale": [1, 2, 3]}}
       ]
     })";
-    Scene scene = parse_scene(text, dir.path / "s.json");
+    // "profile" is no skin key: the parser carries technique parameters as written.
+    Scene scene = parse_scene_without_readers(text, dir.path / "s.json");
     CHECK(scene.file == dir.path / "s.json");
     REQUIRE(scene.shots.size() == 2);
     CHECK(scene.shots[0].name == "wide");
     CHECK(scene.shots[0].position == glm::vec3(1, 2, 3));
     CHECK(scene.shots[0].target == glm::vec3(0, 1, 0));
     CHECK(scene.shots[0].fovYDegrees == 35.0f);
-    CHECK_FALSE(scene.shots[0].skinDetailScale.has_value());
+    CHECK_FALSE(scene.shots[0].options.contains("skinDetailScale"));
     CHECK(scene.shots[1].fovYDegrees == 40.0f);  // default
-    CHECK(scene.shots[1].skinDetailScale == 0.5f);
+    CHECK(scene.shots[1].options["skinDetailScale"] == 0.5);
 
     REQUIRE(scene.lights.size() == 2);
     CHECK(scene.lights[0].type == LightType::Directional);
@@ -131,7 +150,7 @@ TEST_CASE("a scene with every field parses to the right values")
     CHECK(p.y == doctest::Approx(0.0f).epsilon(1e-6));
     CHECK(p.z == doctest::Approx(-2.0f));
     const Material& m = head.material;
-    CHECK(m.type == MaterialType::Skin);
+    CHECK(m.type == "skin");
     CHECK(m.baseColor == glm::vec3(0.9f, 0.8f, 0.7f));
     CHECK(m.roughness == 0.35f);
     CHECK(m.specular == 0.03f);
@@ -152,7 +171,7 @@ TEST_CASE("a scene with every field parses to the right values")
     CHECK_FALSE(m.params.contains("baseColorTexture"));
     const Object& plain = scene.objects[1];
     CHECK(plain.castsShadow);
-    CHECK(plain.material.type == MaterialType::Standard);
+    CHECK(plain.material.type == "standard");
     CHECK(glm::vec3(plain.transform * glm::vec4(1, 1, 1, 1)) == glm::vec3(1, 2, 3));
 }
 
@@ -200,15 +219,15 @@ TEST_CASE("the default scene scenes/medusa.json loads")
     Scene scene = load_scene(file);
     REQUIRE(scene.shots.size() == 3);
     CHECK(scene.shots[0].name == "wide");
-    CHECK_FALSE(scene.shots[0].skinDetailScale.has_value());
-    CHECK(scene.shots[find_shot(scene, "closeup")].skinDetailScale == 1.0f);
-    CHECK(scene.shots[find_shot(scene, "far")].skinDetailScale == 0.25f);
+    CHECK_FALSE(scene.shots[0].options.contains("skinDetailScale"));
+    CHECK(scene.shots[find_shot(scene, "closeup")].options["skinDetailScale"] == 1.0);
+    CHECK(scene.shots[find_shot(scene, "far")].options["skinDetailScale"] == 0.25);
     int skin = 0, boa = 0, crystal = 0;
     for (const Object& o : scene.objects) {
-        skin += o.material.type == MaterialType::Skin;
-        boa += o.material.type == MaterialType::Boa;
-        crystal += o.material.type == MaterialType::Crystal;
-        if (o.material.type == MaterialType::Skin) {
+        skin += o.material.type == "skin";
+        boa += o.material.type == "boa";
+        crystal += o.material.type == "crystal";
+        if (o.material.type == "skin") {
             CHECK(o.material.baseColorTexture);
             CHECK(!o.material.displacementTextures.empty());
             CHECK(o.material.params["mmPerUnit"] == 1000);
@@ -361,9 +380,9 @@ TEST_CASE("a glTF object: one Object per primitive, transforms multiplied, mater
     REQUIRE(scene.objects.size() == 2);
     CHECK(scene.objects[0].name == "tri/triangle");
     CHECK(glm::vec3(scene.objects[0].transform[3]) == glm::vec3(5, 1, 0));  // scene translation * node translation
-    CHECK(scene.objects[0].material.type == MaterialType::Standard);
+    CHECK(scene.objects[0].material.type == "standard");
     CHECK(scene.objects[0].material.baseColor.x == doctest::Approx(0.8f));  // the glTF's own colour
-    CHECK(scene.objects[1].material.type == MaterialType::Crystal);
+    CHECK(scene.objects[1].material.type == "crystal");
     CHECK(scene.objects[1].material.params["ior"] == 1.7);
     CHECK(scene.objects[1].material.baseColor.x == doctest::Approx(0.8f));  // not given: kept
     CHECK(scene.objects[0].mesh == scene.objects[1].mesh);                  // loaded once

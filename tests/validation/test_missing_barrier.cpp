@@ -19,6 +19,30 @@ using namespace medusa;
 
 namespace {
 
+struct Draw {
+    VkPipeline pipeline;
+};
+
+void record_draw(PassContext& ctx, const Draw& draw)
+{
+    vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.pipeline);
+    vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
+}
+
+struct Copy {
+    ImageRef image;
+    VkBuffer buffer;
+};
+
+void record_copy(PassContext& ctx, const Copy& copy)
+{
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {64, 64, 1};
+    vkCmdCopyImageToBuffer(ctx.cmd, ctx.image(copy.image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, copy.buffer, 1,
+                           &region);
+}
+
 // Two render passes drawing a full-screen triangle into one image, then a copy of it to a buffer;
 // the graph derives every barrier, unless `dropBarrier` removes the one before the copy.
 void run(Context& context, bool dropBarrier)
@@ -29,10 +53,6 @@ void run(Context& context, bool dropBarrier)
         context,
         fullscreen_pipeline_desc("test-solid.frag", layout,
                                  graph.compatible_render_pass({VK_FORMAT_R16G16B16A16_SFLOAT}, VK_FORMAT_UNDEFINED)));
-    auto draw = [&](PassContext& ctx) {
-        vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-        vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
-    };
 
     graph.begin_frame();
     if (dropBarrier) graph.inject_missing_barrier("copy");
@@ -40,15 +60,10 @@ void run(Context& context, bool dropBarrier)
     image.format = VK_FORMAT_R16G16B16A16_SFLOAT;
     image.width = image.height = 64;
     const ImageRef target = graph.create("target", image);
-    graph.add_pass("first-write").color(target, LoadOp::Clear).record(draw);
-    graph.add_pass("second-write").color(target, LoadOp::Load).record(draw);
+    graph.add_pass("first-write").color(target, LoadOp::Clear).record(Draw{pipeline}, record_draw);
+    graph.add_pass("second-write").color(target, LoadOp::Load).record(Draw{pipeline}, record_draw);
     Buffer out(context, 64 * 64 * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-    graph.add_pass("copy").transfer_src(target).record([&](PassContext& ctx) {
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {64, 64, 1};
-        vkCmdCopyImageToBuffer(ctx.cmd, ctx.image(target), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, out.get(), 1, &region);
-    });
+    graph.add_pass("copy").transfer_src(target).record(Copy{target, out.get()}, record_copy);
     context.submit_and_wait([&](VkCommandBuffer cmd) { graph.execute(cmd); });
 }
 
@@ -56,9 +71,9 @@ void run(Context& context, bool dropBarrier)
 void prepare_shaders()
 {
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / "medusa-validation-test-glsl";
-    std::filesystem::create_directories(dir);
-    std::filesystem::copy_file(std::filesystem::path(MEDUSA_GLSL_DIR) / "fullscreen.vert", dir / "fullscreen.vert",
-                               std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::create_directories(dir / "common");
+    std::filesystem::copy_file(std::filesystem::path(MEDUSA_GLSL_DIR) / "common/fullscreen.vert",
+                               dir / "common/fullscreen.vert", std::filesystem::copy_options::overwrite_existing);
     std::ofstream(dir / "test-solid.frag") << "#version 460\nlayout(location = 0) out vec4 color;\n"
                                               "void main() { color = vec4(1.0, 0.5, 0.25, 1.0); }\n";
     setenv("MEDUSA_GLSL_DIR", dir.c_str(), 1);

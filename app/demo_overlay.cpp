@@ -1,0 +1,134 @@
+#include "demo_overlay.h"
+
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_vulkan.h>
+
+#include "engine/pipeline.h"
+#include "engine/vk_check.h"
+
+namespace medusa::app {
+
+namespace {
+
+void check_imgui(VkResult result)
+{
+    if (result != VK_SUCCESS) throw_vk_error(result, "Dear ImGui Vulkan backend", __FILE__, __LINE__);
+}
+
+// A NUL-separated list for ImGui::Combo.
+std::string combo_items(const std::vector<std::string>& items)
+{
+    std::string out;
+    for (const std::string& item : items) out += item + '\0';
+    return out;
+}
+
+void choice_widget(const Option& option, OptionValues& values)
+{
+    int index = values.choice(option);
+    if (ImGui::Combo(option.name.c_str(), &index, combo_items(option.choices).c_str()))
+        values.set(option, option.choices[size_t(index)]);
+}
+
+void toggle_widget(const Option& option, OptionValues& values)
+{
+    bool on = values.toggle(option);
+    if (ImGui::Checkbox(option.name.c_str(), &on)) values.set(option, on ? "on" : "off");
+}
+
+// A checkbox for "auto" (where allowed) and a slider over (min, max].
+void scale_widget(const Option& option, OptionValues& values)
+{
+    const std::optional<float> scale = values.scale(option);
+    bool automatic = !scale;
+    if (option.allowAuto && ImGui::Checkbox(("auto " + option.name).c_str(), &automatic))
+        values.set(option, automatic ? "auto" : std::to_string(option.max));
+    if (automatic) return;
+    float value = scale.value_or(option.max);
+    const float lowest = option.min + (option.max - option.min) / 8.0f;
+    if (ImGui::SliderFloat(option.name.c_str(), &value, lowest, option.max)) values.set(option, std::to_string(value));
+}
+
+void option_widgets(OptionValues& values)
+{
+    for (const Option* option : values.options()) {
+        switch (option->kind) {
+            case OptionKind::Choice: choice_widget(*option, values); break;
+            case OptionKind::Toggle: toggle_widget(*option, values); break;
+            case OptionKind::Scale: scale_widget(*option, values); break;
+        }
+    }
+}
+
+}  // namespace
+
+Overlay::Overlay(Context& context, const Window& window, VkRenderPass renderPass, uint32_t imageCount)
+{
+    constexpr uint32_t kFontAndImageSets = 16;  // the font atlas, and room for the backend's own use
+    pool_ = create_descriptor_pool(context, kFontAndImageSets,
+                                   {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFontAndImageSets}},
+                                   VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT);
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;
+    ImGui_ImplGlfw_InitForVulkan(window.get(), true);
+    ImGui_ImplVulkan_InitInfo initInfo{};
+    initInfo.Instance = context.instance();
+    initInfo.PhysicalDevice = context.physical();
+    initInfo.Device = context.device();
+    initInfo.QueueFamily = context.queue_family();
+    initInfo.Queue = context.queue();
+    initInfo.DescriptorPool = pool_;
+    initInfo.MinImageCount = 2;
+    initInfo.ImageCount = imageCount;
+    initInfo.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
+    initInfo.CheckVkResultFn = check_imgui;
+    ImGui_ImplVulkan_Init(&initInfo, renderPass);
+    context.submit_and_wait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+    ImGui_ImplVulkan_DestroyFontUploadObjects();
+}
+
+Overlay::~Overlay()
+{
+    ImGui_ImplVulkan_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+}
+
+bool Overlay::wants_mouse() const { return ImGui::GetIO().WantCaptureMouse; }
+bool Overlay::wants_keyboard() const { return ImGui::GetIO().WantCaptureKeyboard; }
+float Overlay::mouse_wheel() const { return ImGui::GetIO().MouseWheel; }
+
+void Overlay::begin_frame()
+{
+    ImGui_ImplVulkan_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+}
+
+void Overlay::build(OverlayState& state, const std::string& deviceName)
+{
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    ImGui::Begin("medusa", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    ImGui::Text("%s", deviceName.c_str());
+    ImGui::Text("%s  (keys 1-9, N, P)", state.shotLabel.c_str());
+    for (const TechniqueReport& report : state.reports)
+        for (const ReportLine& line : report.lines) ImGui::Text("%s: %s", line.name.c_str(), line.value.c_str());
+    option_widgets(*state.options);
+    std::vector<std::string> images = {"final frame"};
+    images.insert(images.end(), state.imageNames.begin(), state.imageNames.end());
+    ImGui::Combo("show", &state.shownImage, combo_items(images).c_str());
+    ImGui::Separator();
+    double total = 0.0;
+    for (const PassTiming& t : state.timings) {
+        ImGui::Text("%-28s %8.2f ms", t.name.c_str(), t.gpuMs);
+        total += t.gpuMs;
+    }
+    ImGui::Text("%-28s %8.2f ms", "GPU total", total);
+    ImGui::End();
+    ImGui::Render();
+}
+
+void Overlay::record(VkCommandBuffer cmd) { ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd); }
+
+}  // namespace medusa::app

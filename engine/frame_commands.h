@@ -1,0 +1,30 @@
+// One primary command buffer and its fence, re-recorded every frame (the headless path and the
+// demo both record a frame at a time and wait for it before the next).
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include "context.h"
+#include "handle.h"
+
+namespace medusa {
+
+class FrameCommands {
+public:
+    explicit FrameCommands(Context& context);
+
+    // Resets the command buffer and begins recording (one-time submit).
+    VkCommandBuffer begin();
+    void end();
+    // Submits with `submit` (its command buffer is filled in) and signals the fence.
+    void submit(VkSubmitInfo submit);
+    void wait();
+
+private:
+    Context& context_;
+    CommandPoolHandle pool_;
+    VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+    FenceHandle fence_;
+};
+
+}  // namespace medusa

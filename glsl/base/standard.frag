@@ -1,0 +1,48 @@
+#version 460
+// The standard material: Lambert diffuse plus a normalized Blinn-Phong lobe with Schlick Fresnel,
+// shadowed by the key light, with image-based ambient from the environment.
+#include "common/common.glsl"
+
+layout(location = 0) in vec3 worldPos;
+layout(location = 1) in vec3 worldNormal;
+layout(location = 2) in vec2 uv;
+layout(location = 3) in vec4 worldTangent;
+layout(location = 0) out vec4 outColor;
+
+vec3 shading_normal()
+{
+    vec3 N = normalize(worldNormal);
+    if (object.hasNormalMap == 0u) return N;
+    vec3 T = normalize(worldTangent.xyz - N * dot(N, worldTangent.xyz));
+    vec3 B = cross(N, T) * worldTangent.w;
+    vec3 t = texture(normalTexture, uv).xyz * 2.0 - 1.0;
+    return normalize(T * t.x + B * t.y + N * t.z);
+}
+
+void main()
+{
+    vec3 albedo = object.baseColor * texture(baseColorTexture, uv).rgb;
+    float roughness = clamp(object.roughness, 0.05, 1.0);
+    float F0 = object.specularF0;
+    vec3 N = shading_normal();
+    vec3 V = normalize(frame.cameraPosition - worldPos);
+    float exponent = 2.0 / (roughness * roughness * roughness * roughness) - 2.0;
+
+    vec3 color = vec3(0.0);
+    for (int i = 0; i < int(frame.lightCount); ++i) {
+        vec3 L, radiance;
+        light_at(i, worldPos, L, radiance);
+        float NdotL = max(dot(N, L), 0.0);
+        if (NdotL <= 0.0) continue;
+        vec3 H = normalize(L + V);
+        float F = fresnel_schlick(dot(H, V), F0);
+        float spec = (exponent + 8.0) / (8.0 * PI) * pow(max(dot(N, H), 0.0), exponent) * F;
+        float shadow = light_shadow(i, worldPos, N);
+        color += radiance * NdotL * shadow * (albedo * (1.0 - F) / PI + vec3(spec));
+    }
+    float NdotV = max(dot(N, V), 0.0);
+    float Fv = fresnel_schlick(NdotV, F0);
+    color += albedo * environment_diffuse(N) * (1.0 - Fv);
+    color += environment_radiance(reflect(-V, N), roughness) * Fv;
+    outColor = vec4(color, 1.0);
+}

@@ -1,0 +1,98 @@
+// Bump mapping from one or two displacement maps, three forms selectable at run time
+// (docs/bump.md). Include after common/common.glsl (displacement0/1 of set 1).
+//
+// Dispatcher (what a material calls; call it in uniform control flow: it takes derivatives):
+//   vec3 bumped_normal(uint form, vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 worldTangent)
+//     form: BUMP_SCREEN_SPACE / BUMP_SURFACE_GRADIENT / BUMP_NORMAL_MAP (bump_shared.h; pass it
+//     as a push constant). Reads set BUMP_SET (default 2; define it before the include to move
+//     it), filled per object by medusa::BumpSets (passes/bump/bump_sets.h): the world
+//     displacement of each map, the world size of one UV
+//     unit, and the normal maps derived from the same heights. Several maps add their height
+//     differences (or surface gradients, or slopes).
+// Building blocks (pure functions):
+//   vec2 bump_height_differences(sampler2D h, vec2 uv, vec2 duvdx, vec2 duvdy)
+//   vec3 bump_screen_space(vec2 duvdx, vec2 duvdy, vec2 dH, vec2 uvWorld, vec3 N, vec3 T, vec3 B)
+//   vec3 bump_surface_gradient(vec3 dPdx, vec3 dPdy, vec2 dH, vec3 N)
+//   vec3 bump_normal_map(vec2 slope, vec3 N, vec3 T, vec3 B)
+// T, B, N: unit world frame with T along +u and B = cross(N, T) * w along -v (glTF).
+#ifndef MEDUSA_BUMP_GLSL
+#define MEDUSA_BUMP_GLSL
+
+#include "bump/bump_shared.h"
+
+layout(set = BUMP_SET, binding = BUMP_BINDING_UNIFORMS) uniform BumpBlock { BumpUniforms bump; };
+layout(set = BUMP_SET, binding = BUMP_BINDING_NORMAL0) uniform sampler2D bumpNormal0;
+layout(set = BUMP_SET, binding = BUMP_BINDING_NORMAL1) uniform sampler2D bumpNormal1;
+
+// h(uv + dFdx(uv)) - h(uv) and h(uv + dFdy(uv)) - h(uv): the talk's three taps, all at the
+// footprint's LOD so that the differences do not mix mip levels.
+vec2 bump_height_differences(sampler2D h, vec2 uv, vec2 duvdx, vec2 duvdy)
+{
+    float h0 = textureGrad(h, uv, duvdx, duvdy).r;
+    float hx = textureGrad(h, uv + duvdx, duvdx, duvdy).r;
+    float hy = textureGrad(h, uv + duvdy, duvdx, duvdy).r;
+    return vec2(hx - h0, hy - h0);
+}
+
+// The cross product of the pixel's two edges over the height field, in UV axes scaled to world
+// units. cross(a, b) = det * (-h_u, -h_v, 1); sign(det) keeps it out of the surface whichever way
+// the UVs wind (Vulkan y-down with glTF v-down gives det > 0, a mirrored island det < 0).
+vec3 bump_screen_space(vec2 duvdx, vec2 duvdy, vec2 dH, vec2 uvWorld, vec3 N, vec3 T, vec3 B)
+{
+    float det = duvdx.x * duvdy.y - duvdy.x * duvdx.y;
+    if (det == 0.0) return N;
+    vec3 a = vec3(duvdx * uvWorld, dH.x);
+    vec3 b = vec3(duvdy * uvWorld, dH.y);
+    vec3 n = sign(det) * cross(a, b);
+    // Axes: u along T, v along -B.
+    return normalize(n.x * T - n.y * B + n.z * N);
+}
+
+// Mikkelsen 2010: tangent-free, from screen derivatives of position and of the world height.
+vec3 bump_surface_gradient(vec3 dPdx, vec3 dPdy, vec2 dH, vec3 N)
+{
+    vec3 R1 = cross(dPdy, N);
+    vec3 R2 = cross(N, dPdx);
+    float det = dot(dPdx, R1);
+    if (det == 0.0) return N;
+    return normalize(abs(det) * N - sign(det) * (dH.x * R1 + dH.y * R2));
+}
+
+// Tangent-space slope (n.xy / n.z of a normal map, summed over maps) to a world normal.
+vec3 bump_normal_map(vec2 slope, vec3 N, vec3 T, vec3 B)
+{
+    return normalize(slope.x * T + slope.y * B + N);
+}
+
+vec2 bump_normal_slope(sampler2D normalMap, vec2 uv)
+{
+    // Encoded as (128 + 127 n) / 255 (passes/bump/bump_sets.cpp) so that 0 is exact.
+    vec3 n = (texture(normalMap, uv).xyz * 255.0 - 128.0) / 127.0;
+    return n.xy / max(n.z, 0.05);
+}
+
+vec3 bumped_normal(uint form, vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 worldTangent)
+{
+    vec3 N = normalize(worldNormal);
+    vec3 T = normalize(worldTangent.xyz - N * dot(N, worldTangent.xyz));
+    vec3 B = cross(N, T) * worldTangent.w;
+    uint count = bump.mapCount;
+    if (count == 0u) return N;
+    if (form == BUMP_NORMAL_MAP) {
+        vec2 slope = bump_normal_slope(bumpNormal0, uv);
+        if (count > 1u) slope += bump_normal_slope(bumpNormal1, uv);
+        return bump_normal_map(slope, N, T, B);
+    }
+    vec2 duvdx = dFdx(uv), duvdy = dFdy(uv);
+#ifdef BUMP_ISOTROPIC_FOOTPRINT
+    vec2 dH = bump.height0 * bump_height_differences(displacement0Trilinear, uv, duvdx, duvdy);
+    if (count > 1u) dH += bump.height1 * bump_height_differences(displacement1Trilinear, uv, duvdx, duvdy);
+#else
+    vec2 dH = bump.height0 * bump_height_differences(displacement0, uv, duvdx, duvdy);
+    if (count > 1u) dH += bump.height1 * bump_height_differences(displacement1, uv, duvdx, duvdy);
+#endif
+    if (form == BUMP_SURFACE_GRADIENT) return bump_surface_gradient(dFdx(worldPos), dFdy(worldPos), dH, N);
+    return bump_screen_space(duvdx, duvdy, dH, vec2(bump.uvWorldU, bump.uvWorldV), N, T, B);
+}
+
+#endif

@@ -1,0 +1,47 @@
+// Bump mapping's set (BUMP_SET, 2 by default) and constants, shared by passes/bump/bump_sets.cpp
+// and glsl/bump/bump.glsl.
+#ifndef MEDUSA_BUMP_SHARED_H
+#define MEDUSA_BUMP_SHARED_H
+
+#ifdef __cplusplus
+#include "glsl/shared_types.h"
+#else
+#include "shared_types.h"
+#endif
+
+// The three forms, selectable per frame (the --bump-form option).
+#define BUMP_SCREEN_SPACE 0u
+#define BUMP_SURFACE_GRADIENT 1u
+#define BUMP_NORMAL_MAP 2u
+
+#ifndef BUMP_SET
+#define BUMP_SET 2
+#endif
+#define BUMP_BINDING_UNIFORMS 0
+#define BUMP_BINDING_NORMAL0 1  // normal map derived from displacement0
+#define BUMP_BINDING_NORMAL1 2
+
+GPU_SHARED_BEGIN
+
+struct BumpUniforms {
+    float height0;  // world displacement of a height of 1 in displacement0
+    float height1;  // ... in displacement1
+    uint mapCount;  // displacement maps in use (0-2)
+    float pad0;
+    float uvWorldU;  // world size of one UV unit along u
+    float uvWorldV;  // ... along v
+    float pad1;
+    float pad2;
+};
+
+// Push constants of the test probe (glsl/bump/bump_probe.frag).
+struct BumpProbePush {
+    uint bumpForm;
+    uint pad0;
+    uint pad1;
+    uint pad2;
+};
+
+GPU_SHARED_END
+
+#endif

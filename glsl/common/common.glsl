@@ -1,0 +1,95 @@
+// The per-frame set (0) and the per-object material set (1) of every scene pass, declared from
+// glsl/common/frame_shared.h, and the lighting helpers the materials share.
+#ifndef MEDUSA_COMMON_GLSL
+#define MEDUSA_COMMON_GLSL
+
+#include "common/frame_shared.h"
+
+const float PI = 3.14159265358979;
+// World-space offset along the normal before the shadow-map lookup, against self-shadowing acne:
+// a fixed 4 mm, chosen on the default scene (whose units are metres).
+const float SHADOW_NORMAL_OFFSET = 0.004;
+
+layout(set = FRAME_SET, binding = FRAME_BINDING_UNIFORMS) uniform FrameBlock { FrameUniforms frame; };
+layout(set = FRAME_SET, binding = FRAME_BINDING_SHADOW_MAP) uniform sampler2DShadow shadowMap;
+layout(set = FRAME_SET, binding = FRAME_BINDING_ENVIRONMENT) uniform samplerCube environment;
+layout(set = FRAME_SET, binding = FRAME_BINDING_SHADOW_DEPTH) uniform sampler2D shadowDepth;
+
+layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_UNIFORMS) uniform ObjectBlock { ObjectUniforms object; };
+layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_BASE_COLOR) uniform sampler2D baseColorTexture;
+layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_NORMAL) uniform sampler2D normalTexture;
+layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_DISPLACEMENT0) uniform sampler2D displacement0;
+layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_DISPLACEMENT1) uniform sampler2D displacement1;
+layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_DISPLACEMENT0_TRILINEAR) uniform sampler2D displacement0Trilinear;
+layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_DISPLACEMENT1_TRILINEAR) uniform sampler2D displacement1Trilinear;
+
+// Direction towards the light and its unshadowed irradiance scale at `p`.
+void light_at(int i, vec3 p, out vec3 L, out vec3 radiance)
+{
+    GpuLight light = frame.lights[i];
+    if (light.type == LIGHT_DIRECTIONAL) {
+        L = -light.direction;
+        radiance = light.color;
+        return;
+    }
+    vec3 toLight = light.position - p;
+    float d = length(toLight);
+    L = toLight / d;
+    float cosAngle = dot(-L, light.direction);
+    float cone = smoothstep(light.cosCone, mix(light.cosCone, 1.0, 0.2), cosAngle);
+    radiance = light.color * cone / max(d * d, 1e-4);
+}
+
+// (2r+1)^2 PCF with the hardware (bilinear) comparison sampler; 1 = lit.
+float shadow_pcf(vec3 worldPos, vec3 N, int r)
+{
+    if (frame.shadowPresent == 0u) return 1.0;
+    vec3 offsetPos = worldPos + N * SHADOW_NORMAL_OFFSET;
+    vec4 clip = frame.shadowViewProj * vec4(offsetPos, 1.0);
+    vec3 ndc = clip.xyz / clip.w;
+    vec2 uv = ndc.xy * 0.5 + 0.5;
+    if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || ndc.z > 1.0) return 1.0;
+    float texel = frame.shadowTexel;
+    float sum = 0.0;
+    for (int y = -r; y <= r; ++y)
+        for (int x = -r; x <= r; ++x)
+            sum += texture(shadowMap, vec3(uv + vec2(x, y) * texel, ndc.z));
+    return sum / float((2 * r + 1) * (2 * r + 1));
+}
+
+float shadow_at(vec3 worldPos, vec3 N) { return shadow_pcf(worldPos, N, 1); }
+
+float light_shadow(int i, vec3 worldPos, vec3 N)
+{
+    return frame.lights[i].isKey != 0u ? shadow_at(worldPos, N) : 1.0;
+}
+
+float fresnel_schlick(float cosTheta, float F0)
+{
+    float base = 1.0 - clamp(cosTheta, 0.0, 1.0);
+    float e = base * base * base * base * base;
+    return e + F0 * (1.0 - e);
+}
+
+// Pre-filtered environment radiance along `dir` for a lobe of roughness `roughness` in [0, 1].
+vec3 environment_radiance(vec3 dir, float roughness)
+{
+    float lod = roughness * (frame.environmentMips - 1.0);
+    return textureLod(environment, dir, lod).rgb * frame.environmentIntensity;
+}
+
+// Cosine-weighted average environment radiance around N (irradiance / pi), from the SH: the
+// diffuse ambient. One cube-map lookup at the top mip costs several times this on lavapipe.
+vec3 environment_diffuse(vec3 N)
+{
+    vec3 e = frame.irradianceSH[0].rgb * 0.282095
+           + frame.irradianceSH[1].rgb * 0.488603 * N.y + frame.irradianceSH[2].rgb * 0.488603 * N.z
+           + frame.irradianceSH[3].rgb * 0.488603 * N.x
+           + frame.irradianceSH[4].rgb * 1.092548 * N.x * N.y + frame.irradianceSH[5].rgb * 1.092548 * N.y * N.z
+           + frame.irradianceSH[6].rgb * 0.315392 * (3.0 * N.z * N.z - 1.0)
+           + frame.irradianceSH[7].rgb * 1.092548 * N.x * N.z
+           + frame.irradianceSH[8].rgb * 0.546274 * (N.x * N.x - N.y * N.y);
+    return max(e, vec3(0.0)) / PI * frame.environmentIntensity;
+}
+
+#endif

@@ -1,0 +1,93 @@
+// Shared by the skin lighting (texture space) and composite (screen space) shaders: the push
+// constants and set 3 (skin_shared.h), the facial shadow, the specular lookup tables and the
+// shading normal. Set 2 is glsl/bump/bump.glsl's.
+#ifndef MEDUSA_SKIN_COMMON_GLSL
+#define MEDUSA_SKIN_COMMON_GLSL
+
+#include "common/common.glsl"
+#include "bump/bump.glsl"
+#include "skin_shared.h"
+
+layout(push_constant) uniform SkinPushBlock { SkinPush skin; };
+
+layout(set = SKIN_SET, binding = SKIN_BINDING_FACIAL_SHADOW) uniform sampler2DShadow facialShadow;
+layout(set = SKIN_SET, binding = SKIN_BINDING_FACIAL_DEPTH) uniform sampler2D facialDepth;
+layout(set = SKIN_SET, binding = SKIN_BINDING_BECKMANN) uniform sampler2D beckmannTable;
+layout(set = SKIN_SET, binding = SKIN_BINDING_RHOD) uniform sampler2D rhodTable;
+
+// Texel-centred lookup: x in [0, 1], y = m mapped from [SKIN_LUT_MIN_M, 1].
+vec2 skin_lut_coord(sampler2D table, float x, float m)
+{
+    vec2 size = vec2(textureSize(table, 0));
+    vec2 t = vec2(clamp(x, 0.0, 1.0), clamp((m - SKIN_LUT_MIN_M) / (1.0 - SKIN_LUT_MIN_M), 0.0, 1.0));
+    return (t * (size - 1.0) + 0.5) / size;
+}
+
+float skin_rhod(float cosTheta, float m) { return texture(rhodTable, skin_lut_coord(rhodTable, cosTheta, m)).r; }
+float skin_beckmann(float NdotH, float m) { return texture(beckmannTable, skin_lut_coord(beckmannTable, NdotH, m)).r; }
+
+// Kelemen/Szirmay-Kalos: N.L rho_s P F / dot(h, h), h = L + V unnormalized.
+float skin_specular(vec3 N, vec3 L, vec3 V, float m, float rhoS)
+{
+    float NdotL = dot(N, L);
+    if (NdotL <= 0.0) return 0.0;
+    vec3 h = L + V;
+    vec3 H = normalize(h);
+    float P = skin_beckmann(dot(N, H), m);
+    float F = fresnel_schlick(dot(H, V), SKIN_F0);
+    return max(NdotL * rhoS * P * F / dot(h, h), 0.0);
+}
+
+// Light-space depth in world units (linear for both projections).
+float skin_linear_depth(float z)
+{
+    float n = skin.lightNear, f = skin.lightFar;
+    return skin.lightOrthographic != 0u ? n + z * (f - n) : n * f / (f - z * (f - n));
+}
+
+// (2r+1)^2 PCF in the used sub-rectangle of the facial shadow map; `thickness` (world units) is
+// how far the point lies behind the first surface the light meets.
+float facial_shadow(vec3 worldPos, vec3 N, int r, out float thickness)
+{
+    thickness = 0.0;
+    if (skin.facialShadowPresent == 0u) return 1.0;
+    vec4 clip = skin.facialViewProj * vec4(worldPos + N * skin.normalOffset, 1.0);
+    vec3 ndc = clip.xyz / clip.w;
+    vec2 uv = ndc.xy * 0.5 + 0.5;
+    if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || ndc.z > 1.0) return 1.0;
+    float texel = 1.0 / float(skin.targetSize);
+    float scale = skin.detailScale;
+    vec2 lo = vec2(0.5 * texel), hi = vec2(scale - 0.5 * texel);
+    vec2 coord = uv * scale;
+    float sum = 0.0;
+    for (int y = -r; y <= r; ++y)
+        for (int x = -r; x <= r; ++x)
+            sum += texture(facialShadow, vec3(clamp(coord + vec2(x, y) * texel, lo, hi), ndc.z));
+    vec4 plain = skin.facialViewProj * vec4(worldPos, 1.0);
+    float occluder = texture(facialDepth, clamp(coord, lo, hi)).r;
+    thickness = max(0.0, skin_linear_depth(plain.z / plain.w) - skin_linear_depth(occluder));
+    return sum / float((2 * r + 1) * (2 * r + 1));
+}
+
+// `r` is the PCF radius in texels: the texture-space lighting pass uses 0 (one bilinear compare),
+// since the diffusion blur that follows filters the shadow edge anyway, and it is the most costly
+// part of that pass on lavapipe; the screen-space composite's specular uses 1.
+float skin_key_shadow(vec3 worldPos, vec3 N, int r, out float thickness)
+{
+    return min(facial_shadow(worldPos, N, r, thickness), shadow_pcf(worldPos, N, r));
+}
+
+// The material's normal map (if any), then the displacement maps through glsl/bump.glsl.
+vec3 skin_normal(vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 worldTangent)
+{
+    vec3 N = normalize(worldNormal);
+    if (object.hasNormalMap != 0u) {
+        vec3 T = normalize(worldTangent.xyz - N * dot(N, worldTangent.xyz));
+        vec3 B = cross(N, T) * worldTangent.w;
+        vec3 t = texture(normalTexture, uv).xyz * 2.0 - 1.0;
+        N = normalize(T * t.x + B * t.y + N * t.z);
+    }
+    return bumped_normal(skin.bumpForm, uv, worldPos, N, worldTangent);
+}
+
+#endif

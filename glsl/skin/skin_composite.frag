@@ -1,0 +1,53 @@
+#version 460
+// The skin in screen space: the six blurred irradiances weighted per channel (each divided by its
+// blurred coverage, so empty texels across seams do not darken it), the post-scatter albedo, the
+// energy left after the specular at the view, plus the Kelemen/Szirmay-Kalos specular.
+#include "skin_common.glsl"
+
+layout(set = SKIN_SET, binding = SKIN_BINDING_BLURRED + 0) uniform sampler2D blurred0;
+layout(set = SKIN_SET, binding = SKIN_BINDING_BLURRED + 1) uniform sampler2D blurred1;
+layout(set = SKIN_SET, binding = SKIN_BINDING_BLURRED + 2) uniform sampler2D blurred2;
+layout(set = SKIN_SET, binding = SKIN_BINDING_BLURRED + 3) uniform sampler2D blurred3;
+layout(set = SKIN_SET, binding = SKIN_BINDING_BLURRED + 4) uniform sampler2D blurred4;
+layout(set = SKIN_SET, binding = SKIN_BINDING_BLURRED + 5) uniform sampler2D blurred5;
+
+// Blurred irradiance over blurred coverage (or the plain blur with the seam mask off).
+vec3 blurred_irradiance(sampler2D target, vec2 coord)
+{
+    vec4 b = texture(target, coord);
+    if (skin.seamMask == 0u) return b.rgb;
+    return b.a > 1e-4 ? b.rgb / b.a : vec3(0.0);
+}
+
+layout(location = 0) in vec3 worldPos;
+layout(location = 1) in vec3 worldNormal;
+layout(location = 2) in vec2 uv;
+layout(location = 3) in vec4 worldTangent;
+layout(location = 0) out vec4 outColor;
+
+void main()
+{
+    vec3 N = skin_normal(uv, worldPos, worldNormal, worldTangent);
+    vec3 Ng = normalize(worldNormal);
+    vec3 V = normalize(frame.cameraPosition - worldPos);
+    float mixRatio = skin.mixRatio, m = skin.roughness, rhoS = skin.rhoS;
+    float scale = skin.detailScale, half_texel = 0.5 / float(skin.targetSize);
+    vec2 coord = clamp(uv * scale, vec2(half_texel), vec2(scale - half_texel));
+
+    vec3 diffuse = SKIN_WEIGHTS[0] * blurred_irradiance(blurred0, coord) + SKIN_WEIGHTS[1] * blurred_irradiance(blurred1, coord) +
+                   SKIN_WEIGHTS[2] * blurred_irradiance(blurred2, coord) + SKIN_WEIGHTS[3] * blurred_irradiance(blurred3, coord) +
+                   SKIN_WEIGHTS[4] * blurred_irradiance(blurred4, coord) + SKIN_WEIGHTS[5] * blurred_irradiance(blurred5, coord);
+    vec3 albedo = object.baseColor * texture(baseColorTexture, uv).rgb;
+    float NdotV = max(dot(N, V), 0.0);
+    vec3 color = diffuse * pow(albedo, vec3(1.0 - mixRatio)) * (1.0 - rhoS * skin_rhod(NdotV, m)) / PI;
+
+    for (int i = 0; i < int(frame.lightCount); ++i) {
+        vec3 L, radiance;
+        light_at(i, worldPos, L, radiance);
+        float shadow = 1.0, thickness;
+        if (frame.lights[i].isKey != 0u) shadow = skin_key_shadow(worldPos, Ng, 1, thickness);
+        color += radiance * shadow * skin_specular(N, L, V, m, rhoS);
+    }
+    color += environment_radiance(reflect(-V, N), m) * rhoS * skin_rhod(NdotV, m);
+    outColor = vec4(color, 1.0);
+}

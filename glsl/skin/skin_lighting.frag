@@ -1,0 +1,50 @@
+#version 460
+// Texture-space irradiance of a skin surface (rgb; alpha 1 marks covered texels, the seam mask)
+// and the stretch map: UV units per world unit along u and v.
+// Texture space: dFdx(uv) is one texel along u and dFdy(uv) one along v, an isotropic footprint.
+#define BUMP_ISOTROPIC_FOOTPRINT
+#include "skin_common.glsl"
+
+layout(location = 0) in vec3 worldPos;
+layout(location = 1) in vec3 worldNormal;
+layout(location = 2) in vec2 uv;
+layout(location = 3) in vec4 worldTangent;
+layout(location = 0) out vec4 outIrradiance;
+layout(location = 1) out vec2 outStretch;
+
+// Light through a slab of `thicknessMm`: each Gaussian of the profile attenuates as exp(-d^2 / 2v).
+vec3 transmittance(float thicknessMm)
+{
+    vec3 t = vec3(0.0);
+    for (int i = 0; i < SKIN_GAUSSIANS; ++i) t += SKIN_WEIGHTS[i] * exp(-thicknessMm * thicknessMm / (2.0 * SKIN_VARIANCES[i]));
+    return t;
+}
+
+void main()
+{
+    // One texel is 1 / texels of UV, so |dP/dx| * texels is the world length of one UV unit.
+    vec3 dPdx = dFdx(worldPos), dPdy = dFdy(worldPos);
+    float texels = float(skin.texels);
+    outStretch = vec2(1.0 / max(length(dPdx) * texels, 1e-20), 1.0 / max(length(dPdy) * texels, 1e-20));
+
+    vec3 Ng = normalize(worldNormal);
+    vec3 N = skin_normal(uv, worldPos, worldNormal, worldTangent);
+    float m = skin.roughness, rhoS = skin.rhoS;
+    vec3 albedo = object.baseColor * texture(baseColorTexture, uv).rgb;
+
+    vec3 E = vec3(0.0);
+    for (int i = 0; i < int(frame.lightCount); ++i) {
+        vec3 L, radiance;
+        light_at(i, worldPos, L, radiance);
+        float NdotL = max(dot(N, L), 0.0);
+        float shadow = 1.0, thickness = 0.0;
+        if (frame.lights[i].isKey != 0u) {
+            shadow = skin_key_shadow(worldPos, Ng, 0, thickness);
+            float back = max(-dot(Ng, L), 0.0) * (1.0 - shadow) * skin.translucency;
+            if (back > 0.0) E += radiance * back * transmittance(thickness * skin.mmPerUnit);
+        }
+        E += radiance * NdotL * shadow * (1.0 - rhoS * skin_rhod(NdotL, m));
+    }
+    E += PI * environment_diffuse(N);  // irradiance from the environment
+    outIrradiance = vec4(E * pow(albedo, vec3(skin.mixRatio)), 1.0);
+}

@@ -1,0 +1,89 @@
+// The skin technique's GPU contract, shared by passes/skin/*.cpp and glsl/skin/*: the diffusion
+// profile, the push constants of the texture-space lighting, composite and blur shaders, and
+// their binding numbers (docs/techniques.md section 1, docs/skin.md).
+#ifndef MEDUSA_SKIN_SHARED_H
+#define MEDUSA_SKIN_SHARED_H
+
+#ifdef __cplusplus
+#include "glsl/shared_types.h"
+#else
+#include "shared_types.h"
+#endif
+
+// The six-Gaussian profile: variance in mm^2 of each Gaussian and its RGB weight (each channel
+// sums to 1). d'Eon and Luebke, GPU Gems 3 chapter 14.
+#define SKIN_GAUSSIANS 6
+#define SKIN_PROFILE_VARIANCES 0.0064, 0.0484, 0.187, 0.567, 1.99, 7.41
+#define SKIN_PROFILE_WEIGHTS                                                                                           \
+    vec3(0.233, 0.455, 0.649), vec3(0.100, 0.336, 0.344), vec3(0.118, 0.198, 0.0), vec3(0.113, 0.007, 0.007),          \
+        vec3(0.358, 0.004, 0.0), vec3(0.078, 0.0, 0.0)
+
+// Set 3 of the lighting and composite shaders (sets 0-2: frame, material, bump).
+#define SKIN_SET 3
+#define SKIN_BINDING_FACIAL_SHADOW 0  // compare sampler
+#define SKIN_BINDING_FACIAL_DEPTH 1   // the same map, raw depth
+#define SKIN_BINDING_BECKMANN 2       // P(N.H, m)
+#define SKIN_BINDING_RHOD 3           // rhodTex(cos, m)
+#define SKIN_BINDING_BLURRED 4        // composite: the six blurred irradiances at 4..9
+
+// Set 0 of the blur shader.
+#define SKIN_BLUR_BINDING_SOURCE 0
+#define SKIN_BLUR_BINDING_STRETCH 1  // nearest
+
+GPU_SHARED_BEGIN
+
+GPU_CONST float SKIN_F0 = 0.028;          // Schlick F0 of skin (index of refraction 1.4)
+GPU_CONST float SKIN_LUT_MIN_M = 0.05;    // the specular tables' lowest Beckmann roughness
+
+// Push constants of glsl/skin/skin_lighting.frag and skin_composite.frag, one set per surface.
+struct SkinPush {
+    mat4 facialViewProj;  // the key light's matrix fitted to this skin surface
+    float mmPerUnit;      // millimetres per world unit
+    float mixRatio;       // share of the albedo applied before the blur
+    float roughness;      // Beckmann m
+    float rhoS;           // specular intensity
+    float translucency;   // 0..1: light through thin parts
+    float detailScale;    // used texels / target size
+    float lightNear;      // facial light's depth range, world units
+    float lightFar;
+    uint lightOrthographic;    // 1: directional key light
+    uint facialShadowPresent;  // 0: the scene has no key light
+    uint bumpForm;             // BUMP_SCREEN_SPACE ... (glsl/bump/bump_shared.h)
+    uint texels;               // texels a side in use
+    float normalOffset;        // world offset along the normal before the facial shadow lookup
+    uint targetSize;           // texels a side of every texture-space target
+    uint seamMask;             // 1: divide by the blurred coverage
+    uint pad0;
+};
+
+// Push constants of glsl/skin/skin_shadow.vert.
+struct SkinShadowPush {
+    mat4 lightViewProj;  // the key light fitted to the surface
+};
+
+// Push constants of glsl/skin/skin_blur.frag, one direction of one blur step.
+struct SkinBlurPush {
+    vec4 tapWeights;   // taps 0, +-1, +-2, +-3
+    float directionU;  // (1, 0): along u, (0, 1): along v
+    float directionV;
+    float sigmaWorld;   // the step's sigma in world units, times the kernel's spacing correction
+    float detailScale;  // used texels / target size
+    float invSize;      // 1 / target size
+    float pad0;
+    float pad1;
+    float pad2;
+};
+
+GPU_SHARED_END
+
+#ifdef __cplusplus
+namespace medusa::glsl {
+inline constexpr float SKIN_VARIANCES[SKIN_GAUSSIANS] = {SKIN_PROFILE_VARIANCES};
+inline constexpr vec3 SKIN_WEIGHTS[SKIN_GAUSSIANS] = {SKIN_PROFILE_WEIGHTS};
+}  // namespace medusa::glsl
+#else
+const float SKIN_VARIANCES[SKIN_GAUSSIANS] = float[SKIN_GAUSSIANS](SKIN_PROFILE_VARIANCES);
+const vec3 SKIN_WEIGHTS[SKIN_GAUSSIANS] = vec3[SKIN_GAUSSIANS](SKIN_PROFILE_WEIGHTS);
+#endif
+
+#endif

@@ -1,0 +1,69 @@
+#include "forward.h"
+
+namespace medusa {
+
+namespace {
+
+struct ForwardDraw {
+    VkPipeline pipeline;
+    VkPipelineLayout layout;
+    const GpuScene* scene;
+    ImageRef shadowMap;
+};
+
+void record_forward(PassContext& ctx, const ForwardDraw& draw)
+{
+    vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.pipeline);
+    const VkDescriptorSet set = draw.scene->frame_set(ctx, draw.shadowMap);
+    vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.layout, FRAME_SET, 1, &set, 0, nullptr);
+    for (const GpuObject* object : draw.scene->objects_of(kStandardMaterial))
+        draw.scene->draw(ctx.cmd, *object, draw.layout);
+}
+
+class ForwardPass final : public Technique {
+public:
+    explicit ForwardPass(const TechniqueSetup& setup)
+    {
+        layout_ = create_pipeline_layout(setup.context, {setup.scene.frame_layout(), setup.scene.material_layout()});
+        pipeline_ = create_graphics_pipeline(setup.context, scene_pipeline_desc(setup.graph, "base/standard.frag", layout_));
+    }
+
+    void declare(FrameGraph& graph, const FrameView& frame) override
+    {
+        graph.add_pass("forward")
+            .color(frame.hdr, LoadOp::Clear)
+            .depth(frame.depth, LoadOp::Clear, 1.0f)
+            .sample(frame.shadowMap)
+            .record(ForwardDraw{pipeline_, layout_, frame.scene, frame.shadowMap}, record_forward);
+    }
+
+private:
+    PipelineLayoutHandle layout_;
+    PipelineHandle pipeline_;
+};
+
+// The common keys are the scene parser's; "roughness" is also copied into the parameters for the
+// techniques that read it, so it is read here too.
+void read_standard_params(const ParamReader& reader)
+{
+    reader.number("roughness", 0.5f, Range{0.0, 1.0});
+    reader.reject_unknown();
+}
+
+}  // namespace
+
+const TechniqueInfo& standard_technique()
+{
+    static const TechniqueInfo info{
+        .name = "standard",
+        .material = kStandardMaterial,
+        .readParams = read_standard_params,
+        .benchGroups = {{"standard", "standard materials"}},
+        .create = [](const TechniqueSetup& setup) -> std::unique_ptr<Technique> {
+            return std::make_unique<ForwardPass>(setup);
+        },
+    };
+    return info;
+}
+
+}  // namespace medusa

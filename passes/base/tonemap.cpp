@@ -1,0 +1,72 @@
+#include "tonemap.h"
+
+#include "glsl/base/base_shared.h"
+
+namespace medusa {
+
+namespace {
+
+struct TonemapDraw {
+    VkPipeline pipeline;
+    VkPipelineLayout layout;
+    VkDescriptorSetLayout setLayout;
+    VkSampler sampler;
+    ImageRef input;
+    glsl::TonemapPush push;
+};
+static_assert(sizeof(glsl::TonemapPush) == 16, "glsl/base/base_shared.h: TonemapPush layout");
+
+void record_tonemap(PassContext& ctx, const TonemapDraw& draw)
+{
+    const VkDescriptorSet set = ctx.allocate_set(draw.setLayout);
+    DescriptorWriter(set).image(TONEMAP_BINDING_SOURCE, ctx.view(draw.input), draw.sampler).update(ctx.context.device());
+    vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.pipeline);
+    vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.layout, 0, 1, &set, 0, nullptr);
+    vkCmdPushConstants(ctx.cmd, draw.layout, VK_SHADER_STAGE_ALL, 0, sizeof draw.push, &draw.push);
+    vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
+}
+
+class TonemapPass final : public Technique {
+public:
+    explicit TonemapPass(const TechniqueSetup& setup) : scene_(setup.scene)
+    {
+        setLayout_ = create_set_layout(setup.context, {sampler_binding(TONEMAP_BINDING_SOURCE)});
+        layout_ = create_pipeline_layout(setup.context, {setLayout_}, sizeof(glsl::TonemapPush));
+        pipeline_ = create_graphics_pipeline(
+            setup.context,
+            fullscreen_pipeline_desc("base/tonemap.frag", layout_,
+                                     setup.graph.compatible_render_pass({setup.outputFormat}, VK_FORMAT_UNDEFINED)));
+    }
+
+    void declare(FrameGraph& graph, const FrameView& frame) override
+    {
+        const bool raw = frame.shownImage.valid();
+        TonemapDraw draw{pipeline_, layout_, setLayout_, scene_.sampler(SamplerKind::LinearClamp),
+                         raw ? frame.shownImage : frame.hdr, {}};
+        draw.push.exposure = scene_.scene().exposure;
+        draw.push.showRaw = raw ? 1u : 0u;
+        graph.add_pass("tonemap").sample(draw.input).color(frame.output, LoadOp::DontCare).record(draw, record_tonemap);
+    }
+
+private:
+    const GpuScene& scene_;
+    DescriptorSetLayoutHandle setLayout_;
+    PipelineLayoutHandle layout_;
+    PipelineHandle pipeline_;
+};
+
+}  // namespace
+
+const TechniqueInfo& tonemap_technique()
+{
+    static const TechniqueInfo info{
+        .name = "tonemap",
+        .benchGroups = {{"tonemap", "tone mapping"}},
+        .create = [](const TechniqueSetup& setup) -> std::unique_ptr<Technique> {
+            return std::make_unique<TonemapPass>(setup);
+        },
+    };
+    return info;
+}
+
+}  // namespace medusa

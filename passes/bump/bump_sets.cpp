@@ -1,0 +1,163 @@
+#include "bump_sets.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <tuple>
+
+#include "engine/vk_check.h"
+
+namespace medusa {
+
+namespace {
+
+ImageData flat_normal()
+{
+    ImageData image;
+    image.name = "flat-normal";
+    image.width = image.height = 1;
+    image.pixels = {128.0f / 255.0f, 128.0f / 255.0f, 1.0f, 1.0f};
+    return image;
+}
+
+VkDeviceSize mip_chain_texels(const ImageData& image)
+{
+    VkDeviceSize total = 0;
+    for (int w = image.width, h = image.height;; w = std::max(1, w / 2), h = std::max(1, h / 2)) {
+        total += VkDeviceSize(w) * h;
+        if (w == 1 && h == 1) break;
+    }
+    return total;
+}
+
+}  // namespace
+
+ImageData normal_from_height(const ImageData& height, glm::vec2 uvHeight)
+{
+    ImageData out;
+    out.name = height.name + " (normal map)";
+    out.width = height.width;
+    out.height = height.height;
+    out.channels = 4;
+    out.pixels.resize(size_t(out.width) * out.height * 4);
+    const int w = height.width, h = height.height, c = height.channels;
+    auto at = [&](int x, int y) { return height.pixels[(size_t((y + h) % h) * w + size_t((x + w) % w)) * c]; };
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            // Central differences per UV unit (the map tiles, as the repeat sampler does).
+            const float du = (at(x + 1, y) - at(x - 1, y)) * 0.5f * float(w);
+            const float dv = (at(x, y + 1) - at(x, y - 1)) * 0.5f * float(h);
+            const glm::vec3 n = glm::normalize(glm::vec3(-uvHeight.x * du, uvHeight.y * dv, 1.0f));
+            float* p = &out.pixels[(size_t(y) * w + x) * 4];
+            // 128 + 127 n: a flat normal encodes exactly (0.5 + 0.5 n would give 0.5 -> 128/255).
+            for (int i = 0; i < 3; ++i) p[i] = (128.0f + 127.0f * n[i]) / 255.0f;
+            p[3] = 1.0f;
+        }
+    return out;
+}
+
+glm::vec2 measure_uv_world_size(const Object& object)
+{
+    const MeshData& mesh = *object.mesh;
+    const glm::mat3 m(object.transform);
+    glm::dvec2 sum(0.0);
+    double area = 0.0;
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const Vertex& a = mesh.vertices[mesh.indices[t]];
+        const Vertex& b = mesh.vertices[mesh.indices[t + 1]];
+        const Vertex& c = mesh.vertices[mesh.indices[t + 2]];
+        const glm::vec3 e1 = m * (b.position - a.position), e2 = m * (c.position - a.position);
+        const glm::vec2 d1 = b.uv - a.uv, d2 = c.uv - a.uv;
+        const float det = d1.x * d2.y - d2.x * d1.y;
+        const float triArea = glm::length(glm::cross(e1, e2));
+        if (std::abs(det) < 1e-20f || triArea <= 0.0f) continue;
+        const glm::vec3 dPdu = (e1 * d2.y - e2 * d1.y) / det, dPdv = (e2 * d1.x - e1 * d2.x) / det;
+        sum += glm::dvec2(glm::length(dPdu), glm::length(dPdv)) * double(triArea);
+        area += triArea;
+    }
+    return area > 0.0 ? glm::vec2(sum / area) : glm::vec2(1.0f);
+}
+
+BumpUniforms read_bump_params(const ParamReader& reader, float defaultHeight)
+{
+    const Object& object = reader.object();
+    const size_t count = object.material.displacementTextures.size();
+    const Range positive{0.0, 1e3, true};
+    const std::vector<float> heights = reader.numbers("bumpHeight", std::max<size_t>(count, 1), defaultHeight, positive);
+    BumpUniforms u{};
+    u.height0 = heights[0];
+    u.height1 = count > 1 ? heights[1] : 0.0f;
+    u.mapCount = uint32_t(std::min<size_t>(count, 2));
+    glm::vec2 uvWorld(1.0f);
+    if (reader.has("uvScale")) {
+        const bool pair = object.material.params["uvScale"].is_array();
+        const std::vector<float> s = reader.numbers("uvScale", pair ? 2 : 1, 1.0f, Range{0.0, 1e6, true});
+        uvWorld = pair ? glm::vec2(s[0], s[1]) : glm::vec2(s[0]);
+    } else if (object.mesh) {
+        uvWorld = measure_uv_world_size(object);
+    }
+    u.uvWorldU = uvWorld.x;
+    u.uvWorldV = uvWorld.y;
+    return u;
+}
+
+BumpSets::BumpSets(Context& context, const GpuScene& scene, const std::vector<const GpuObject*>& objects,
+                   float defaultHeight)
+    : context_(context)
+{
+    constexpr VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT;
+    layout_ = create_set_layout(context, {uniform_binding(BUMP_BINDING_UNIFORMS, stages),
+                                          sampler_binding(BUMP_BINDING_NORMAL0, stages),
+                                          sampler_binding(BUMP_BINDING_NORMAL1, stages)});
+    const uint32_t sets = uint32_t(std::max<size_t>(1, objects.size()));
+    pool_ = create_descriptor_pool(
+        context, sets,
+        {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets * 2}});
+
+    const VkDeviceSize alignment = context.properties().limits.minUniformBufferOffsetAlignment;
+    const VkDeviceSize stride = (sizeof(BumpUniforms) + alignment - 1) / alignment * alignment;
+    uniformBuffer_ = Buffer(context, sets * stride, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+    flatNormal_ = upload_texture(context, flat_normal(), VK_FORMAT_R8G8B8A8_UNORM, false);
+
+    std::map<std::tuple<const ImageData*, float, float>, const Image*> cache;
+    std::set<const ImageData*> heightsSeen;
+    const VkSampler aniso = scene.sampler(SamplerKind::TrilinearAnisoRepeat);
+    const std::string file = scene.scene().file.string();
+    for (size_t i = 0; i < objects.size(); ++i) {
+        const GpuObject& object = *objects[i];
+        const BumpUniforms u = read_bump_params(ParamReader(file, *object.object), defaultHeight);
+        const auto& maps = object.object->material.displacementTextures;
+        const Image* normals[2] = {&flatNormal_, &flatNormal_};
+        for (size_t m = 0; m < std::min<size_t>(maps.size(), 2); ++m) {
+            const ImageData& height = *maps[m];
+            if (heightsSeen.insert(&height).second) heightBytes_ += 2 * mip_chain_texels(height);
+            const glm::vec2 uvHeight = glm::vec2(m == 0 ? u.height0 : u.height1) / glm::vec2(u.uvWorldU, u.uvWorldV);
+            const Image*& cached = cache[{&height, uvHeight.x, uvHeight.y}];
+            if (!cached) {
+                normalMaps_.push_back(std::make_unique<Image>(
+                    upload_texture(context, normal_from_height(height, uvHeight), VK_FORMAT_R8G8B8A8_UNORM, true)));
+                normalBytes_ += 4 * mip_chain_texels(height);
+                cached = normalMaps_.back().get();
+            }
+            normals[m] = cached;
+        }
+        const VkDeviceSize offset = i * stride;
+        uniformBuffer_.write(&u, sizeof u, offset);
+        VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+        alloc.descriptorPool = pool_;
+        alloc.descriptorSetCount = 1;
+        VkDescriptorSetLayout layout = layout_;
+        alloc.pSetLayouts = &layout;
+        VkDescriptorSet set;
+        VK_CHECK(vkAllocateDescriptorSets(context.device(), &alloc, &set));
+        DescriptorWriter(set)
+            .buffer(BUMP_BINDING_UNIFORMS, uniformBuffer_.get(), offset, sizeof(BumpUniforms))
+            .image(BUMP_BINDING_NORMAL0, normals[0]->view(), aniso)
+            .image(BUMP_BINDING_NORMAL1, normals[1]->view(), aniso)
+            .update(context.device());
+        sets_[&object] = set;
+        uniforms_[&object] = u;
+    }
+}
+
+}  // namespace medusa

@@ -1,0 +1,68 @@
+// Bump-mapping inputs shared by every pass that includes glsl/bump/bump.glsl:
+//  - normal_from_height(): the classic tangent-space normal map derived on the CPU from a height map,
+//    so that the normal-map form can be compared with the two height-based forms in one run;
+//  - BumpSets: descriptor set BUMP_SET (2 by default) of glsl/bump/bump.glsl for each object with
+//    displacement maps: the bump uniforms (world displacement per map, world size of one UV unit)
+//    and the derived normal maps.
+// Material keys (read by read_bump_params, through the technique's ParamReader):
+//   "bumpHeight": world displacement of a height of 1, a number or one number per displacement map;
+//   "uvScale":    world size of one UV unit, a number or [u, v]; default: measured on the mesh.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/gpu_scene.h"
+#include "engine/params.h"
+#include "glsl/bump/bump_shared.h"
+
+namespace medusa {
+
+// Tangent-space normal map (RGBA, (128 + 127 n) / 255 so that a flat normal is exact) of `height`
+// (one channel, tiling) displaced by
+// `uvHeight` UV units per unit height along u and v: n = normalize(-k.x dh/du, +k.y dh/dv, 1) in the
+// glTF frame (T along +u, B along -v).
+ImageData normal_from_height(const ImageData& height, glm::vec2 uvHeight);
+
+using BumpUniforms = glsl::BumpUniforms;
+static_assert(sizeof(BumpUniforms) == 32, "glsl/bump/bump_shared.h: BumpUniforms layout");
+
+// Area-weighted mean world length of dP/du and dP/dv over the object's triangles.
+glm::vec2 measure_uv_world_size(const Object& object);
+
+// Reads (and so validates) the bump keys of the reader's material; `defaultHeight` is the world
+// displacement of a height of 1 when "bumpHeight" is absent.
+BumpUniforms read_bump_params(const ParamReader& reader, float defaultHeight);
+
+class BumpSets {
+public:
+    BumpSets(Context& context, const GpuScene& scene, const std::vector<const GpuObject*>& objects,
+             float defaultHeight);
+    BumpSets(const BumpSets&) = delete;
+    BumpSets& operator=(const BumpSets&) = delete;
+
+    VkDescriptorSetLayout layout() const { return layout_; }
+    VkDescriptorSet set(const GpuObject& object) const { return sets_.at(&object); }
+    const BumpUniforms& uniforms(const GpuObject& object) const { return uniforms_.at(&object); }
+    // Storage of the maps each form reads, mips included: R16 heights (2 B/texel) and the
+    // derived RGBA8 normal maps (4 B/texel).
+    VkDeviceSize height_bytes() const { return heightBytes_; }
+    VkDeviceSize normal_map_bytes() const { return normalBytes_; }
+
+private:
+    Context& context_;
+    DescriptorSetLayoutHandle layout_;
+    DescriptorPoolHandle pool_;
+    Buffer uniformBuffer_;
+    std::vector<std::unique_ptr<Image>> normalMaps_;
+    Image flatNormal_;
+    std::map<const GpuObject*, VkDescriptorSet> sets_;
+    std::map<const GpuObject*, BumpUniforms> uniforms_;
+    VkDeviceSize heightBytes_ = 0, normalBytes_ = 0;
+};
+
+}  // namespace medusa

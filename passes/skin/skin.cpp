@@ -1,0 +1,153 @@
+#include "skin.h"
+
+#include <cstdio>
+
+#include "detail_scale.h"
+#include "passes/bump/bump.h"
+#include "passes/bump/bump_sets.h"
+#include "skin_blur_pass.h"
+#include "skin_composite_pass.h"
+#include "skin_lighting_pass.h"
+#include "skin_shadow_pass.h"
+
+namespace medusa {
+
+SkinTechnique::SkinTechnique(const TechniqueSetup& setup)
+    : scene_(setup.scene), objects_(setup.scene.objects_of("skin")), size_(kSkinTextureSize)
+{
+    const std::string file = setup.scene.scene().file.string();
+    for (const GpuObject* object : objects_) params_.push_back(read_skin_params(ParamReader(file, *object->object)));
+    bump_ = std::make_unique<BumpSets>(setup.context, setup.scene, objects_, kSkinDefaultBumpHeight);
+    beckmann_ = upload_texture(setup.context, beckmann_table(), VK_FORMAT_R32_SFLOAT, false);
+    rhod_ = upload_texture(setup.context, rhod_table(), VK_FORMAT_R32_SFLOAT, false);
+    shared_ = std::make_unique<SkinShared>(SkinShared{*bump_, beckmann_, rhod_});
+    shadow_ = std::make_unique<SkinShadowPass>(setup.context, setup.graph, setup.scene);
+    lighting_ = std::make_unique<SkinLightingPass>(setup.context, setup.graph, setup.scene, *shared_);
+    blur_ = std::make_unique<SkinBlurPass>(setup.context, setup.graph, setup.scene);
+    composite_ = std::make_unique<SkinCompositePass>(setup.context, setup.graph, setup.scene, *shared_);
+}
+
+SkinTechnique::~SkinTechnique() = default;
+
+float SkinTechnique::choose_detail_scale(const FrameView& frame) const
+{
+    std::vector<Sphere> spheres;
+    for (const GpuObject* object : objects_) spheres.push_back(object->bounds);
+    return medusa::choose_detail_scale(frame.options.scale(detail_scale_option()), spheres, frame.camera,
+                                       frame.height);
+}
+
+SkinPush SkinTechnique::surface_push(const FrameView& frame, const GpuObject& object, const SkinParams& params,
+                                     const FacialLight& light, uint32_t texels) const
+{
+    SkinPush push{};
+    push.facialViewProj = light.viewProj;
+    push.mmPerUnit = params.mmPerUnit;
+    push.mixRatio = params.mixRatio;
+    push.roughness = params.roughness;
+    push.rhoS = params.rhoS;
+    push.translucency = params.translucency;
+    push.detailScale = float(texels) / float(size_);
+    push.lightNear = light.nearPlane;
+    push.lightFar = light.farPlane;
+    push.lightOrthographic = light.orthographic ? 1u : 0u;
+    push.facialShadowPresent = light.present ? 1u : 0u;
+    push.bumpForm = uint32_t(bump_form(frame.options));
+    push.texels = texels;
+    // Offset along the normal against acne: two texels of the facial map's footprint (2 r wide).
+    push.normalOffset = 4.0f * object.bounds.radius / float(texels);
+    push.targetSize = size_;
+    push.seamMask = frame.options.toggle(seam_mask_option()) ? 1u : 0u;
+    return push;
+}
+
+void SkinTechnique::declare(FrameGraph& graph, const FrameView& frame)
+{
+    surfaces_.clear();
+    detailScale_ = choose_detail_scale(frame);
+    const uint32_t texels = detail_texels(detailScale_, size_);
+    for (size_t i = 0; i < objects_.size(); ++i) {
+        const GpuObject& object = *objects_[i];
+        Surface s;
+        s.name = object.object->name;
+        s.object = &object;
+        const FacialLight light = SkinShadowPass::facial_light(scene_.scene(), object.bounds);
+        const SkinPush push = surface_push(frame, object, params_[i], light, texels);
+        s.shadow = shadow_->add(graph, frame, object, s.name, light, size_, texels);
+        const SkinLightingPass::Output lit = lighting_->add(graph, frame, object, s.name, s.shadow, push, size_);
+        s.irradiance = lit.irradiance;
+        s.stretch = lit.stretch;
+        const SkinBlurPass::Chain chain =
+            blur_->add(graph, lit.irradiance, lit.stretch, s.name, params_[i].mmPerUnit, size_, texels, kernel_);
+        s.temp = chain.temp;
+        s.blurs = chain.blurs;
+        composite_->add(graph, frame, object, s.name, s.shadow, s.blurs, push);
+        surfaces_.push_back(s);
+    }
+}
+
+VkDeviceSize SkinTechnique::texture_space_bytes(const FrameGraph& graph) const
+{
+    std::vector<ImageRef> images;
+    for (const Surface& s : surfaces_) {
+        images.insert(images.end(), {s.shadow, s.irradiance, s.stretch, s.temp});
+        images.insert(images.end(), s.blurs.begin(), s.blurs.end());
+    }
+    return graph.pool_bytes(images);
+}
+
+std::vector<ReportLine> SkinTechnique::report(const FrameGraph& graph) const
+{
+    if (objects_.empty()) return {};
+    char scale[32], bytes[64];
+    std::snprintf(scale, sizeof scale, "%.3f", detailScale_);
+    std::snprintf(bytes, sizeof bytes, "%.1f MiB", double(texture_space_bytes(graph)) / (1 << 20));
+    return {{"skinDetailScale", scale},
+            {"skin surfaces", std::to_string(objects_.size())},
+            {"texture-space targets", bytes}};
+}
+
+const Option& detail_scale_option()
+{
+    static const Option option{
+        .name = "detail-scale",
+        .help = "skinDetailScale: the fraction of the 1024^2 texture-space targets the skin passes use; auto: from "
+                "the skin's projected size",
+        .kind = OptionKind::Scale,
+        .min = 0.0f,
+        .max = 1.0f,
+        .allowAuto = true,
+        .defaultValue = "auto",
+        .shotKey = "skinDetailScale",
+        .sweep = {{"1", "0.5", "0.25", "auto"}, {kSkinTextureSpaceGroup}},
+    };
+    return option;
+}
+
+const Option& seam_mask_option()
+{
+    static const Option option{
+        .name = "seam-mask",
+        .help = "skin: mask texels outside the UV charts in the blur (on) or blur them as black (off)",
+        .kind = OptionKind::Toggle,
+        .defaultValue = "on",
+    };
+    return option;
+}
+
+const TechniqueInfo& skin_technique()
+{
+    static const TechniqueInfo info{
+        .name = "skin",
+        .material = "skin",
+        .readParams = [](const ParamReader& reader) { read_skin_params(reader); },
+        .options = {&detail_scale_option(), &seam_mask_option()},
+        .benchGroups = {{kSkinTextureSpaceGroup, "skin texture space"}, {kSkinCompositeGroup, "skin composite"}},
+        .create = [](const TechniqueSetup& setup) -> std::unique_ptr<Technique> {
+            return std::make_unique<SkinTechnique>(setup);
+        },
+    };
+    return info;
+}
+
+}  // namespace medusa

@@ -1,0 +1,83 @@
+// Skin by texture-space diffusion (docs/skin.md, docs/techniques.md section 1). For every "skin"
+// object in turn: facial shadow -> texture-space lighting (+ stretch) -> six separable blur steps
+// -> screen-space composite into frame.hdr. Every surface uses logical images of the same names
+// and shapes with disjoint lifetimes, so the graph's pool gives all of them one set of targets.
+//
+// Pass names: skin-shadow/<surface>, skin-light/<surface>, skin-blur<i>-h/<surface>,
+// skin-blur<i>-v/<surface> (i = 1..6) in bench group "skin.texture-space", and
+// skin-composite/<surface> in "skin.composite"; <surface> is the object's name.
+// Images: skin/shadow, skin/irradiance, skin/stretch, skin/temp, skin/blur<i>, each "/<surface>".
+// Options: --detail-scale (skinDetailScale; a shot may set it as "skinDetailScale") and
+// --seam-mask.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/technique.h"
+#include "skin_lighting_pass.h"
+#include "skin_profile.h"
+
+namespace medusa {
+
+class BumpSets;
+class SkinShadowPass;
+class SkinLightingPass;
+class SkinBlurPass;
+class SkinCompositePass;
+struct SkinShared;
+struct FacialLight;
+
+const Option& detail_scale_option();
+const Option& seam_mask_option();
+const TechniqueInfo& skin_technique();
+
+class SkinTechnique final : public Technique {
+public:
+    explicit SkinTechnique(const TechniqueSetup& setup);
+    ~SkinTechnique() override;
+
+    void declare(FrameGraph& graph, const FrameView& frame) override;
+    // skinDetailScale in use, the skin surfaces and the bytes of their texture-space targets.
+    std::vector<ReportLine> report(const FrameGraph& graph) const override;
+
+    // The frame's skinDetailScale: the detail-scale option's value, else automatic from the skin
+    // surfaces' projected bounding spheres (passes/skin/detail_scale.h).
+    float choose_detail_scale(const FrameView& frame) const;
+    // Bytes of the pool images holding the last frame's texture-space targets.
+    VkDeviceSize texture_space_bytes(const FrameGraph& graph) const;
+    float last_detail_scale() const { return detailScale_; }
+
+    // Test and documentation switches.
+    void set_texture_size(uint32_t size) { size_ = size; }  // side of every texture-space target
+    void set_kernel(KernelKind kind) { kernel_ = kind; }
+
+private:
+    struct Surface {
+        std::string name;
+        const GpuObject* object = nullptr;
+        ImageRef shadow, irradiance, stretch, temp;
+        std::array<ImageRef, SKIN_GAUSSIANS> blurs;
+    };
+    SkinPush surface_push(const FrameView& frame, const GpuObject& object, const SkinParams& params,
+                          const FacialLight& light, uint32_t texels) const;
+
+    const GpuScene& scene_;
+    std::vector<const GpuObject*> objects_;
+    std::vector<SkinParams> params_;  // per skin object, validated once
+    std::unique_ptr<BumpSets> bump_;
+    Image beckmann_, rhod_;
+    std::unique_ptr<SkinShared> shared_;
+    std::unique_ptr<SkinShadowPass> shadow_;
+    std::unique_ptr<SkinLightingPass> lighting_;
+    std::unique_ptr<SkinBlurPass> blur_;
+    std::unique_ptr<SkinCompositePass> composite_;
+    uint32_t size_;
+    KernelKind kernel_ = KernelKind::ExactGaussian;
+    float detailScale_ = 1.0f;
+    std::vector<Surface> surfaces_;
+};
+
+}  // namespace medusa

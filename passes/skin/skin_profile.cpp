@@ -1,0 +1,119 @@
+#include "skin_profile.h"
+
+#include <cmath>
+#include <string>
+
+#include "passes/bump/bump_sets.h"
+
+namespace medusa {
+
+float skin_step_variance(int step)
+{
+    return step == 0 ? kSkinVariances[0] : kSkinVariances[step] - kSkinVariances[step - 1];
+}
+
+float kernel_variance(const std::array<float, 4>& w)
+{
+    float sum = w[0], moment = 0.0f;
+    for (int k = 1; k < 4; ++k) {
+        sum += 2.0f * w[k];
+        moment += 2.0f * w[k] * float(k * k);
+    }
+    return moment / sum;
+}
+
+BlurKernel blur_kernel(KernelKind kind)
+{
+    BlurKernel kernel;
+    if (kind == KernelKind::Reference7Tap) {
+        kernel.weights = {0.383f, 0.242f, 0.061f, 0.006f};
+    } else {
+        float sum = 0.0f;
+        for (int k = 0; k < 4; ++k) {
+            kernel.weights[k] = std::exp(-0.5f * float(k * k));
+            sum += k == 0 ? kernel.weights[k] : 2.0f * kernel.weights[k];
+        }
+        for (float& w : kernel.weights) w /= sum;
+    }
+    kernel.spacingScale = 1.0f / std::sqrt(kernel_variance(kernel.weights));
+    return kernel;
+}
+
+namespace {
+
+double schlick(double cosTheta, double f0)
+{
+    const double e = std::pow(1.0 - std::clamp(cosTheta, 0.0, 1.0), 5.0);
+    return e + f0 * (1.0 - e);
+}
+
+double lut_roughness(int row, int rows)
+{
+    return kLutMinRoughness + (1.0 - kLutMinRoughness) * double(row) / double(rows - 1);
+}
+
+}  // namespace
+
+SkinParams read_skin_params(const ParamReader& reader)
+{
+    SkinParams p;
+    p.mmPerUnit = reader.number("mmPerUnit", p.mmPerUnit, Range{0.0, 1e9, true});
+    p.mixRatio = reader.number("mixRatio", p.mixRatio, Range{0.0, 1.0});
+    p.roughness = reader.number("roughness", p.roughness, Range{kLutMinRoughness, 1.0});
+    p.rhoS = reader.number("rhoS", p.rhoS, Range{0.0, 1.0});
+    p.translucency = reader.number("translucency", p.translucency, Range{0.0, 1.0});
+    read_bump_params(reader, kSkinDefaultBumpHeight);
+    reader.reject_unknown();
+    return p;
+}
+
+double beckmann(double cosH, double m)
+{
+    if (cosH <= 1e-6) return 0.0;
+    const double c2 = cosH * cosH, tan2 = (1.0 - c2) / c2;
+    return std::exp(-tan2 / (m * m)) / (m * m * c2 * c2);
+}
+
+double skin_rhod(double cosV, double m)
+{
+    // Integrated over the half vector: dw_L = 4 (V.H) dw_H and dot(h, h) = 4 (V.H)^2, so the
+    // integrand is P F (N.L) / (V.H) over the hemisphere of H.
+    const glm::dvec3 V(std::sqrt(std::max(0.0, 1.0 - cosV * cosV)), 0.0, cosV);
+    constexpr int kTheta = 256, kPhi = 64;  // phi over [0, pi], doubled by symmetry
+    const double dTheta = 0.5 * M_PI / kTheta, dPhi = M_PI / kPhi;
+    double sum = 0.0;
+    for (int t = 0; t < kTheta; ++t) {
+        const double theta = (t + 0.5) * dTheta, st = std::sin(theta), ct = std::cos(theta);
+        const double p = beckmann(ct, m);
+        for (int f = 0; f < kPhi; ++f) {
+            const double phi = (f + 0.5) * dPhi;
+            const glm::dvec3 H(st * std::cos(phi), st * std::sin(phi), ct);
+            const double VH = glm::dot(V, H);
+            if (VH <= 0.0) continue;
+            const double NL = 2.0 * VH * ct - cosV;  // N.(2 (V.H) H - V)
+            if (NL <= 0.0) continue;
+            sum += p * schlick(VH, kSkinF0) * NL / VH * st;
+        }
+    }
+    return 2.0 * sum * dTheta * dPhi;
+}
+
+ImageData beckmann_table(int width, int height)
+{
+    ImageData image{"skin-beckmann", width, height, 1, false, {}};
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            image.pixels.push_back(float(beckmann(double(x) / (width - 1), lut_roughness(y, height))));
+    return image;
+}
+
+ImageData rhod_table(int size)
+{
+    ImageData image{"skin-rhod", size, size, 1, false, {}};
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x)
+            image.pixels.push_back(float(skin_rhod(std::max(1e-3, double(x) / (size - 1)), lut_roughness(y, size))));
+    return image;
+}
+
+}  // namespace medusa

@@ -1,0 +1,37 @@
+// The facial shadow pass: the key light's depth map of one skin surface, with the light's frustum
+// fitted to the surface's bounding sphere, drawn into the used sub-rectangle (skinDetailScale) of
+// its own depth target. The lighting pass reads it for shadows and for the thickness that lets
+// light through thin parts.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "engine/frame_view.h"
+
+namespace medusa {
+
+struct FacialLight {
+    bool present = false;  // the scene has a shadow-casting (key) light
+    glm::mat4 viewProj{1.0f};
+    float nearPlane = 0.0f, farPlane = 1.0f;  // light-space depth range, world units
+    bool orthographic = true;                 // directional key light
+};
+
+class SkinShadowPass {
+public:
+    SkinShadowPass(Context& context, FrameGraph& graph, const GpuScene& scene);
+
+    // The key light (the first shadow-casting light) fitted to `bounds`.
+    static FacialLight facial_light(const Scene& scene, const Sphere& bounds);
+
+    // Declares "skin-shadow/<surface>" writing a new "skin/shadow/<surface>" (size^2, D32) in its
+    // top-left texels^2.
+    ImageRef add(FrameGraph& graph, const FrameView& frame, const GpuObject& object, const std::string& surface,
+                 const FacialLight& light, uint32_t size, uint32_t texels);
+
+private:
+    PipelineLayoutHandle layout_;
+    PipelineHandle pipeline_;
+};
+
+}  // namespace medusa
