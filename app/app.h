@@ -35,7 +35,7 @@ OptionValues frame_options(const CommonOptions& options, const Shot& shot);
 // Everything needed to render frames offscreen into an sRGB image and read it back.
 class Headless {
 public:
-    Headless(const CommonOptions& options, uint32_t width, uint32_t height);
+    Headless(const CommonOptions& common, uint32_t width, uint32_t height);
     ~Headless();
 
     struct FrameResult {

@@ -76,7 +76,8 @@ std::string reports_text(const std::vector<TechniqueReport>& reports, const std:
     std::string text;
     for (const TechniqueReport& report : reports)
         if (report.technique == technique)
-            for (const ReportLine& line : report.lines) text += (text.empty() ? "" : ", ") + line.name + " " + line.value;
+            for (const ReportLine& line : report.lines)
+                text += (text.empty() ? "" : ", ") + line.name + " " + line.value;
     return text;
 }
 

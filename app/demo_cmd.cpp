@@ -46,22 +46,10 @@ constexpr float kOrbitPerPixel = 0.005f;
 constexpr float kPanPerPixel = 0.0015f;
 constexpr float kZoomPerStep = 0.9f;
 
-struct ScreenshotCopy {
-    ImageRef image;
-    VkBuffer buffer;
-};
-
-void record_screenshot(PassContext& ctx, const ScreenshotCopy& copy)
+void record_overlay(PassContext& ctx, const int&)
 {
-    const ImageDesc& desc = ctx.desc(copy.image);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {desc.width, desc.height, 1};
-    vkCmdCopyImageToBuffer(ctx.cmd, ctx.image(copy.image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, copy.buffer, 1,
-                           &region);
+    Overlay::record(ctx.cmd);
 }
-
-void record_overlay(PassContext& ctx, const int&) { Overlay::record(ctx.cmd); }
 
 ContextOptions demo_context_options(const CommonOptions& common)
 {
@@ -230,7 +218,7 @@ private:
                                                          VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
             graph_->add_pass("screenshot")
                 .transfer_src(request.output)
-                .record(ScreenshotCopy{request.output, screenshotBuffer_->get()}, record_screenshot);
+                .record(ImageCopy{request.output, screenshotBuffer_->get()}, record_image_copy);
         }
         overlayState_.imageNames = graph_->written_image_names();
     }
@@ -262,8 +250,10 @@ private:
         present.pSwapchains = &swapchain;
         present.pImageIndices = &imageIndex;
         const VkResult presented = vkQueuePresentKHR(context_.queue(), &present);
-        if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR) resize_ = true;
-        else VK_CHECK(presented);
+        if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR)
+            resize_ = true;
+        else
+            VK_CHECK(presented);
         commands_->wait();
     }
 

@@ -54,9 +54,9 @@ void option_widgets(OptionValues& values)
 {
     for (const Option* option : values.options()) {
         switch (option->kind) {
-            case OptionKind::Choice: choice_widget(*option, values); break;
-            case OptionKind::Toggle: toggle_widget(*option, values); break;
-            case OptionKind::Scale: scale_widget(*option, values); break;
+        case OptionKind::Choice: choice_widget(*option, values); break;
+        case OptionKind::Toggle: toggle_widget(*option, values); break;
+        case OptionKind::Scale: scale_widget(*option, values); break;
         }
     }
 }
@@ -95,9 +95,18 @@ Overlay::~Overlay()
     ImGui::DestroyContext();
 }
 
-bool Overlay::wants_mouse() const { return ImGui::GetIO().WantCaptureMouse; }
-bool Overlay::wants_keyboard() const { return ImGui::GetIO().WantCaptureKeyboard; }
-float Overlay::mouse_wheel() const { return ImGui::GetIO().MouseWheel; }
+bool Overlay::wants_mouse() const
+{
+    return ImGui::GetIO().WantCaptureMouse;
+}
+bool Overlay::wants_keyboard() const
+{
+    return ImGui::GetIO().WantCaptureKeyboard;
+}
+float Overlay::mouse_wheel() const
+{
+    return ImGui::GetIO().MouseWheel;
+}
 
 void Overlay::begin_frame()
 {
@@ -129,6 +138,9 @@ void Overlay::build(OverlayState& state, const std::string& deviceName)
     ImGui::Render();
 }
 
-void Overlay::record(VkCommandBuffer cmd) { ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd); }
+void Overlay::record(VkCommandBuffer cmd)
+{
+    ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);
+}
 
 }  // namespace medusa::app

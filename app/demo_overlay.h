@@ -14,11 +14,11 @@ namespace medusa::app {
 // What the overlay shows and edits.
 struct OverlayState {
     std::string shotLabel;
-    OptionValues* options = nullptr;        // edited: a changed widget sets its option explicitly
-    std::vector<std::string> imageNames;    // images of the last frame the viewer can show
-    int shownImage = 0;                     // 0 = the final frame, else imageNames[shownImage - 1]
-    std::vector<PassTiming> timings;        // of the last frame
-    std::vector<TechniqueReport> reports;   // of the last frame
+    OptionValues* options = nullptr;       // edited: a changed widget sets its option explicitly
+    std::vector<std::string> imageNames;   // images of the last frame the viewer can show
+    int shownImage = 0;                    // 0 = the final frame, else imageNames[shownImage - 1]
+    std::vector<PassTiming> timings;       // of the last frame
+    std::vector<TechniqueReport> reports;  // of the last frame
 };
 
 class Overlay {

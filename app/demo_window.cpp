@@ -39,7 +39,10 @@ Surface::Surface(Context& context, const Window& window) : instance_(context.ins
     }
 }
 
-Surface::~Surface() { vkDestroySurfaceKHR(instance_, surface_, nullptr); }
+Surface::~Surface()
+{
+    vkDestroySurfaceKHR(instance_, surface_, nullptr);
+}
 
 VkSurfaceFormatKHR Swapchain::choose_format() const
 {

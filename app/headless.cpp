@@ -7,25 +7,6 @@
 
 namespace medusa::app {
 
-namespace {
-
-struct Readback {
-    ImageRef image;
-    VkBuffer buffer;
-};
-
-void record_readback(PassContext& ctx, const Readback& readback)
-{
-    const ImageDesc& desc = ctx.desc(readback.image);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {desc.width, desc.height, 1};
-    vkCmdCopyImageToBuffer(ctx.cmd, ctx.image(readback.image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.buffer, 1,
-                           &region);
-}
-
-}  // namespace
-
 Scene load_registered_scene(const std::string& file)
 {
     return load_scene(file, scene_schema(technique_registry()));
@@ -42,21 +23,21 @@ OptionValues frame_options(const CommonOptions& options, const Shot& shot)
     return values;
 }
 
-Headless::Headless(const CommonOptions& options, uint32_t width, uint32_t height)
-    : scene_(load_registered_scene(options.scene)), width_(width), height_(height)
+Headless::Headless(const CommonOptions& common, uint32_t width, uint32_t height)
+    : scene_(load_registered_scene(common.scene)), width_(width), height_(height)
 {
-    const Shot& shot = scene_.shots[find_shot(scene_, options.shot)];
+    const Shot& shot = scene_.shots[find_shot(scene_, common.shot)];
     camera = Camera::from_shot(shot);
-    this->options = frame_options(options, shot);
+    options = frame_options(common, shot);
 
     ContextOptions contextOptions;
-    contextOptions.validation = options.validation;
-    contextOptions.deviceName = options.device;
+    contextOptions.validation = common.validation;
+    contextOptions.deviceName = common.device;
     context_ = std::make_unique<Context>(contextOptions);
     gpuScene_ = std::make_unique<GpuScene>(*context_, scene_);
     graph_ = std::make_unique<FrameGraph>(*context_);
-    renderer_ = std::make_unique<Renderer>(*context_, *graph_, *gpuScene_, VK_FORMAT_R8G8B8A8_SRGB,
-                                           technique_registry());
+    renderer_ =
+        std::make_unique<Renderer>(*context_, *graph_, *gpuScene_, VK_FORMAT_R8G8B8A8_SRGB, technique_registry());
 
     ImageDesc desc;
     desc.format = VK_FORMAT_R8G8B8A8_SRGB;
@@ -83,7 +64,7 @@ Headless::FrameResult Headless::render(bool dumpPasses)
     renderer_->build_frame(*graph_, request);
     graph_->add_pass("readback")
         .transfer_src(request.output)
-        .record(Readback{request.output, readback_->get()}, record_readback);
+        .record(ImageCopy{request.output, readback_->get()}, record_image_copy);
 
     graph_->execute(commands_->begin());
     commands_->end();

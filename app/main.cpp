@@ -41,10 +41,8 @@ void add_technique_options(CLI::App& command, CommonOptions& options)
                                  (option->shotKey.empty() ? "" : "; a shot may set it as " + option->shotKey) + ")";
         command
             .add_option_function<std::string>(
-                "--" + option->name, [&options, option](const std::string& value) {
-                    options.techniqueOptions[option->name] = value;
-                },
-                help)
+                "--" + option->name,
+                [&options, option](const std::string& value) { options.techniqueOptions[option->name] = value; }, help)
             ->check(option_validator(*option));
     }
 }

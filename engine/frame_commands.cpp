@@ -32,7 +32,10 @@ VkCommandBuffer FrameCommands::begin()
     return cmd_;
 }
 
-void FrameCommands::end() { VK_CHECK(vkEndCommandBuffer(cmd_)); }
+void FrameCommands::end()
+{
+    VK_CHECK(vkEndCommandBuffer(cmd_));
+}
 
 void FrameCommands::submit(VkSubmitInfo submit)
 {

@@ -45,15 +45,19 @@ const ImageDesc& PassContext::desc(ImageRef image) const
     return graph.images_[image.index].desc;
 }
 
+void record_image_copy(PassContext& ctx, const ImageCopy& copy)
+{
+    const ImageDesc& d = ctx.desc(copy.image);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {aspect_of(d.format), 0, 0, 1};
+    region.imageExtent = {d.width, d.height, 1};
+    vkCmdCopyImageToBuffer(ctx.cmd, ctx.image(copy.image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, copy.buffer, 1,
+                           &region);
+}
+
 VkDescriptorSet PassContext::allocate_set(VkDescriptorSetLayout layout) const
 {
-    VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    info.descriptorPool = graph.descriptorPool_;
-    info.descriptorSetCount = 1;
-    info.pSetLayouts = &layout;
-    VkDescriptorSet set;
-    VK_CHECK(vkAllocateDescriptorSets(context.device(), &info, &set));
-    return set;
+    return allocate_descriptor_set(context.device(), graph.descriptorPool_, layout);
 }
 
 void PassContext::set_viewport(uint32_t width, uint32_t height) const
@@ -181,18 +185,23 @@ VkAttachmentLoadOp load_op(LoadOp op)
     return VK_ATTACHMENT_LOAD_OP_LOAD;
 }
 
+// The per-frame descriptor pool (PassContext::allocate_set), reset at begin_frame(). A frame with
+// two skin surfaces allocates about 40 sets (16 a surface); 2048 leaves room for many more.
+// A set holds at most kSamplersPerSet combined image samplers (the skin composite has 10).
 constexpr uint32_t kMaxSetsPerFrame = 2048;
+constexpr uint32_t kSamplersPerSet = 16;
 
 }  // namespace
 
 FrameGraph::FrameGraph(Context& context) : context_(context)
 {
-    descriptorPool_ = create_descriptor_pool(context, kMaxSetsPerFrame,
-                                             {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kMaxSetsPerFrame * 8},
-                                              {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kMaxSetsPerFrame},
-                                              {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, kMaxSetsPerFrame},
-                                              {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kMaxSetsPerFrame},
-                                              {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kMaxSetsPerFrame}});
+    descriptorPool_ =
+        create_descriptor_pool(context, kMaxSetsPerFrame,
+                               {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kMaxSetsPerFrame * kSamplersPerSet},
+                                {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kMaxSetsPerFrame},
+                                {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, kMaxSetsPerFrame},
+                                {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kMaxSetsPerFrame},
+                                {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kMaxSetsPerFrame}});
 }
 
 FrameGraph::~FrameGraph() = default;
@@ -280,27 +289,16 @@ std::vector<FrameGraph::Attachment> FrameGraph::attachments_of(const PassDecl& p
 std::string FrameGraph::dump_file_name(int number, const std::string& pass, const std::string& image)
 {
     std::string file = (number < 10 ? "0" : "") + std::to_string(number) + "-" + pass + "-" + image + ".exr";
-    std::replace_if(file.begin(), file.end(), [](char c) { return c == '/' || c == ' ' || c == ':'; }, '_');
+    std::replace_if(
+        file.begin(), file.end(), [](char c) { return c == '/' || c == ' ' || c == ':'; }, '_');
     return file;
 }
 
 namespace {
 
-struct DumpCopy {
-    ImageRef image;
-    VkBuffer buffer;
-};
-
-void record_dump_copies(PassContext& ctx, const std::vector<DumpCopy>& copies)
+void record_dump_copies(PassContext& ctx, const std::vector<ImageCopy>& copies)
 {
-    for (const DumpCopy& copy : copies) {
-        const ImageDesc& d = ctx.desc(copy.image);
-        VkBufferImageCopy region{};
-        region.imageSubresource = {aspect_of(d.format), 0, 0, 1};
-        region.imageExtent = {d.width, d.height, 1};
-        vkCmdCopyImageToBuffer(ctx.cmd, ctx.image(copy.image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, copy.buffer, 1,
-                               &region);
-    }
+    for (const ImageCopy& copy : copies) record_image_copy(ctx, copy);
 }
 
 }  // namespace
@@ -319,7 +317,7 @@ void FrameGraph::add_dump_passes()
 
         PassBuilder dump = add_pass("dump:" + name);
         passes_.back().dump = true;
-        std::vector<DumpCopy> copies;
+        std::vector<ImageCopy> copies;
         for (ImageRef image : written) {
             const Logical& logical = images_[image.index];
             const VkDeviceSize bytes =

@@ -52,6 +52,14 @@ struct PassContext {
     void set_viewport(uint32_t width, uint32_t height) const;
 };
 
+// Copies mip 0 of `image` (which the pass declares transfer_src) into `buffer`, tightly packed:
+// the record function of readbacks, pass dumps and screenshots.
+struct ImageCopy {
+    ImageRef image;
+    VkBuffer buffer;
+};
+void record_image_copy(PassContext& ctx, const ImageCopy& copy);
+
 struct ImageUse {
     ImageRef image;
     Use use;

@@ -169,11 +169,11 @@ void GpuScene::create_layouts()
         context_, {uniform_binding(FRAME_BINDING_UNIFORMS, all), sampler_binding(FRAME_BINDING_SHADOW_MAP, all),
                    sampler_binding(FRAME_BINDING_ENVIRONMENT, all), sampler_binding(FRAME_BINDING_SHADOW_DEPTH, all)});
     materialLayout_ = create_set_layout(
-        context_,
-        {uniform_binding(MATERIAL_BINDING_UNIFORMS, all), sampler_binding(MATERIAL_BINDING_BASE_COLOR, all),
-         sampler_binding(MATERIAL_BINDING_NORMAL, all), sampler_binding(MATERIAL_BINDING_DISPLACEMENT0, all),
-         sampler_binding(MATERIAL_BINDING_DISPLACEMENT1, all), sampler_binding(MATERIAL_BINDING_DISPLACEMENT0_TRILINEAR, all),
-         sampler_binding(MATERIAL_BINDING_DISPLACEMENT1_TRILINEAR, all)});
+        context_, {uniform_binding(MATERIAL_BINDING_UNIFORMS, all), sampler_binding(MATERIAL_BINDING_BASE_COLOR, all),
+                   sampler_binding(MATERIAL_BINDING_NORMAL, all), sampler_binding(MATERIAL_BINDING_DISPLACEMENT0, all),
+                   sampler_binding(MATERIAL_BINDING_DISPLACEMENT1, all),
+                   sampler_binding(MATERIAL_BINDING_DISPLACEMENT0_TRILINEAR, all),
+                   sampler_binding(MATERIAL_BINDING_DISPLACEMENT1_TRILINEAR, all)});
     constexpr uint32_t kMaterialSamplers = 6;
     const uint32_t sets = static_cast<uint32_t>(std::max<size_t>(1, scene_.objects.size()));
     materialPool_ = create_descriptor_pool(context_, sets,
@@ -233,13 +233,7 @@ VkDescriptorSet GpuScene::create_material_set(const Object& object, uint32_t uni
     const Image& disp0 = texture_for(d0, VK_FORMAT_R16_UNORM, flatHeight_);
     const Image& disp1 = texture_for(d1, VK_FORMAT_R16_UNORM, flatHeight_);
 
-    VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    info.descriptorPool = materialPool_;
-    info.descriptorSetCount = 1;
-    VkDescriptorSetLayout layout = materialLayout_;
-    info.pSetLayouts = &layout;
-    VkDescriptorSet set;
-    VK_CHECK(vkAllocateDescriptorSets(context_.device(), &info, &set));
+    const VkDescriptorSet set = allocate_descriptor_set(context_.device(), materialPool_, materialLayout_);
     const VkSampler aniso = sampler(SamplerKind::TrilinearAnisoRepeat);
     const VkSampler trilinear = sampler(SamplerKind::LinearRepeat);
     DescriptorWriter(set)

@@ -49,10 +49,10 @@ std::optional<float> parse_number(const std::string& text)
 std::string Option::value_syntax() const
 {
     switch (kind) {
-        case OptionKind::Choice: return join(choices, "|");
-        case OptionKind::Toggle: return "on|off";
-        case OptionKind::Scale:
-            return std::string(allowAuto ? "auto|" : "") + "(" + format_number(min) + ", " + format_number(max) + "]";
+    case OptionKind::Choice: return join(choices, "|");
+    case OptionKind::Toggle: return "on|off";
+    case OptionKind::Scale:
+        return std::string(allowAuto ? "auto|" : "") + "(" + format_number(min) + ", " + format_number(max) + "]";
     }
     return {};
 }
@@ -60,10 +60,10 @@ std::string Option::value_syntax() const
 std::string Option::describe() const
 {
     switch (kind) {
-        case OptionKind::Choice: return "one of " + join(choices, ", ");
-        case OptionKind::Toggle: return "on or off";
-        case OptionKind::Scale:
-            return "in (" + format_number(min) + ", " + format_number(max) + "]" + (allowAuto ? " or auto" : "");
+    case OptionKind::Choice: return "one of " + join(choices, ", ");
+    case OptionKind::Toggle: return "on or off";
+    case OptionKind::Scale:
+        return "in (" + format_number(min) + ", " + format_number(max) + "]" + (allowAuto ? " or auto" : "");
     }
     return {};
 }
@@ -72,18 +72,18 @@ std::optional<std::string> Option::normalize(const std::string& text, std::strin
 {
     const std::string canonical = lower(text);
     switch (kind) {
-        case OptionKind::Choice:
-            if (std::find(choices.begin(), choices.end(), canonical) != choices.end()) return canonical;
-            break;
-        case OptionKind::Toggle:
-            if (canonical == "on" || canonical == "off") return canonical;
-            break;
-        case OptionKind::Scale: {
-            if (allowAuto && canonical == "auto") return canonical;
-            const std::optional<float> value = parse_number(text);
-            if (value && *value > min && *value <= max) return text;
-            break;
-        }
+    case OptionKind::Choice:
+        if (std::find(choices.begin(), choices.end(), canonical) != choices.end()) return canonical;
+        break;
+    case OptionKind::Toggle:
+        if (canonical == "on" || canonical == "off") return canonical;
+        break;
+    case OptionKind::Scale: {
+        if (allowAuto && canonical == "auto") return canonical;
+        const std::optional<float> value = parse_number(text);
+        if (value && *value > min && *value <= max) return text;
+        break;
+    }
     }
     why = "'" + text + "' is not " + describe();
     return std::nullopt;
@@ -127,7 +127,10 @@ int OptionValues::choice(const Option& option) const
     return int(found - option.choices.begin());
 }
 
-bool OptionValues::toggle(const Option& option) const { return text(option) == "on"; }
+bool OptionValues::toggle(const Option& option) const
+{
+    return text(option) == "on";
+}
 
 std::optional<float> OptionValues::scale(const Option& option) const
 {
@@ -139,10 +142,14 @@ std::optional<float> OptionValues::scale(const Option& option) const
 std::string option_value_from_json(const Option& option, const nlohmann::json& value, const std::string& where)
 {
     std::string text;
-    if (value.is_string()) text = value.get<std::string>();
-    else if (value.is_number()) text = format_number(value.get<double>());
-    else if (value.is_boolean() && option.kind == OptionKind::Toggle) text = value.get<bool>() ? "on" : "off";
-    else throw InputError(where + ": must be " + option.describe() + ", got a " + value.type_name());
+    if (value.is_string())
+        text = value.get<std::string>();
+    else if (value.is_number())
+        text = format_number(value.get<double>());
+    else if (value.is_boolean() && option.kind == OptionKind::Toggle)
+        text = value.get<bool>() ? "on" : "off";
+    else
+        throw InputError(where + ": must be " + option.describe() + ", got a " + value.type_name());
     std::string why;
     const std::optional<std::string> normalized = option.normalize(text, why);
     if (!normalized) throw InputError(where + ": must be " + option.describe() + ", got " + text);

@@ -53,7 +53,10 @@ const nlohmann::json* ParamReader::find(const std::string& key) const
     return found == params.end() ? nullptr : &*found;
 }
 
-bool ParamReader::has(const std::string& key) const { return find(key) != nullptr; }
+bool ParamReader::has(const std::string& key) const
+{
+    return find(key) != nullptr;
+}
 
 float ParamReader::checked(const std::string& key, const nlohmann::json& value, Range range,
                            const std::string& what) const

@@ -68,9 +68,10 @@ PipelineHandle create_graphics_pipeline(Context& context, const GraphicsPipeline
     ShaderModuleHandle vs = load_shader(context, desc.vertexShader, desc.defines);
     ShaderModuleHandle fs = load_shader(context, desc.fragmentShader, desc.defines);
     VkPipelineShaderStageCreateInfo stages[2]{};
-    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main"};
-    stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs,
-                 "main"};
+    stages[0] = {
+        VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main"};
+    stages[1] = {
+        VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main"};
 
     const VertexInput vertexInput(desc);
     VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
@@ -150,6 +151,17 @@ PipelineHandle create_compute_pipeline(Context& context, const std::string& shad
     VkPipeline pipeline;
     VK_CHECK(vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
     return PipelineHandle(context.device(), pipeline);
+}
+
+VkDescriptorSet allocate_descriptor_set(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout)
+{
+    VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    info.descriptorPool = pool;
+    info.descriptorSetCount = 1;
+    info.pSetLayouts = &layout;
+    VkDescriptorSet set;
+    VK_CHECK(vkAllocateDescriptorSets(device, &info, &set));
+    return set;
 }
 
 DescriptorSetLayoutHandle create_set_layout(Context& context, const std::vector<VkDescriptorSetLayoutBinding>& bindings)

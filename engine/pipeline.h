@@ -30,7 +30,7 @@ struct GraphicsPipelineDesc {
 
 PipelineHandle create_graphics_pipeline(Context& context, const GraphicsPipelineDesc& desc);
 
-// A full-screen triangle (glsl/fullscreen.vert, no vertex input) with `fragmentShader`, no depth
+// A full-screen triangle (glsl/common/fullscreen.vert, no vertex input) with `fragmentShader`, no depth
 // test and no culling: the image-processing passes.
 GraphicsPipelineDesc fullscreen_pipeline_desc(const std::string& fragmentShader, VkPipelineLayout layout,
                                               VkRenderPass renderPass);
@@ -40,6 +40,9 @@ DescriptorPoolHandle create_descriptor_pool(Context& context, uint32_t maxSets,
                                             VkDescriptorPoolCreateFlags flags = 0);
 PipelineHandle create_compute_pipeline(Context& context, const std::string& shader, VkPipelineLayout layout,
                                        const std::vector<std::string>& defines = {});
+
+// One set of `layout` from `pool`.
+VkDescriptorSet allocate_descriptor_set(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout);
 
 DescriptorSetLayoutHandle create_set_layout(Context& context,
                                             const std::vector<VkDescriptorSetLayoutBinding>& bindings);
@@ -57,6 +60,7 @@ VkDescriptorSetLayoutBinding storage_image_binding(uint32_t binding,
 class DescriptorWriter {
 public:
     explicit DescriptorWriter(VkDescriptorSet set) : set_(set) {}
+    VkDescriptorSet set() const { return set_; }
     DescriptorWriter& image(uint32_t binding, VkImageView view, VkSampler sampler,
                             VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     DescriptorWriter& storage_image(uint32_t binding, VkImageView view);

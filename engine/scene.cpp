@@ -379,7 +379,7 @@ private:
             m.params[key] = value;
             m.gltfParams.erase(key);
         }
-        if (j.contains("roughness")) m.params["roughness"] = j["roughness"];  // skin and boa read it too
+        if (j.contains("roughness")) m.params["roughness"] = j["roughness"];  // techniques read it too
         return m;
     }
 

@@ -76,8 +76,8 @@ private:
 };
 
 // Every source file a shader pulls in through #include, for the cache key.
-void collect_sources(const std::filesystem::path& root, const std::filesystem::path& file,
-                     std::set<std::string>& seen, std::string& all)
+void collect_sources(const std::filesystem::path& root, const std::filesystem::path& file, std::set<std::string>& seen,
+                     std::string& all)
 {
     if (!seen.insert(file.string()).second) return;
     const std::string text = read_text(file);

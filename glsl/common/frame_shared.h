@@ -34,12 +34,12 @@
 GPU_SHARED_BEGIN
 
 struct GpuLight {
-    vec3 position;  // spot only
-    uint type;      // LIGHT_DIRECTIONAL or LIGHT_SPOT
+    vec3 position;   // spot only
+    uint type;       // LIGHT_DIRECTIONAL or LIGHT_SPOT
     vec3 direction;  // the direction the light travels, unit length
     float cosCone;   // spot: cosine of the cone's half-angle
-    vec3 color;  // rgb times intensity
-    uint isKey;  // 1 for the shadowed key light
+    vec3 color;      // rgb times intensity
+    uint isKey;      // 1 for the shadowed key light
 };
 
 struct FrameUniforms {

@@ -77,7 +77,7 @@ float skin_key_shadow(vec3 worldPos, vec3 N, int r, out float thickness)
     return min(facial_shadow(worldPos, N, r, thickness), shadow_pcf(worldPos, N, r));
 }
 
-// The material's normal map (if any), then the displacement maps through glsl/bump.glsl.
+// The material's normal map (if any), then the displacement maps through glsl/bump/bump.glsl.
 vec3 skin_normal(vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 worldTangent)
 {
     vec3 N = normalize(worldNormal);

@@ -32,8 +32,8 @@
 
 GPU_SHARED_BEGIN
 
-GPU_CONST float SKIN_F0 = 0.028;          // Schlick F0 of skin (index of refraction 1.4)
-GPU_CONST float SKIN_LUT_MIN_M = 0.05;    // the specular tables' lowest Beckmann roughness
+GPU_CONST float SKIN_F0 = 0.028;        // Schlick F0 of skin (index of refraction 1.4)
+GPU_CONST float SKIN_LUT_MIN_M = 0.05;  // the specular tables' lowest Beckmann roughness
 
 // Push constants of glsl/skin/skin_lighting.frag and skin_composite.frag, one set per surface.
 struct SkinPush {

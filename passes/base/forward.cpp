@@ -25,7 +25,8 @@ public:
     explicit ForwardPass(const TechniqueSetup& setup)
     {
         layout_ = create_pipeline_layout(setup.context, {setup.scene.frame_layout(), setup.scene.material_layout()});
-        pipeline_ = create_graphics_pipeline(setup.context, scene_pipeline_desc(setup.graph, "base/standard.frag", layout_));
+        pipeline_ =
+            create_graphics_pipeline(setup.context, scene_pipeline_desc(setup.graph, "base/standard.frag", layout_));
     }
 
     void declare(FrameGraph& graph, const FrameView& frame) override

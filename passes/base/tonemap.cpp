@@ -19,7 +19,9 @@ static_assert(sizeof(glsl::TonemapPush) == 16, "glsl/base/base_shared.h: Tonemap
 void record_tonemap(PassContext& ctx, const TonemapDraw& draw)
 {
     const VkDescriptorSet set = ctx.allocate_set(draw.setLayout);
-    DescriptorWriter(set).image(TONEMAP_BINDING_SOURCE, ctx.view(draw.input), draw.sampler).update(ctx.context.device());
+    DescriptorWriter(set)
+        .image(TONEMAP_BINDING_SOURCE, ctx.view(draw.input), draw.sampler)
+        .update(ctx.context.device());
     vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.pipeline);
     vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.layout, 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(ctx.cmd, draw.layout, VK_SHADER_STAGE_ALL, 0, sizeof draw.push, &draw.push);
@@ -41,8 +43,12 @@ public:
     void declare(FrameGraph& graph, const FrameView& frame) override
     {
         const bool raw = frame.shownImage.valid();
-        TonemapDraw draw{pipeline_, layout_, setLayout_, scene_.sampler(SamplerKind::LinearClamp),
-                         raw ? frame.shownImage : frame.hdr, {}};
+        TonemapDraw draw{pipeline_,
+                         layout_,
+                         setLayout_,
+                         scene_.sampler(SamplerKind::LinearClamp),
+                         raw ? frame.shownImage : frame.hdr,
+                         {}};
         draw.push.exposure = scene_.scene().exposure;
         draw.push.showRaw = raw ? 1u : 0u;
         graph.add_pass("tonemap").sample(draw.input).color(frame.output, LoadOp::DontCare).record(draw, record_tonemap);

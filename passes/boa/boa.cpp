@@ -59,8 +59,9 @@ public:
     void declare(FrameGraph& graph, const FrameView& frame) override
     {
         if (objects_.empty()) return;
-        const BoaDraw draw{pipeline_, layout_,        &scene_, bumpSets_.get(), frame.shadowMap,
-                           uint32_t(bump_form(frame.options)), objects_};
+        const BoaDraw draw{pipeline_,       layout_,         &scene_,
+                           bumpSets_.get(), frame.shadowMap, uint32_t(bump_form(frame.options)),
+                           objects_};
         add_scene_pass(graph, frame, "boa").record(draw, record_boa);
     }
 

@@ -11,15 +11,20 @@ const Option& bump_form_option()
         .choices = {"screen-space", "surface-gradient", "normal-map"},
         .defaultValue = "screen-space",
         // Every pass that evaluates bumped_normal().
-        .sweep = {{"screen-space", "surface-gradient", "normal-map"},
-                  {"skin.texture-space", "skin.composite", "boa"}},
+        .sweep = {{"screen-space", "surface-gradient", "normal-map"}, {"skin.texture-space", "skin.composite", "boa"}},
     };
     return option;
 }
 
-BumpForm bump_form(const OptionValues& options) { return BumpForm(options.choice(bump_form_option())); }
+BumpForm bump_form(const OptionValues& options)
+{
+    return BumpForm(options.choice(bump_form_option()));
+}
 
-const std::string& bump_form_name(BumpForm form) { return bump_form_option().choices.at(size_t(form)); }
+const std::string& bump_form_name(BumpForm form)
+{
+    return bump_form_option().choices.at(size_t(form));
+}
 
 const TechniqueInfo& bump_technique()
 {

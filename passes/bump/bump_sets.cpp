@@ -83,7 +83,8 @@ BumpUniforms read_bump_params(const ParamReader& reader, float defaultHeight)
     const Object& object = reader.object();
     const size_t count = object.material.displacementTextures.size();
     const Range positive{0.0, 1e3, true};
-    const std::vector<float> heights = reader.numbers("bumpHeight", std::max<size_t>(count, 1), defaultHeight, positive);
+    const std::vector<float> heights =
+        reader.numbers("bumpHeight", std::max<size_t>(count, 1), defaultHeight, positive);
     BumpUniforms u{};
     u.height0 = heights[0];
     u.height1 = count > 1 ? heights[1] : 0.0f;
@@ -143,13 +144,7 @@ BumpSets::BumpSets(Context& context, const GpuScene& scene, const std::vector<co
         }
         const VkDeviceSize offset = i * stride;
         uniformBuffer_.write(&u, sizeof u, offset);
-        VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-        alloc.descriptorPool = pool_;
-        alloc.descriptorSetCount = 1;
-        VkDescriptorSetLayout layout = layout_;
-        alloc.pSetLayouts = &layout;
-        VkDescriptorSet set;
-        VK_CHECK(vkAllocateDescriptorSets(context.device(), &alloc, &set));
+        const VkDescriptorSet set = allocate_descriptor_set(context.device(), pool_, layout_);
         DescriptorWriter(set)
             .buffer(BUMP_BINDING_UNIFORMS, uniformBuffer_.get(), offset, sizeof(BumpUniforms))
             .image(BUMP_BINDING_NORMAL0, normals[0]->view(), aniso)

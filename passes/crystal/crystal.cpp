@@ -88,9 +88,8 @@ private:
 glm::vec3 volume_absorption(const ParamReader& reader)
 {
     const glm::vec3 c = reader.rgb("attenuationColor", glm::vec3(1.0f), Range{1e-6, 1.0});
-    const float distance = reader.has("attenuationDistance")
-                               ? reader.number("attenuationDistance", 1.0f, Range{1e-6, 1e30})
-                               : INFINITY;
+    const float distance =
+        reader.has("attenuationDistance") ? reader.number("attenuationDistance", 1.0f, Range{1e-6, 1e30}) : INFINITY;
     return -glm::log(c) / distance;
 }
 

@@ -13,7 +13,7 @@ namespace medusa {
 
 constexpr uint32_t kSkinTextureSize = 1024;  // texels a side of the full texture-space targets (the talk's)
 constexpr float kMinDetailScale = 0.125f;    // 128 texels a side at the least
-constexpr float kTexelsPerPixel = 1.0f;    // k of the mapping below
+constexpr float kTexelsPerPixel = 1.0f;      // k of the mapping below
 
 // Screen-space radius in pixels of a sphere of radius r whose centre is at distance d from the
 // eye: r / sqrt(d^2 - r^2) * (H / 2) / tan(fovY / 2). Exact for a sphere on the view axis; the

@@ -33,8 +33,7 @@ float SkinTechnique::choose_detail_scale(const FrameView& frame) const
 {
     std::vector<Sphere> spheres;
     for (const GpuObject* object : objects_) spheres.push_back(object->bounds);
-    return medusa::choose_detail_scale(frame.options.scale(detail_scale_option()), spheres, frame.camera,
-                                       frame.height);
+    return medusa::choose_detail_scale(frame.options.scale(detail_scale_option()), spheres, frame.camera, frame.height);
 }
 
 SkinPush SkinTechnique::surface_push(const FrameView& frame, const GpuObject& object, const SkinParams& params,

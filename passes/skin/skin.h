@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "engine/technique.h"
-#include "skin_lighting_pass.h"
+#include "skin_surface.h"
 #include "skin_profile.h"
 
 namespace medusa {

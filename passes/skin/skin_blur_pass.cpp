@@ -34,8 +34,8 @@ void record_blur(PassContext& ctx, const BlurDraw& draw)
 
 SkinBlurPass::SkinBlurPass(Context& context, FrameGraph& graph, const GpuScene& scene) : scene_(scene)
 {
-    setLayout_ = create_set_layout(context, {sampler_binding(SKIN_BLUR_BINDING_SOURCE),
-                                             sampler_binding(SKIN_BLUR_BINDING_STRETCH)});
+    setLayout_ = create_set_layout(
+        context, {sampler_binding(SKIN_BLUR_BINDING_SOURCE), sampler_binding(SKIN_BLUR_BINDING_STRETCH)});
     layout_ = create_pipeline_layout(context, {setLayout_}, sizeof(glsl::SkinBlurPush));
     pipeline_ = create_graphics_pipeline(
         context, fullscreen_pipeline_desc("skin/skin_blur.frag", layout_,

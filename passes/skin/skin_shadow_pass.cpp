@@ -33,8 +33,8 @@ void record_facial_shadow(PassContext& ctx, const FacialShadowDraw& draw)
 
 SkinShadowPass::SkinShadowPass(Context& context, FrameGraph& graph, const GpuScene& scene)
 {
-    layout_ = create_pipeline_layout(context, {scene.frame_layout(), scene.material_layout()},
-                                     sizeof(glsl::SkinShadowPush));
+    layout_ =
+        create_pipeline_layout(context, {scene.frame_layout(), scene.material_layout()}, sizeof(glsl::SkinShadowPush));
     GraphicsPipelineDesc desc;
     desc.vertexShader = "skin/skin_shadow.vert";
     desc.fragmentShader = "common/empty.frag";

@@ -32,21 +32,6 @@ inline Context& gpu()
     return context;
 }
 
-struct Readback {
-    ImageRef image;
-    VkBuffer buffer;
-};
-
-inline void record_readback(PassContext& ctx, const Readback& readback)
-{
-    const ImageDesc& d = ctx.desc(readback.image);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {aspect_of(d.format), 0, 0, 1};
-    region.imageExtent = {d.width, d.height, 1};
-    vkCmdCopyImageToBuffer(ctx.cmd, ctx.image(readback.image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.buffer, 1,
-                           &region);
-}
-
 // Runs `declare` (which adds passes to the graph) as one frame and returns the images listed in
 // `readback` as linear float pixels.
 inline std::vector<ImageData> run_frame(FrameGraph& graph,
@@ -60,11 +45,12 @@ inline std::vector<ImageData> run_frame(FrameGraph& graph,
     for (ImageRef image : images) {
         const ImageDesc& d = graph.desc(image);
         descs.push_back(d);
-        buffers.push_back(std::make_unique<Buffer>(
-            context, VkDeviceSize(d.width) * d.height * bytes_per_texel(d.format), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-            true));
-        graph.add_pass("test-readback").transfer_src(image).record(Readback{image, buffers.back()->get()},
-                                                                    record_readback);
+        buffers.push_back(std::make_unique<Buffer>(context,
+                                                   VkDeviceSize(d.width) * d.height * bytes_per_texel(d.format),
+                                                   VK_BUFFER_USAGE_TRANSFER_DST_BIT, true));
+        graph.add_pass("test-readback")
+            .transfer_src(image)
+            .record(ImageCopy{image, buffers.back()->get()}, record_image_copy);
     }
     context.submit_and_wait([&](VkCommandBuffer cmd) { graph.execute(cmd); });
     std::vector<ImageData> out;

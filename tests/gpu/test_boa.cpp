@@ -1,4 +1,4 @@
-// Rainbow boa scales against techniques.md section 3: the grating terms of glsl/boa.frag over a
+// Rainbow boa scales against docs/techniques.md section 3: the grating terms of glsl/boa/boa.frag over a
 // sweep of view angles (a flat patch, N = z, T = x, everything in the xz-plane), and the parameter
 // validation.
 #include <cmath>
@@ -14,7 +14,7 @@ using namespace medusa::test;
 
 namespace {
 
-// A port of glsl/wavelength.glsl (Wyman, Sloan, Shirley 2013 fit, XYZ -> linear sRGB, clamped).
+// A port of glsl/boa/wavelength.glsl (Wyman, Sloan, Shirley 2013 fit, XYZ -> linear sRGB, clamped).
 double lobe(double x, double mu, double below, double above)
 {
     const double t = (x - mu) / (x < mu ? below : above);

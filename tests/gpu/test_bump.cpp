@@ -1,4 +1,4 @@
-// Bump mapping on the GPU against the closed forms of techniques.md section 2: a plane facing an
+// Bump mapping on the GPU against the closed forms of docs/techniques.md section 2: a plane facing an
 // orthographic camera, uv = xy / L with L = 1, each pixel's bumped world normal read back.
 #include <algorithm>
 #include <cmath>
@@ -21,7 +21,10 @@ namespace {
 
 constexpr BumpForm kForms[] = {BumpForm::ScreenSpace, BumpForm::SurfaceGradient, BumpForm::NormalMap};
 
-const std::string& form_name(BumpForm form) { return bump_form_name(form); }
+const std::string& form_name(BumpForm form)
+{
+    return bump_form_name(form);
+}
 
 std::shared_ptr<ImageData> height_map(int width, int height, const std::function<float(float u, float v)>& h)
 {
@@ -71,8 +74,7 @@ ImageData probe(const Scene& scene, BumpForm form, uint32_t size)
     u.cameraPosition = glm::vec4(0.0f, 0.0f, 5.0f, 1.0f);
     u.viewportWidth = u.viewportHeight = float(size);
     gpuScene.write_frame(u);
-    return run_frame(graph,
-                     [&](FrameGraph& g) { return std::vector<ImageRef>{pass.add(g, form, size, size)}; })[0];
+    return run_frame(graph, [&](FrameGraph& g) { return std::vector<ImageRef>{pass.add(g, form, size, size)}; })[0];
 }
 
 glm::vec3 normal_at(const ImageData& image, int x, int y)

@@ -1,7 +1,7 @@
-// Crystals against the closed forms of techniques.md section 4: the white furnace of a smooth
+// Crystals against the closed forms of docs/techniques.md section 4: the white furnace of a smooth
 // sphere, the absorbing sphere, total internal reflection at the exit, and exact Fresnel against
 // Schlick. The crystal pass renders alone into cleared targets with a uniform white cube map; the
-// boundary terms are evaluated by glsl/crystal.glsl itself through a compute probe.
+// boundary terms are evaluated by glsl/crystal/crystal.glsl itself through a compute probe.
 #include <cmath>
 
 #include "harness.h"
@@ -171,7 +171,9 @@ struct ProbeDispatch {
 void record_probe(PassContext& ctx, const ProbeDispatch& probe)
 {
     const VkDescriptorSet set = ctx.allocate_set(probe.setLayout);
-    DescriptorWriter(set).storage_image(CRYSTAL_PROBE_BINDING_RESULT, ctx.view(probe.image)).update(ctx.context.device());
+    DescriptorWriter(set)
+        .storage_image(CRYSTAL_PROBE_BINDING_RESULT, ctx.view(probe.image))
+        .update(ctx.context.device());
     vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, probe.pipeline);
     vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, probe.layout, 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(ctx.cmd, probe.layout, VK_SHADER_STAGE_ALL, 0, sizeof probe.push, &probe.push);
@@ -183,7 +185,8 @@ void record_probe(PassContext& ctx, const ProbeDispatch& probe)
 ImageData probe(float ior, int segments, uint32_t width = 901)
 {
     Context& context = gpu();
-    DescriptorSetLayoutHandle setLayout = create_set_layout(context, {storage_image_binding(CRYSTAL_PROBE_BINDING_RESULT)});
+    DescriptorSetLayoutHandle setLayout =
+        create_set_layout(context, {storage_image_binding(CRYSTAL_PROBE_BINDING_RESULT)});
     PipelineLayoutHandle layout = create_pipeline_layout(context, {setLayout}, sizeof(glsl::CrystalProbePush));
     PipelineHandle pipeline = create_compute_pipeline(context, "crystal/crystal_probe.comp", layout);
     FrameGraph graph(context);
@@ -250,7 +253,7 @@ TEST_CASE("crystal: a smooth non-absorbing sphere in a white furnace returns 1 -
 
 TEST_CASE("crystal: the absorbing sphere follows R + (1 - R)^2 tau sum (R tau)^k at the centre")
 {
-    // Per channel a = 0.5 (the techniques.md case, limit 0.3841), 1.0 and 0.25 per unit.
+    // Per channel a = 0.5 (the docs/techniques.md case, limit 0.3841), 1.0 and 0.25 per unit.
     const glm::dvec3 a(0.5, 1.0, 0.25);
     const int cx = kSize / 2, cy = kSize / 2;
     const double theta = incidence(cx, cy);
@@ -303,13 +306,13 @@ TEST_CASE("crystal: beyond the critical angle the exit transmits nothing and all
     EXPECT_NO_VALIDATION();
 }
 
-TEST_CASE("crystal: exact minus Schlick entering from air reaches the techniques.md maxima")
+TEST_CASE("crystal: exact minus Schlick entering from air reaches the docs/techniques.md maxima")
 {
     struct Case {
         float n;
         double maxDifference, atDegrees;
     };
-    // Near grazing Schlick is above exact; techniques.md gives the size of the difference.
+    // Near grazing Schlick is above exact; docs/techniques.md gives the size of the difference.
     for (const Case& k : {Case{1.5f, 0.036, 85.0}, Case{2.42f, 0.076, 84.5}, Case{1.33f, 0.060, 83.8}}) {
         const ImageData p = probe(k.n, 1);
         double worst = 0.0, at = 0.0;

@@ -74,7 +74,10 @@ struct Peek {
     ImageRef image;
 };
 
-void record_peek(PassContext& ctx, const Peek& peek) { ctx.view(peek.image); }
+void record_peek(PassContext& ctx, const Peek& peek)
+{
+    ctx.view(peek.image);
+}
 
 }  // namespace
 
@@ -99,7 +102,9 @@ TEST_CASE("frame graph: a pass asking for an image it did not declare is an erro
     graph.begin_frame();
     const ImageRef declared = graph.create("declared", color_desc(8));
     graph.add_pass("writer").color(declared, LoadOp::Clear);
-    graph.add_pass("reader").sample(declared).color(graph.create("out", color_desc(8)), LoadOp::Clear)
+    graph.add_pass("reader")
+        .sample(declared)
+        .color(graph.create("out", color_desc(8)), LoadOp::Clear)
         .record(Peek{declared}, record_peek);
     CHECK_NOTHROW(gpu().submit_and_wait([&](VkCommandBuffer cmd) { graph.execute(cmd); }));
     EXPECT_NO_VALIDATION();

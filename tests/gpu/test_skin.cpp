@@ -1,6 +1,6 @@
 // Skin (texture-space diffusion): the blur chain against the profile's variances, the seam mask,
 // the stretch map of known mappings, the projected-sphere coverage, detail scales, energy, the
-// reuse of one set of targets, and whole frames of the demo scenes (techniques.md section 1).
+// reuse of one set of targets, and whole frames of the demo scenes (docs/techniques.md section 1).
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -188,8 +188,7 @@ TEST_CASE("skin: the stretch map of a 2:1 plane and of a sphere")
     const std::string light = R"({"type": "directional", "direction": [0, 0, -1], "intensity": 1, "shadow": true})";
     {
         SkinFrame f(parse(scene_json(std::string(kPlaneSkin) + "}", light)), kSize);
-        const auto images = f.render(
-            Camera{}, 32, 32, 1.0f, {"skin/stretch/plane"});
+        const auto images = f.render(Camera{}, 32, 32, 1.0f, {"skin/stretch/plane"});
         for (int y = 8; y < 120; y += 7)
             for (int x = 8; x < 120; x += 7) {
                 CHECK(texel(images[2], x, y, 0) == doctest::Approx(0.5).epsilon(0.01));  // 1 / 2 world units
@@ -201,8 +200,7 @@ TEST_CASE("skin: the stretch map of a 2:1 plane and of a sphere")
             "params": {"radius": 1, "segments": 128, "rings": 128}}, "material": {"type": "skin", "mmPerUnit": 1}})",
                                      light)),
                     kSize);
-        const auto images = f.render(
-            Camera{}, 32, 32, 1.0f, {"skin/stretch/ball"});
+        const auto images = f.render(Camera{}, 32, 32, 1.0f, {"skin/stretch/ball"});
         for (int y = 40; y < 88; y += 5)
             for (int x = 4; x < 124; x += 9) {
                 const double v = (y + 0.5) / kSize;
@@ -307,6 +305,19 @@ glm::dvec3 covered_mean(const std::vector<ImageData>& images, size_t& count)
     return count ? sum / double(count) : sum;
 }
 
+// Checks that at least 1/`fraction` of a 96x64 frame is covered and that it is red-dominated
+// (r > 0.02, r > g); returns the covered mean.
+glm::dvec3 check_skin_coloured(const std::vector<ImageData>& images, int fraction)
+{
+    size_t count = 0;
+    const glm::dvec3 mean = covered_mean(images, count);
+    INFO("covered " << count << " px, mean " << mean.r << " " << mean.g << " " << mean.b);
+    CHECK(count > size_t(96 * 64 / fraction));
+    CHECK(mean.r > 0.02);
+    CHECK(mean.r > mean.g);
+    return mean;
+}
+
 Camera shot_camera(const Scene& scene, const std::string& name)
 {
     return Camera::from_shot(scene.shots[find_shot(scene, name)]);
@@ -316,14 +327,10 @@ Camera shot_camera(const Scene& scene, const std::string& name)
 
 TEST_CASE("skin: the skin demo bust renders skin-coloured, and scales 0.5 and 1 agree where it is small")
 {
-    SkinFrame f(load_scene(std::filesystem::path(MEDUSA_SOURCE_DIR) / "scenes/skin-demo.json", scene_schema(technique_registry())), 256);
-    const auto close = f.render(shot_camera(f.scene, "closeup"), 96, 64, 1.0f);
-    size_t count = 0;
-    const glm::dvec3 mean = covered_mean(close, count);
-    INFO("covered " << count << " px, mean " << mean.r << " " << mean.g << " " << mean.b);
-    CHECK(count > 96 * 64 / 4);
-    CHECK(mean.r > 0.02);
-    CHECK(mean.r > mean.g);
+    SkinFrame f(load_scene(std::filesystem::path(MEDUSA_SOURCE_DIR) / "scenes/skin-demo.json",
+                           scene_schema(technique_registry())),
+                256);
+    const glm::dvec3 mean = check_skin_coloured(f.render(shot_camera(f.scene, "closeup"), 96, 64, 1.0f), 4);
     CHECK(mean.g > mean.b);
 
     const Camera far = shot_camera(f.scene, "far");
@@ -351,14 +358,9 @@ TEST_CASE("skin: the Lee Perry-Smith head renders skin-coloured")
         return;
     }
     SkinFrame f(load_scene(std::filesystem::path(MEDUSA_SOURCE_DIR) / "scenes/lee-perry-smith.json",
-                           scene_schema(technique_registry())), 256);
-    const auto images = f.render(shot_camera(f.scene, "front"), 96, 64, 1.0f);
-    size_t count = 0;
-    const glm::dvec3 mean = covered_mean(images, count);
-    INFO("covered " << count << " px, mean " << mean.r << " " << mean.g << " " << mean.b);
-    CHECK(count > 96 * 64 / 8);
-    CHECK(mean.r > 0.02);
-    CHECK(mean.r > mean.g);
+                           scene_schema(technique_registry())),
+                256);
+    const glm::dvec3 mean = check_skin_coloured(f.render(shot_camera(f.scene, "front"), 96, 64, 1.0f), 8);
     CHECK(mean.r > mean.b);  // the blue fill light and sky tint the shadows: red dominates, not g > b
     EXPECT_NO_VALIDATION();
 }

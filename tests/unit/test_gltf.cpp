@@ -1,7 +1,7 @@
 // glTF loading: small files written here (JSON with a base64 buffer, or .glb), good and broken.
 #include <doctest/doctest.h>
 
-#include "temp_dir.h"
+#include "test_util.h"
 
 #include <cmath>
 #include <cstring>
@@ -16,7 +16,7 @@
 
 namespace fs = std::filesystem;
 using namespace medusa;
-using medusa::test::TempDir;
+using namespace medusa::test;
 using nlohmann::json;
 
 namespace {
@@ -138,21 +138,6 @@ fs::path write_text(const fs::path& file, const std::string& text)
 {
     std::ofstream(file, std::ios::binary) << text;
     return file;
-}
-
-std::string message_of(const std::function<void()>& f)
-{
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no InputError thrown)";
-}
-
-bool contains(const std::string& s, const std::string& part)
-{
-    return s.find(part) != std::string::npos;
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // Image reading and writing: round trips, failures that leave nothing behind, sRGB decoding.
 #include <doctest/doctest.h>
 
-#include "temp_dir.h"
+#include "test_util.h"
 
 #include <cmath>
 #include <filesystem>
@@ -14,7 +14,7 @@
 
 namespace fs = std::filesystem;
 using namespace medusa;
-using medusa::test::TempDir;
+using namespace medusa::test;
 
 namespace {
 
@@ -29,16 +29,6 @@ ImageData gradient(int w, int h, int channels)
         for (int x = 0; x < w; ++x)
             for (int c = 0; c < channels; ++c) image.pixels.push_back(float(x + y * w + c) / float(w * h + channels));
     return image;
-}
-
-std::string message_of(const std::function<void()>& f)
-{
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no InputError thrown)";
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 // charts, and everything is deterministic.
 #include <doctest/doctest.h>
 
+#include "test_util.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -10,19 +12,10 @@
 #include "procedural.h"
 
 using namespace medusa;
+using namespace medusa::test;
 using nlohmann::json;
 
 namespace {
-
-std::string message_of(const std::function<void()>& f)
-{
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no InputError thrown)";
-}
 
 // Checks that hold for every generated mesh; UVs must lie in [0, uvMax].
 void check_well_formed(const MeshData& mesh, float uvMax = 1.0f)

@@ -2,7 +2,7 @@
 // with the file and the line or key path.
 #include <doctest/doctest.h>
 
-#include "temp_dir.h"
+#include "test_util.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,7 +19,7 @@
 
 namespace fs = std::filesystem;
 using namespace medusa;
-using medusa::test::TempDir;
+using namespace medusa::test;
 
 namespace {
 
@@ -29,7 +29,10 @@ Scene parse_scene(const std::string& text, const fs::path& file)
     return medusa::parse_scene(text, file, scene_schema(technique_registry()));
 }
 
-Scene load_scene(const fs::path& file) { return medusa::load_scene(file, scene_schema(technique_registry())); }
+Scene load_scene(const fs::path& file)
+{
+    return medusa::load_scene(file, scene_schema(technique_registry()));
+}
 
 // The same format without the techniques' readers: what the parser alone carries.
 Scene parse_scene_without_readers(const std::string& text, const fs::path& file)
@@ -37,21 +40,6 @@ Scene parse_scene_without_readers(const std::string& text, const fs::path& file)
     SceneSchema schema = scene_schema(technique_registry());
     for (MaterialSchema& material : schema.materials) material.validate = nullptr;
     return medusa::parse_scene(text, file, schema);
-}
-
-std::string message_of(const std::function<void()>& f)
-{
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no InputError thrown)";
-}
-
-bool contains(const std::string& s, const std::string& part)
-{
-    return s.find(part) != std::string::npos;
 }
 
 void write_png(const fs::path& file, float value, int channels = 3)

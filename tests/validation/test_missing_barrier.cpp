@@ -29,20 +29,6 @@ void record_draw(PassContext& ctx, const Draw& draw)
     vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
 }
 
-struct Copy {
-    ImageRef image;
-    VkBuffer buffer;
-};
-
-void record_copy(PassContext& ctx, const Copy& copy)
-{
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {64, 64, 1};
-    vkCmdCopyImageToBuffer(ctx.cmd, ctx.image(copy.image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, copy.buffer, 1,
-                           &region);
-}
-
 // Two render passes drawing a full-screen triangle into one image, then a copy of it to a buffer;
 // the graph derives every barrier, unless `dropBarrier` removes the one before the copy.
 void run(Context& context, bool dropBarrier)
@@ -63,7 +49,7 @@ void run(Context& context, bool dropBarrier)
     graph.add_pass("first-write").color(target, LoadOp::Clear).record(Draw{pipeline}, record_draw);
     graph.add_pass("second-write").color(target, LoadOp::Load).record(Draw{pipeline}, record_draw);
     Buffer out(context, 64 * 64 * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-    graph.add_pass("copy").transfer_src(target).record(Copy{target, out.get()}, record_copy);
+    graph.add_pass("copy").transfer_src(target).record(ImageCopy{target, out.get()}, record_image_copy);
     context.submit_and_wait([&](VkCommandBuffer cmd) { graph.execute(cmd); });
 }
 

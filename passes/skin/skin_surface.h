@@ -1,0 +1,61 @@
+// What the two passes that draw a skin surface with sets 0-3 share (the texture-space lighting
+// and the screen-space composite): their push constants, the bump sets and tables they read, the
+// set-3 layout, and how they bind and draw.
+#pragma once
+
+#include "engine/frame_view.h"
+#include "glsl/skin/skin_shared.h"
+#include "passes/bump/bump_sets.h"
+
+namespace medusa {
+
+using SkinPush = glsl::SkinPush;
+static_assert(sizeof(SkinPush) == 128, "glsl/skin/skin_shared.h: SkinPush (128 bytes: the push-constant minimum)");
+
+// The inputs both passes read: the bump sets and the specular lookup tables.
+struct SkinShared {
+    const BumpSets& bump;
+    const Image& beckmann;
+    const Image& rhod;
+};
+
+// The table views and the samplers of set 3.
+struct SkinTables {
+    VkImageView beckmann, rhod;
+    VkSampler compare, nearest, linear;
+};
+
+// What the passes record with: one skin surface drawn with sets 0-3.
+struct SkinSurfaceDraw {
+    VkPipeline pipeline;
+    VkPipelineLayout layout;
+    VkDescriptorSetLayout setLayout;
+    SkinTables tables;
+    const GpuScene* scene;
+    const GpuObject* object;
+    VkDescriptorSet bumpSet;
+    ImageRef shadowMap, facialShadow;
+    SkinPush push;
+};
+// A set 3 of `draw.setLayout` with the facial shadow and the tables written (more may be added).
+DescriptorWriter skin_set_writer(PassContext& ctx, const SkinSurfaceDraw& draw);
+// Binds the pipeline, sets 0 (frame), 2 (bump) and 3 (`skinSet`), pushes and draws the surface.
+void draw_skin_surface(PassContext& ctx, const SkinSurfaceDraw& draw, VkDescriptorSet skinSet);
+
+// The common part of the two pass objects: set 3 has `set3Samplers` samplers from binding 0 on
+// (the facial shadow twice, the two tables, and what the pass adds); the derived pass creates
+// pipeline_ against layout_.
+class SkinSurfacePass {
+protected:
+    SkinSurfacePass(Context& context, const GpuScene& scene, const SkinShared& shared, uint32_t set3Samplers);
+    SkinSurfaceDraw surface_draw(const FrameView& frame, const GpuObject& object, ImageRef facialShadow,
+                                 const SkinPush& push) const;
+
+    const GpuScene& scene_;
+    SkinShared shared_;
+    DescriptorSetLayoutHandle setLayout_;
+    PipelineLayoutHandle layout_;
+    PipelineHandle pipeline_;
+};
+
+}  // namespace medusa
