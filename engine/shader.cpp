@@ -135,32 +135,57 @@ void write_cached(const std::filesystem::path& file, const std::vector<uint32_t>
     if (ec) std::filesystem::remove(temp, ec);
 }
 
-std::vector<uint32_t> compile_source(const std::filesystem::path& file, const std::string& source,
-                                     const std::string& preamble, EShLanguage stage)
+std::string preamble_of(const std::vector<std::string>& defines)
+{
+    std::string preamble = "#extension GL_GOOGLE_include_directive : require\n";
+    for (const std::string& d : defines) {
+        const size_t eq = d.find('=');
+        preamble += "#define " + (eq == std::string::npos ? d : d.substr(0, eq) + " " + d.substr(eq + 1)) + "\n";
+    }
+    return preamble;
+}
+
+// A parsed and linked shader; `program` refers to `shader`, so both live here.
+struct LinkedShader {
+    explicit LinkedShader(EShLanguage language) : stage(language), shader(language) {}
+    EShLanguage stage;
+    glslang::TShader shader;
+    glslang::TProgram program;
+};
+
+void link_source(LinkedShader& linked, const std::filesystem::path& file, const std::string& source,
+                 const std::string& preamble)
 {
     static std::once_flag once;
     std::call_once(once, [] { glslang::InitializeProcess(); });
 
-    glslang::TShader shader(stage);
     const char* text = source.c_str();
     const std::string fileName = file.string();
     const char* name = fileName.c_str();
+    glslang::TShader& shader = linked.shader;
     shader.setStringsWithLengthsAndNames(&text, nullptr, &name, 1);
     shader.setPreamble(preamble.c_str());
-    shader.setEnvInput(glslang::EShSourceGlsl, stage, glslang::EShClientVulkan, 100);
+    shader.setEnvInput(glslang::EShSourceGlsl, linked.stage, glslang::EShClientVulkan, 100);
     shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_3);
     shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_6);
     Includer includer(shader_directory());
     const EShMessages messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
     if (!shader.parse(GetDefaultResources(), 460, false, messages, includer))
         throw ShaderError(std::string(shader.getInfoLog()) + "(compiling " + fileName + ")");
-    glslang::TProgram program;
-    program.addShader(&shader);
-    if (!program.link(messages)) throw ShaderError(std::string(program.getInfoLog()) + "(linking " + fileName + ")");
+    linked.program.addShader(&shader);
+    if (!linked.program.link(messages))
+        throw ShaderError(std::string(linked.program.getInfoLog()) + "(linking " + fileName + ")");
+}
+
+std::vector<uint32_t> compile_source(const std::filesystem::path& file, const std::string& source,
+                                     const std::string& preamble, EShLanguage stage)
+{
+    LinkedShader linked(stage);
+    link_source(linked, file, source, preamble);
     std::vector<uint32_t> spirv;
     glslang::SpvOptions options;
     options.generateDebugInfo = false;
-    glslang::GlslangToSpv(*program.getIntermediate(stage), spirv, &options);
+    glslang::GlslangToSpv(*linked.program.getIntermediate(stage), spirv, &options);
     return spirv;
 }
 
@@ -178,11 +203,7 @@ std::vector<uint32_t> compile_glsl(const std::string& name, const std::vector<st
     const std::filesystem::path file = dir / name;
     const EShLanguage stage = stage_of(name);
     const std::string source = read_text(file);
-    std::string preamble = "#extension GL_GOOGLE_include_directive : require\n";
-    for (const std::string& d : defines) {
-        const size_t eq = d.find('=');
-        preamble += "#define " + (eq == std::string::npos ? d : d.substr(0, eq) + " " + d.substr(eq + 1)) + "\n";
-    }
+    const std::string preamble = preamble_of(defines);
 
     std::set<std::string> seen;
     std::string all = preamble;
@@ -210,6 +231,29 @@ ShaderModuleHandle load_shader(Context& context, const std::string& name, const 
     VkShaderModule module;
     VK_CHECK(vkCreateShaderModule(context.device(), &info, nullptr, &module));
     return ShaderModuleHandle(context.device(), module);
+}
+
+}  // namespace medusa
+
+namespace medusa {
+
+std::vector<BlockLayout> reflect_blocks(const std::string& name, const std::vector<std::string>& defines)
+{
+    const std::filesystem::path file = shader_directory() / name;
+    LinkedShader linked(stage_of(name));
+    link_source(linked, file, read_text(file), preamble_of(defines));
+    linked.program.buildReflection(EShReflectionAllBlockVariables);
+    std::vector<BlockLayout> blocks;
+    for (int b = 0; b < linked.program.getNumUniformBlocks(); ++b) {
+        const glslang::TObjectReflection& block = linked.program.getUniformBlock(b);
+        blocks.push_back({block.name, block.size, {}});
+    }
+    for (int u = 0; u < linked.program.getNumUniformVariables(); ++u) {
+        const glslang::TObjectReflection& member = linked.program.getUniform(u);
+        if (member.index >= 0 && member.index < int(blocks.size()))
+            blocks[size_t(member.index)].members.push_back({member.name, member.offset});
+    }
+    return blocks;
 }
 
 }  // namespace medusa

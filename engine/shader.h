@@ -26,6 +26,19 @@ std::filesystem::path shader_directory();
 // `defines` are "NAME" or "NAME=VALUE" lines added after #version.
 std::vector<uint32_t> compile_glsl(const std::string& name, const std::vector<std::string>& defines = {});
 
+// The uniform and push-constant blocks of a shader as glslang lays them out (every member, used
+// or not): what the tests compare with the C++ side of the shared headers.
+struct BlockLayout {
+    struct Member {
+        std::string name;  // "skin.mmPerUnit" for member mmPerUnit of struct member skin
+        int offset;
+    };
+    std::string name;  // the block's name ("SkinPushBlock")
+    int size;
+    std::vector<Member> members;
+};
+std::vector<BlockLayout> reflect_blocks(const std::string& name, const std::vector<std::string>& defines = {});
+
 ShaderModuleHandle load_shader(Context& context, const std::string& name, const std::vector<std::string>& defines = {});
 
 }  // namespace medusa
