@@ -132,4 +132,17 @@ void write_image(const fs::path& file, const ImageData& image)
     if (ec) fail_write(file, tmp, "rename from " + tmp.string() + " failed: " + ec.message());
 }
 
+ImageData flipped_vertically(const ImageData& image, bool normalMap)
+{
+    ImageData out = image;
+    const size_t row = size_t(image.width) * size_t(image.channels);
+    for (int y = 0; y < image.height; ++y)
+        std::copy_n(image.pixels.begin() + long(size_t(image.height - 1 - y) * row), row,
+                    out.pixels.begin() + long(size_t(y) * row));
+    if (normalMap && image.channels >= 2)
+        for (size_t i = 1; i < out.pixels.size(); i += size_t(image.channels)) out.pixels[i] = 1.0f - out.pixels[i];
+    out.name = image.name + (normalMap ? " (flipped, green negated)" : " (flipped)");
+    return out;
+}
+
 }  // namespace medusa

@@ -317,7 +317,8 @@ private:
         for (Object& o : objects) {
             o.keyPath = path;
             o.castsShadow = castsShadow;
-            if (j.contains("material")) o.material = material(j["material"], join(path, "material"), o.material);
+            if (j.contains("material"))
+                o.material = material(j["material"], join(path, "material"), o.material, mesh.contains("gltf"));
             validate_material(o);
         }
         return objects;
@@ -350,8 +351,10 @@ private:
         return glm::scale(m, s);
     }
 
-    // `base` is the glTF's material (or the default); the scene's keys override it.
-    Material material(const json& j, const std::string& path, Material base)
+    // `base` is the glTF's material (`fromGltf`) or the default; the scene's keys override it. A
+    // scene that gives its own base colour texture also drops the glTF's baseColorFactor (unless
+    // it gives a baseColor): the factor belongs to the glTF's texture, not to the scene's.
+    Material material(const json& j, const std::string& path, Material base, bool fromGltf)
     {
         if (!j.is_object()) fail(path, std::string("expected an object, got ") + j.type_name());
         static const std::vector<std::string> common = {
@@ -360,18 +363,20 @@ private:
         std::vector<std::string> types;
         for (const MaterialSchema& material : schema_.materials) types.push_back(material.type);
         m.type = choice(j, "type", path, "material type", types);
+        if (fromGltf && j.contains("baseColorTexture")) m.baseColor = glm::vec3(1.0f);
         m.baseColor = vec3(j, "baseColor", path, m.baseColor, 0.0f);
         m.roughness = float(number(j, "roughness", path, m.roughness, 0.0, 1.0));
         m.specular = float(number(j, "specular", path, m.specular, 0.0, 1.0));
         if (j.contains("baseColorTexture"))
-            m.baseColorTexture = texture(j["baseColorTexture"], join(path, "baseColorTexture"), true, false);
+            m.baseColorTexture = texture(j["baseColorTexture"], join(path, "baseColorTexture"), TextureUse::Color);
         if (j.contains("normalTexture"))
-            m.normalTexture = texture(j["normalTexture"], join(path, "normalTexture"), false, false);
+            m.normalTexture = texture(j["normalTexture"], join(path, "normalTexture"), TextureUse::Normal);
         if (j.contains("displacement")) {
             const json& list = array(j, "displacement", path, true);
             m.displacementTextures.clear();
             for (size_t i = 0; i < list.size(); ++i)
-                m.displacementTextures.push_back(texture(list[i], at(join(path, "displacement"), i), false, true));
+                m.displacementTextures.push_back(
+                    texture(list[i], at(join(path, "displacement"), i), TextureUse::Height));
         }
         // The glTF's own parameters (KHR ior, volume) stay unless the scene gives the same key.
         for (const auto& [key, value] : j.items()) {
@@ -383,14 +388,23 @@ private:
         return m;
     }
 
-    // A file name (relative to the scene) or {"generator": name, "params": {...}}.
-    std::shared_ptr<ImageData> texture(const json& j, const std::string& path, bool srgb, bool oneChannel)
+    // What a texture slot holds: how its file is decoded and what flipping it means.
+    enum class TextureUse { Color, Normal, Height };
+
+    // A file name (relative to the scene), {"file": name, "flipY": bool} or
+    // {"generator": name, "params": {...}}. flipY reverses the rows of a file authored for a
+    // bottom-left UV origin (and negates a normal map's green channel with them).
+    std::shared_ptr<ImageData> texture(const json& j, const std::string& path, TextureUse use)
     {
+        const bool srgb = use == TextureUse::Color;
         std::shared_ptr<ImageData> image;
         std::string key;
-        if (j.is_string()) {
-            image = image_file(j, path, srgb);
+        if (j.is_string() || (j.is_object() && j.contains("file"))) {
+            const json& name = j.is_string() ? j : j["file"];
+            if (j.is_object()) keys(j, path, {"file", "flipY"});
+            image = image_file(name, j.is_string() ? path : join(path, "file"), srgb);
             key = "file|" + image->name + "|" + std::to_string(srgb);
+            if (j.is_object() && boolean(j, "flipY", path, false)) image = flipped(image, key, use);
         } else if (j.is_object()) {
             keys(j, path, {"generator", "params"});
             const std::string generator = string(j, "generator", path);
@@ -400,9 +414,10 @@ private:
             if (!cached) cached = generate_texture(generator, params, file_.string() + ": " + path);
             image = cached;
         } else {
-            fail(path, std::string("expected a file name or {\"generator\": ...}, got ") + j.type_name());
+            fail(path,
+                 std::string("expected a file name, {\"file\": ...} or {\"generator\": ...}, got ") + j.type_name());
         }
-        if (!oneChannel || image->channels == 1) return image;
+        if (use != TextureUse::Height || image->channels == 1) return image;
         auto& single = textures_[key + "|first-channel"];
         if (!single) {
             single = std::make_shared<ImageData>(*image);
@@ -412,6 +427,15 @@ private:
                 single->pixels[i] = image->pixels[i * size_t(image->channels)];
         }
         return single;
+    }
+
+    // The image upside down, once per file and use; `key` becomes the flipped image's key.
+    std::shared_ptr<ImageData> flipped(const std::shared_ptr<ImageData>& image, std::string& key, TextureUse use)
+    {
+        key += use == TextureUse::Normal ? "|flipY-normal" : "|flipY";
+        auto& cached = textures_[key];
+        if (!cached) cached = std::make_shared<ImageData>(flipped_vertically(*image, use == TextureUse::Normal));
+        return cached;
     }
 
     std::shared_ptr<ImageData> image_file(const json& j, const std::string& path, bool srgb)
