@@ -1,5 +1,6 @@
 #include "pipeline.h"
 
+#include <algorithm>
 #include <cstddef>
 
 #include "scene.h"
@@ -32,7 +33,7 @@ struct VertexInput {
         if (!desc.meshVertices) return;
         state.vertexBindingDescriptionCount = 1;
         state.pVertexBindingDescriptions = &binding;
-        state.vertexAttributeDescriptionCount = desc.positionOnly ? 1 : 4;
+        state.vertexAttributeDescriptionCount = std::min<uint32_t>(desc.vertexAttributes, 4);
         state.pVertexAttributeDescriptions = attributes;
     }
     VertexInput(const VertexInput&) = delete;  // `state` points into this object

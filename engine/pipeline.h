@@ -15,8 +15,8 @@ struct GraphicsPipelineDesc {
     std::string vertexShader;  // a path under the shader directory (glsl/), or an absolute path
     std::string fragmentShader;
     std::vector<std::string> defines;
-    bool meshVertices = true;   // false: no vertex input (full-screen triangle)
-    bool positionOnly = false;  // only attribute 0 (depth-only passes)
+    bool meshVertices = true;       // false: no vertex input (full-screen triangle)
+    uint32_t vertexAttributes = 4;  // the first N of Vertex: position, normal, uv, tangent
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkRenderPass renderPass = VK_NULL_HANDLE;
     uint32_t colorAttachments = 1;

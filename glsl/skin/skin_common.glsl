@@ -12,6 +12,7 @@ layout(push_constant) uniform SkinPushBlock { SkinPush skin; };
 
 layout(set = SKIN_SET, binding = SKIN_BINDING_FACIAL_SHADOW) uniform sampler2DShadow facialShadow;
 layout(set = SKIN_SET, binding = SKIN_BINDING_FACIAL_DEPTH) uniform sampler2D facialDepth;
+layout(set = SKIN_SET, binding = SKIN_BINDING_FACIAL_ENTRY) uniform sampler2D facialEntry;
 layout(set = SKIN_SET, binding = SKIN_BINDING_BECKMANN) uniform sampler2D beckmannTable;
 layout(set = SKIN_SET, binding = SKIN_BINDING_RHOD) uniform sampler2D rhodTable;
 
@@ -46,10 +47,11 @@ float skin_linear_depth(float z)
 }
 
 // (2r+1)^2 PCF in the used sub-rectangle of the facial shadow map; `thickness` (world units) is
-// how far the point lies behind the first surface the light meets.
-float facial_shadow(vec3 worldPos, vec3 N, int r, out float thickness)
+// how far the point lies behind the first surface the light meets, `entryCos` N.L there.
+float facial_shadow(vec3 worldPos, vec3 N, int r, out float thickness, out float entryCos)
 {
     thickness = 0.0;
+    entryCos = 0.0;
     if (skin.facialShadowPresent == 0u) return 1.0;
     vec4 clip = skin.facialViewProj * vec4(worldPos + N * skin.normalOffset, 1.0);
     vec3 ndc = clip.xyz / clip.w;
@@ -66,15 +68,16 @@ float facial_shadow(vec3 worldPos, vec3 N, int r, out float thickness)
     vec4 plain = skin.facialViewProj * vec4(worldPos, 1.0);
     float occluder = texture(facialDepth, clamp(coord, lo, hi)).r;
     thickness = max(0.0, skin_linear_depth(plain.z / plain.w) - skin_linear_depth(occluder));
+    entryCos = texture(facialEntry, clamp(coord, lo, hi)).r;
     return sum / float((2 * r + 1) * (2 * r + 1));
 }
 
 // `r` is the PCF radius in texels: the texture-space lighting pass uses 0 (one bilinear compare),
 // since the diffusion blur that follows filters the shadow edge anyway, and it is the most costly
 // part of that pass on lavapipe; the screen-space composite's specular uses 1.
-float skin_key_shadow(vec3 worldPos, vec3 N, int r, out float thickness)
+float skin_key_shadow(vec3 worldPos, vec3 N, int r, out float thickness, out float entryCos)
 {
-    return min(facial_shadow(worldPos, N, r, thickness), shadow_pcf(worldPos, N, r));
+    return min(facial_shadow(worldPos, N, r, thickness, entryCos), shadow_pcf(worldPos, N, r));
 }
 
 // The material's normal map (if any), then the displacement maps through glsl/bump/bump.glsl.

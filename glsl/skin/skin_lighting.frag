@@ -37,10 +37,12 @@ void main()
         vec3 L, radiance;
         light_at(i, worldPos, L, radiance);
         float NdotL = max(dot(N, L), 0.0);
-        float shadow = 1.0, thickness = 0.0;
+        float shadow = 1.0, thickness = 0.0, entryCos = 0.0;
         if (frame.lights[i].isKey != 0u) {
-            shadow = skin_key_shadow(worldPos, Ng, 0, thickness);
-            float back = max(-dot(Ng, L), 0.0) * (1.0 - shadow) * skin.translucency;
+            shadow = skin_key_shadow(worldPos, Ng, 0, thickness, entryCos);
+            // Light that entered where the key light meets the surface first (with that point's
+            // N.L), attenuated by the thickness it crossed to reach this shadowed point.
+            float back = entryCos * (1.0 - shadow) * skin.translucency;
             if (back > 0.0) E += radiance * back * transmittance(thickness * skin.mmPerUnit);
         }
         E += radiance * NdotL * shadow * (1.0 - rhoS * skin_rhod(NdotL, m));

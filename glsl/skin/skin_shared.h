@@ -22,9 +22,10 @@
 #define SKIN_SET 3
 #define SKIN_BINDING_FACIAL_SHADOW 0  // compare sampler
 #define SKIN_BINDING_FACIAL_DEPTH 1   // the same map, raw depth
-#define SKIN_BINDING_BECKMANN 2       // P(N.H, m)
-#define SKIN_BINDING_RHOD 3           // rhodTex(cos, m)
-#define SKIN_BINDING_BLURRED 4        // composite: the six blurred irradiances at 4..9
+#define SKIN_BINDING_FACIAL_ENTRY 2   // N.L where the key light enters the surface (skin_shadow.frag)
+#define SKIN_BINDING_BECKMANN 3       // P(N.H, m)
+#define SKIN_BINDING_RHOD 4           // rhodTex(cos, m)
+#define SKIN_BINDING_BLURRED 5        // composite: the six blurred irradiances at 5..10
 
 // Set 0 of the blur shader.
 #define SKIN_BLUR_BINDING_SOURCE 0

@@ -72,15 +72,15 @@ void SkinTechnique::declare(FrameGraph& graph, const FrameView& frame)
         s.object = &object;
         const FacialLight light = SkinShadowPass::facial_light(scene_.scene(), object.bounds);
         const SkinPush push = surface_push(frame, object, params_[i], light, texels);
-        s.shadow = shadow_->add(graph, frame, object, s.name, light, size_, texels);
-        const SkinLightingPass::Output lit = lighting_->add(graph, frame, object, s.name, s.shadow, push, size_);
+        s.facial = shadow_->add(graph, frame, object, s.name, light, size_, texels);
+        const SkinLightingPass::Output lit = lighting_->add(graph, frame, object, s.name, s.facial, push, size_);
         s.irradiance = lit.irradiance;
         s.stretch = lit.stretch;
         const SkinBlurPass::Chain chain =
             blur_->add(graph, lit.irradiance, lit.stretch, s.name, params_[i].mmPerUnit, size_, texels, kernel_);
         s.temp = chain.temp;
         s.blurs = chain.blurs;
-        composite_->add(graph, frame, object, s.name, s.shadow, s.blurs, push);
+        composite_->add(graph, frame, object, s.name, s.facial, s.blurs, push);
         surfaces_.push_back(s);
     }
 }
@@ -89,7 +89,7 @@ VkDeviceSize SkinTechnique::texture_space_bytes(const FrameGraph& graph) const
 {
     std::vector<ImageRef> images;
     for (const Surface& s : surfaces_) {
-        images.insert(images.end(), {s.shadow, s.irradiance, s.stretch, s.temp});
+        images.insert(images.end(), {s.facial.depth, s.facial.entry, s.irradiance, s.stretch, s.temp});
         images.insert(images.end(), s.blurs.begin(), s.blurs.end());
     }
     return graph.pool_bytes(images);

@@ -6,7 +6,8 @@
 // Pass names: skin-shadow/<surface>, skin-light/<surface>, skin-blur<i>-h/<surface>,
 // skin-blur<i>-v/<surface> (i = 1..6) in bench group "skin.texture-space", and
 // skin-composite/<surface> in "skin.composite"; <surface> is the object's name.
-// Images: skin/shadow, skin/irradiance, skin/stretch, skin/temp, skin/blur<i>, each "/<surface>".
+// Images: skin/shadow, skin/entry, skin/irradiance, skin/stretch, skin/temp, skin/blur<i>, each
+// "/<surface>".
 // Options: --detail-scale (skinDetailScale; a shot may set it as "skinDetailScale") and
 // --seam-mask.
 #pragma once
@@ -58,7 +59,8 @@ private:
     struct Surface {
         std::string name;
         const GpuObject* object = nullptr;
-        ImageRef shadow, irradiance, stretch, temp;
+        FacialMaps facial;
+        ImageRef irradiance, stretch, temp;
         std::array<ImageRef, SKIN_GAUSSIANS> blurs;
     };
     SkinPush surface_push(const FrameView& frame, const GpuObject& object, const SkinParams& params,

@@ -30,13 +30,14 @@ SkinCompositePass::SkinCompositePass(Context& context, FrameGraph& graph, const 
 }
 
 void SkinCompositePass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
-                            const std::string& surface, ImageRef facialShadow,
+                            const std::string& surface, const FacialMaps& facial,
                             const std::array<ImageRef, SKIN_GAUSSIANS>& blurs, const SkinPush& push)
 {
-    PassBuilder pass = add_scene_pass(graph, frame, "skin-composite/" + surface);
-    pass.group(kSkinCompositeGroup).sample(facialShadow);
+    PassBuilder pass = graph.add_pass("skin-composite/" + surface);
+    pass.group(kSkinCompositeGroup).color(frame.hdr, LoadOp::Load).depth(frame.depth, LoadOp::Load);
+    declare_skin_inputs(pass, frame, facial);
     for (ImageRef blur : blurs) pass.sample(blur);
-    pass.record(CompositeDraw{surface_draw(frame, object, facialShadow, push), blurs}, record_composite);
+    pass.record(CompositeDraw{surface_draw(frame, object, facial, push), blurs}, record_composite);
 }
 
 }  // namespace medusa

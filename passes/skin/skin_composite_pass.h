@@ -14,7 +14,7 @@ public:
 
     // Declares "skin-composite/<surface>".
     void add(FrameGraph& graph, const FrameView& frame, const GpuObject& object, const std::string& surface,
-             ImageRef facialShadow, const std::array<ImageRef, SKIN_GAUSSIANS>& blurs, const SkinPush& push);
+             const FacialMaps& facial, const std::array<ImageRef, SKIN_GAUSSIANS>& blurs, const SkinPush& push);
 };
 
 }  // namespace medusa

@@ -30,8 +30,8 @@ SkinLightingPass::SkinLightingPass(Context& context, FrameGraph& graph, const Gp
 }
 
 SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
-                                               const std::string& surface, ImageRef facialShadow, const SkinPush& push,
-                                               uint32_t size)
+                                               const std::string& surface, const FacialMaps& facial,
+                                               const SkinPush& push, uint32_t size)
 {
     ImageDesc desc;
     desc.format = kHdrFormat;
@@ -40,14 +40,13 @@ SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameVie
     out.irradiance = graph.create("skin/irradiance/" + surface, desc);
     desc.format = VK_FORMAT_R16G16_SFLOAT;
     out.stretch = graph.create("skin/stretch/" + surface, desc);
-    graph.add_pass("skin-light/" + surface)
-        .group(kSkinTextureSpaceGroup)
+    PassBuilder pass = graph.add_pass("skin-light/" + surface);
+    pass.group(kSkinTextureSpaceGroup)
         .render_area(push.texels, push.texels)                  // skinDetailScale: the used sub-rectangle only
         .color(out.irradiance, LoadOp::Clear, glm::vec4(0.0f))  // alpha 0: not covered
-        .color(out.stretch, LoadOp::Clear, glm::vec4(0.0f))
-        .sample(frame.shadowMap)
-        .sample(facialShadow)
-        .record(surface_draw(frame, object, facialShadow, push), record_lighting);
+        .color(out.stretch, LoadOp::Clear, glm::vec4(0.0f));
+    declare_skin_inputs(pass, frame, facial);
+    pass.record(surface_draw(frame, object, facial, push), record_lighting);
     return out;
 }
 

@@ -15,10 +15,10 @@ public:
     struct Output {
         ImageRef irradiance, stretch;
     };
-    // Declares "skin-light/<surface>"; `facialShadow` is the surface's facial shadow map (or any
-    // depth image when the scene has no key light, push.facialShadowPresent = 0).
+    // Declares "skin-light/<surface>"; `facial` holds the surface's facial maps (cleared ones when
+    // the scene has no key light, push.facialShadowPresent = 0).
     Output add(FrameGraph& graph, const FrameView& frame, const GpuObject& object, const std::string& surface,
-               ImageRef facialShadow, const SkinPush& push, uint32_t size);
+               const FacialMaps& facial, const SkinPush& push, uint32_t size);
 };
 
 }  // namespace medusa

@@ -11,6 +11,8 @@ namespace medusa {
 
 namespace {
 
+constexpr VkFormat kEntryFormat = VK_FORMAT_R16_SFLOAT;
+
 struct FacialShadowDraw {
     VkPipeline pipeline;
     VkPipelineLayout layout;
@@ -37,11 +39,10 @@ SkinShadowPass::SkinShadowPass(Context& context, FrameGraph& graph, const GpuSce
         create_pipeline_layout(context, {scene.frame_layout(), scene.material_layout()}, sizeof(glsl::SkinShadowPush));
     GraphicsPipelineDesc desc;
     desc.vertexShader = "skin/skin_shadow.vert";
-    desc.fragmentShader = "common/empty.frag";
+    desc.fragmentShader = "skin/skin_shadow.frag";
     desc.layout = layout_;
-    desc.renderPass = graph.compatible_render_pass({}, kDepthFormat);
-    desc.colorAttachments = 0;
-    desc.positionOnly = true;
+    desc.renderPass = graph.compatible_render_pass({kEntryFormat}, kDepthFormat);
+    desc.vertexAttributes = 2;      // position and normal
     desc.cull = VK_CULL_MODE_NONE;  // the light's projection is not y-flipped
     desc.depthBias = true;
     desc.depthClamp = true;
@@ -81,20 +82,24 @@ FacialLight SkinShadowPass::facial_light(const Scene& scene, const Sphere& bound
     return out;
 }
 
-ImageRef SkinShadowPass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
-                             const std::string& surface, const FacialLight& light, uint32_t size, uint32_t texels)
+FacialMaps SkinShadowPass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
+                               const std::string& surface, const FacialLight& light, uint32_t size, uint32_t texels)
 {
     ImageDesc desc;
     desc.format = kDepthFormat;
     desc.width = desc.height = size;
-    const ImageRef shadow = graph.create("skin/shadow/" + surface, desc);
+    FacialMaps out;
+    out.depth = graph.create("skin/shadow/" + surface, desc);
+    desc.format = kEntryFormat;
+    out.entry = graph.create("skin/entry/" + surface, desc);
     FacialShadowDraw draw{pipeline_, layout_, frame.scene, &object, light.present, {light.viewProj}};
     graph.add_pass("skin-shadow/" + surface)
         .group(kSkinTextureSpaceGroup)
         .render_area(texels, texels)  // skinDetailScale: the used sub-rectangle only
-        .depth(shadow, LoadOp::Clear, 1.0f)
+        .color(out.entry, LoadOp::Clear, glm::vec4(0.0f))
+        .depth(out.depth, LoadOp::Clear, 1.0f)
         .record(draw, record_facial_shadow);
-    return shadow;
+    return out;
 }
 
 }  // namespace medusa

@@ -1,12 +1,13 @@
 // The facial shadow pass: the key light's depth map of one skin surface, with the light's frustum
 // fitted to the surface's bounding sphere, drawn into the used sub-rectangle (skinDetailScale) of
-// its own depth target. The lighting pass reads it for shadows and for the thickness that lets
-// light through thin parts.
+// its own depth target, with the cosine of the light where it enters the surface beside it. The
+// lighting pass reads them for shadows and for the light let through thin parts (the thickness
+// from the depth difference, the entering irradiance from the cosine).
 #pragma once
 
 #include <glm/glm.hpp>
 
-#include "engine/frame_view.h"
+#include "skin_surface.h"
 
 namespace medusa {
 
@@ -24,10 +25,10 @@ public:
     // The key light (the first shadow-casting light) fitted to `bounds`.
     static FacialLight facial_light(const Scene& scene, const Sphere& bounds);
 
-    // Declares "skin-shadow/<surface>" writing a new "skin/shadow/<surface>" (size^2, D32) in its
-    // top-left texels^2.
-    ImageRef add(FrameGraph& graph, const FrameView& frame, const GpuObject& object, const std::string& surface,
-                 const FacialLight& light, uint32_t size, uint32_t texels);
+    // Declares "skin-shadow/<surface>" writing "skin/shadow/<surface>" (D32) and
+    // "skin/entry/<surface>" (R16F), size^2, in their top-left texels^2.
+    FacialMaps add(FrameGraph& graph, const FrameView& frame, const GpuObject& object, const std::string& surface,
+                   const FacialLight& light, uint32_t size, uint32_t texels);
 
 private:
     PipelineLayoutHandle layout_;

@@ -5,9 +5,10 @@ namespace medusa {
 DescriptorWriter skin_set_writer(PassContext& ctx, const SkinSurfaceDraw& draw)
 {
     DescriptorWriter writer(ctx.allocate_set(draw.setLayout));
-    const VkImageView facialShadow = ctx.view(draw.facialShadow);
-    writer.image(SKIN_BINDING_FACIAL_SHADOW, facialShadow, draw.tables.compare)
-        .image(SKIN_BINDING_FACIAL_DEPTH, facialShadow, draw.tables.nearest)
+    const VkImageView facialDepth = ctx.view(draw.facial.depth);
+    writer.image(SKIN_BINDING_FACIAL_SHADOW, facialDepth, draw.tables.compare)
+        .image(SKIN_BINDING_FACIAL_DEPTH, facialDepth, draw.tables.nearest)
+        .image(SKIN_BINDING_FACIAL_ENTRY, ctx.view(draw.facial.entry), draw.tables.nearest)
         .image(SKIN_BINDING_BECKMANN, draw.tables.beckmann, draw.tables.linear)
         .image(SKIN_BINDING_RHOD, draw.tables.rhod, draw.tables.linear);
     return writer;
@@ -24,6 +25,11 @@ void draw_skin_surface(PassContext& ctx, const SkinSurfaceDraw& draw, VkDescript
     draw.scene->draw(ctx.cmd, *draw.object, draw.layout);
 }
 
+void declare_skin_inputs(PassBuilder& pass, const FrameView& frame, const FacialMaps& facial)
+{
+    pass.sample(frame.shadowMap).sample(facial.depth).sample(facial.entry);
+}
+
 SkinSurfacePass::SkinSurfacePass(Context& context, const GpuScene& scene, const SkinShared& shared,
                                  uint32_t set3Samplers)
     : scene_(scene), shared_(shared)
@@ -35,13 +41,13 @@ SkinSurfacePass::SkinSurfacePass(Context& context, const GpuScene& scene, const 
         context, {scene.frame_layout(), scene.material_layout(), shared.bump.layout(), setLayout_}, sizeof(SkinPush));
 }
 
-SkinSurfaceDraw SkinSurfacePass::surface_draw(const FrameView& frame, const GpuObject& object, ImageRef facialShadow,
+SkinSurfaceDraw SkinSurfacePass::surface_draw(const FrameView& frame, const GpuObject& object, const FacialMaps& facial,
                                               const SkinPush& push) const
 {
     const SkinTables tables{shared_.beckmann.view(), shared_.rhod.view(), scene_.sampler(SamplerKind::ShadowCompare),
                             scene_.sampler(SamplerKind::NearestClamp), scene_.sampler(SamplerKind::LinearClamp)};
-    return {pipeline_,       layout_,      setLayout_, tables, &scene_, &object, shared_.bump.set(object),
-            frame.shadowMap, facialShadow, push};
+    return {pipeline_,       layout_, setLayout_, tables, &scene_, &object, shared_.bump.set(object),
+            frame.shadowMap, facial,  push};
 }
 
 }  // namespace medusa

@@ -19,6 +19,12 @@ struct SkinShared {
     const Image& rhod;
 };
 
+// The facial shadow pass's outputs (skin_shadow_pass.h).
+struct FacialMaps {
+    ImageRef depth;  // the key light's depth of the surface
+    ImageRef entry;  // N.L where the key light enters the surface
+};
+
 // The table views and the samplers of set 3.
 struct SkinTables {
     VkImageView beckmann, rhod;
@@ -34,21 +40,24 @@ struct SkinSurfaceDraw {
     const GpuScene* scene;
     const GpuObject* object;
     VkDescriptorSet bumpSet;
-    ImageRef shadowMap, facialShadow;
+    ImageRef shadowMap;
+    FacialMaps facial;
     SkinPush push;
 };
 // A set 3 of `draw.setLayout` with the facial shadow and the tables written (more may be added).
 DescriptorWriter skin_set_writer(PassContext& ctx, const SkinSurfaceDraw& draw);
 // Binds the pipeline, sets 0 (frame), 2 (bump) and 3 (`skinSet`), pushes and draws the surface.
 void draw_skin_surface(PassContext& ctx, const SkinSurfaceDraw& draw, VkDescriptorSet skinSet);
+// The uses of a pass that binds set 3: the frame's shadow map and the surface's facial maps.
+void declare_skin_inputs(PassBuilder& pass, const FrameView& frame, const FacialMaps& facial);
 
 // The common part of the two pass objects: set 3 has `set3Samplers` samplers from binding 0 on
-// (the facial shadow twice, the two tables, and what the pass adds); the derived pass creates
-// pipeline_ against layout_.
+// (the facial maps, the two tables, and what the pass adds); the derived pass creates pipeline_
+// against layout_. Both passes declare the facial maps as sampled (declare_facial_maps).
 class SkinSurfacePass {
 protected:
     SkinSurfacePass(Context& context, const GpuScene& scene, const SkinShared& shared, uint32_t set3Samplers);
-    SkinSurfaceDraw surface_draw(const FrameView& frame, const GpuObject& object, ImageRef facialShadow,
+    SkinSurfaceDraw surface_draw(const FrameView& frame, const GpuObject& object, const FacialMaps& facial,
                                  const SkinPush& push) const;
 
     const GpuScene& scene_;

@@ -364,3 +364,69 @@ TEST_CASE("skin: the Lee Perry-Smith head renders skin-coloured")
     CHECK(mean.r > mean.b);  // the blue fill light and sky tint the shadows: red dominates, not g > b
     EXPECT_NO_VALIDATION();
 }
+
+namespace {
+
+// Radiance of the row through the middle of an HDR frame, channel `c`.
+std::vector<float> middle_row(const ImageData& hdr, int c)
+{
+    std::vector<float> row;
+    for (int x = 0; x < hdr.width; ++x) row.push_back(texel(hdr, x, hdr.height / 2, c));
+    return row;
+}
+
+std::string translucent_ball(float radius, float mmPerUnit, float translucency)
+{
+    return R"({"name": "ball", "mesh": {"generator": "sphere", "params": {"radius": )" + std::to_string(radius) +
+           R"(, "segments": 128, "rings": 64}}, "material": {"type": "skin", "baseColor": [1, 1, 1], "rhoS": 0,
+           "mmPerUnit": )" +
+           std::to_string(mmPerUnit) + R"(, "translucency": )" + std::to_string(translucency) + "}}";
+}
+
+}  // namespace
+
+TEST_CASE("skin: translucency adds no light along the terminator of a head-sized sphere")
+{
+    // A 100 mm sphere lit from +x, seen from +z: the terminator is the middle column. A chord
+    // through it 3 degrees past the terminator is already 10 mm long, which lets through 1e-4 of
+    // the light (docs/techniques.md section 1): what translucency adds on the shadowed half must
+    // be a small fraction of the lit side's radiance.
+    const std::string light = R"({"type": "directional", "direction": [-1, 0, 0], "intensity": 1, "shadow": true})";
+    Camera camera;
+    camera.position = glm::vec3(0.0f, 0.0f, 0.5f);
+    std::vector<float> with, without;
+    for (float translucency : {1.0f, 0.0f}) {
+        SkinFrame f(parse(scene_json(translucent_ball(0.1f, 1000.0f, translucency), light)), 512);
+        (translucency > 0.0f ? with : without) = middle_row(f.render(camera, 128, 128, 1.0f)[0], 0);
+    }
+    const float lit = *std::max_element(without.begin(), without.end());
+    float added = 0.0f;
+    for (int x = 0; x < 64; ++x) added = std::max(added, with[size_t(x)] - without[size_t(x)]);  // the shadowed half
+    MESSAGE("largest light translucency adds on the shadowed half: " << added << " against " << lit << " lit");
+    CHECK(lit > 0.1f);
+    CHECK(added < 0.01f * lit);  // 0.19% here; 2.1% when N.L was taken at the exit point
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("skin: a millimetre-thin ball lit from behind lets red light through")
+{
+    // Radius 1 mm (mmPerUnit 1), lit from behind: the side the camera sees is in shadow, 2 mm of
+    // skin at most from the lit side. exp(-d^2 / 2v) keeps the wide, red Gaussians.
+    const std::string light = R"({"type": "directional", "direction": [0, 0, 1], "intensity": 1, "shadow": true})";
+    Camera camera;
+    camera.position = glm::vec3(0.0f, 0.0f, 6.0f);
+    camera.fovYDegrees = 25.0f;
+    glm::vec3 centre[2];
+    for (float translucency : {1.0f, 0.0f}) {
+        SkinFrame f(parse(scene_json(translucent_ball(1.0f, 1.0f, translucency), light)), 256);
+        const ImageData hdr = f.render(camera, 64, 64, 1.0f)[0];
+        centre[translucency > 0.0f ? 0 : 1] =
+            glm::vec3(texel(hdr, 32, 32, 0), texel(hdr, 32, 32, 1), texel(hdr, 32, 32, 2));
+    }
+    MESSAGE("centre radiance with translucency (" << centre[0].r << ", " << centre[0].g << ", " << centre[0].b
+                                                  << "), without (" << centre[1].r << ", " << centre[1].g << ", "
+                                                  << centre[1].b << ")");
+    CHECK(centre[0].r > centre[1].r + 0.01f);
+    CHECK(centre[0].r > 2.0f * centre[0].g);
+    EXPECT_NO_VALIDATION();
+}
