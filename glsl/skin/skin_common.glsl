@@ -46,38 +46,74 @@ float skin_linear_depth(float z)
     return skin.lightOrthographic != 0u ? n + z * (f - n) : n * f / (f - z * (f - n));
 }
 
-// (2r+1)^2 PCF in the used sub-rectangle of the facial shadow map; `thickness` (world units) is
-// how far the point lies behind the first surface the light meets, `entryCos` N.L there.
-float facial_shadow(vec3 worldPos, vec3 N, int r, out float thickness, out float entryCos)
+// Where `worldPos` falls in the used sub-rectangle of the facial maps (target coordinates), and
+// its light-space depth; false outside the light's frustum.
+bool facial_coord(vec3 worldPos, out vec2 coord, out float depth)
 {
-    thickness = 0.0;
-    entryCos = 0.0;
-    if (skin.facialShadowPresent == 0u) return 1.0;
-    vec4 clip = skin.facialViewProj * vec4(worldPos + N * skin.normalOffset, 1.0);
+    vec4 clip = skin.facialViewProj * vec4(worldPos, 1.0);
     vec3 ndc = clip.xyz / clip.w;
     vec2 uv = ndc.xy * 0.5 + 0.5;
-    if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || ndc.z > 1.0) return 1.0;
+    coord = uv * skin.detailScale;
+    depth = ndc.z;
+    return !(any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || ndc.z > 1.0);
+}
+
+// (2r+1)^2 PCF in the used sub-rectangle of the facial shadow map; 1 = lit.
+float facial_shadow(vec3 worldPos, vec3 N, int r)
+{
+    vec2 coord;
+    float depth;
+    if (skin.facialShadowPresent == 0u || !facial_coord(worldPos + N * skin.normalOffset, coord, depth)) return 1.0;
     float texel = 1.0 / float(skin.targetSize);
-    float scale = skin.detailScale;
-    vec2 lo = vec2(0.5 * texel), hi = vec2(scale - 0.5 * texel);
-    vec2 coord = uv * scale;
+    vec2 lo = vec2(0.5 * texel), hi = vec2(skin.detailScale - 0.5 * texel);
     float sum = 0.0;
     for (int y = -r; y <= r; ++y)
         for (int x = -r; x <= r; ++x)
-            sum += texture(facialShadow, vec3(clamp(coord + vec2(x, y) * texel, lo, hi), ndc.z));
-    vec4 plain = skin.facialViewProj * vec4(worldPos, 1.0);
-    float occluder = texture(facialDepth, clamp(coord, lo, hi)).r;
-    thickness = max(0.0, skin_linear_depth(plain.z / plain.w) - skin_linear_depth(occluder));
-    entryCos = texture(facialEntry, clamp(coord, lo, hi)).r;
+            sum += texture(facialShadow, vec3(clamp(coord + vec2(x, y) * texel, lo, hi), depth));
     return sum / float((2 * r + 1) * (2 * r + 1));
+}
+
+// Light through `thicknessMm` of skin: each Gaussian of the profile attenuates as exp(-d^2 / 2v).
+vec3 skin_transmittance(float thicknessMm)
+{
+    vec3 t = vec3(0.0);
+    for (int i = 0; i < SKIN_GAUSSIANS; ++i)
+        t += SKIN_WEIGHTS[i] * exp(-thicknessMm * thicknessMm / (2.0 * SKIN_VARIANCES[i]));
+    return t;
+}
+
+// The share of the key light's irradiance that reaches `worldPos` through the skin: for each of
+// the 2x2 facial-map texels around it, N.L where the light entered times the transmittance of the
+// thickness it crossed (how far the point lies behind the first surface the light meets),
+// weighted bilinearly. Filtering the transmittance, not the depth, keeps the light's silhouettes
+// (where depth jumps) from turning into a stair-stepped line.
+vec3 facial_transmission(vec3 worldPos)
+{
+    vec2 coord;
+    float depth;
+    if (skin.facialShadowPresent == 0u || !facial_coord(worldPos, coord, depth)) return vec3(0.0);
+    float size = float(skin.targetSize);
+    vec2 texelPos = coord * size - 0.5;
+    vec2 base = floor(texelPos), f = texelPos - base;
+    vec2 gatherAt = (base + 1.0) / size;
+    vec4 occluders = textureGather(facialDepth, gatherAt);  // (0,1) (1,1) (1,0) (0,0)
+    vec4 entries = textureGather(facialEntry, gatherAt);
+    vec4 weights = vec4((1.0 - f.x) * f.y, f.x * f.y, f.x * (1.0 - f.y), (1.0 - f.x) * (1.0 - f.y));
+    float here = skin_linear_depth(depth);
+    vec3 sum = vec3(0.0);
+    for (int i = 0; i < 4; ++i) {
+        float thickness = max(0.0, here - skin_linear_depth(occluders[i]));
+        sum += weights[i] * entries[i] * skin_transmittance(thickness * skin.mmPerUnit);
+    }
+    return sum;
 }
 
 // `r` is the PCF radius in texels: the texture-space lighting pass uses 0 (one bilinear compare),
 // since the diffusion blur that follows filters the shadow edge anyway, and it is the most costly
 // part of that pass on lavapipe; the screen-space composite's specular uses 1.
-float skin_key_shadow(vec3 worldPos, vec3 N, int r, out float thickness, out float entryCos)
+float skin_key_shadow(vec3 worldPos, vec3 N, int r)
 {
-    return min(facial_shadow(worldPos, N, r, thickness, entryCos), shadow_pcf(worldPos, N, r));
+    return min(facial_shadow(worldPos, N, r), shadow_pcf(worldPos, N, r));
 }
 
 // The material's normal map (if any), then the displacement maps through glsl/bump/bump.glsl.

@@ -44,8 +44,8 @@ void main()
     for (int i = 0; i < int(frame.lightCount); ++i) {
         vec3 L, radiance;
         light_at(i, worldPos, L, radiance);
-        float shadow = 1.0, thickness, entryCos;
-        if (frame.lights[i].isKey != 0u) shadow = skin_key_shadow(worldPos, Ng, 1, thickness, entryCos);
+        float shadow = 1.0;
+        if (frame.lights[i].isKey != 0u) shadow = skin_key_shadow(worldPos, Ng, 1);
         color += radiance * shadow * skin_specular(N, L, V, m, rhoS);
     }
     color += environment_radiance(reflect(-V, N), m) * rhoS * skin_rhod(NdotV, m);

@@ -12,14 +12,6 @@ layout(location = 3) in vec4 worldTangent;
 layout(location = 0) out vec4 outIrradiance;
 layout(location = 1) out vec2 outStretch;
 
-// Light through a slab of `thicknessMm`: each Gaussian of the profile attenuates as exp(-d^2 / 2v).
-vec3 transmittance(float thicknessMm)
-{
-    vec3 t = vec3(0.0);
-    for (int i = 0; i < SKIN_GAUSSIANS; ++i) t += SKIN_WEIGHTS[i] * exp(-thicknessMm * thicknessMm / (2.0 * SKIN_VARIANCES[i]));
-    return t;
-}
-
 void main()
 {
     // One texel is 1 / texels of UV, so |dP/dx| * texels is the world length of one UV unit.
@@ -37,13 +29,16 @@ void main()
         vec3 L, radiance;
         light_at(i, worldPos, L, radiance);
         float NdotL = max(dot(N, L), 0.0);
-        float shadow = 1.0, thickness = 0.0, entryCos = 0.0;
+        float shadow = 1.0;
         if (frame.lights[i].isKey != 0u) {
-            shadow = skin_key_shadow(worldPos, Ng, 0, thickness, entryCos);
+            shadow = skin_key_shadow(worldPos, Ng, 0);
             // Light that entered where the key light meets the surface first (with that point's
-            // N.L), attenuated by the thickness it crossed to reach this shadowed point.
-            float back = entryCos * (1.0 - shadow) * skin.translucency;
-            if (back > 0.0) E += radiance * back * transmittance(thickness * skin.mmPerUnit);
+            // N.L), attenuated by the thickness it crossed to reach this shadowed point. Only a
+            // surface facing away from the light is reached from inside: one facing it lies in a
+            // cast shadow (the neck under the chin), and the depth difference there spans air.
+            float awayFromLight = smoothstep(0.0, 0.1, -dot(Ng, L));
+            float back = awayFromLight * (1.0 - shadow) * skin.translucency;
+            if (back > 0.0) E += radiance * back * facial_transmission(worldPos);
         }
         E += radiance * NdotL * shadow * (1.0 - rhoS * skin_rhod(NdotL, m));
     }

@@ -64,15 +64,15 @@ struct SkinShadowPush {
 
 // Push constants of glsl/skin/skin_blur.frag, one direction of one blur step.
 struct SkinBlurPush {
-    vec4 tapWeights;   // taps 0, +-1, +-2, +-3
-    float directionU;  // (1, 0): along u, (0, 1): along v
+    vec4 tapWeights;        // the 7-tap kernel: taps 0, +-1, +-2, +-3
+    float kernelVariance;   // its variance in tap^2 (sum w k^2 / sum w)
+    float kernelWeightSum;  // w0 + 2 (w1 + w2 + w3)
+    float directionU;       // (1, 0): along u, (0, 1): along v
     float directionV;
-    float sigmaWorld;   // the step's sigma in world units, times the kernel's spacing correction
+    float sigmaWorld;   // the step's sigma in world units
     float detailScale;  // used texels / target size
     float invSize;      // 1 / target size
     float pad0;
-    float pad1;
-    float pad2;
 };
 
 GPU_SHARED_END

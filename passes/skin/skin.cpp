@@ -16,7 +16,10 @@ SkinTechnique::SkinTechnique(const TechniqueSetup& setup)
     : scene_(setup.scene), objects_(setup.scene.objects_of("skin")), size_(kSkinTextureSize)
 {
     const std::string file = setup.scene.scene().file.string();
-    for (const GpuObject* object : objects_) params_.push_back(read_skin_params(ParamReader(file, *object->object)));
+    for (const GpuObject* object : objects_) {
+        params_.push_back(read_skin_params(ParamReader(file, *object->object)));
+        densestStretch_.push_back(densest_stretch(*object->object));
+    }
     bump_ = std::make_unique<BumpSets>(setup.context, setup.scene, objects_, kSkinDefaultBumpHeight);
     beckmann_ = upload_texture(setup.context, beckmann_table(), VK_FORMAT_R32_SFLOAT, false);
     rhod_ = upload_texture(setup.context, rhod_table(), VK_FORMAT_R32_SFLOAT, false);
@@ -76,8 +79,8 @@ void SkinTechnique::declare(FrameGraph& graph, const FrameView& frame)
         const SkinLightingPass::Output lit = lighting_->add(graph, frame, object, s.name, s.facial, push, size_);
         s.irradiance = lit.irradiance;
         s.stretch = lit.stretch;
-        const SkinBlurPass::Chain chain =
-            blur_->add(graph, lit.irradiance, lit.stretch, s.name, params_[i].mmPerUnit, size_, texels, kernel_);
+        const SkinBlurPass::Chain chain = blur_->add(graph, lit.irradiance, lit.stretch, s.name, params_[i].mmPerUnit,
+                                                     densestStretch_[i], size_, texels, kernel_);
         s.temp = chain.temp;
         s.blurs = chain.blurs;
         composite_->add(graph, frame, object, s.name, s.facial, s.blurs, push);

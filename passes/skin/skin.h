@@ -68,7 +68,8 @@ private:
 
     const GpuScene& scene_;
     std::vector<const GpuObject*> objects_;
-    std::vector<SkinParams> params_;  // per skin object, validated once
+    std::vector<SkinParams> params_;     // per skin object, validated once
+    std::vector<float> densestStretch_;  // per skin object (SkinBlurPass)
     std::unique_ptr<BumpSets> bump_;
     Image beckmann_, rhod_;
     std::unique_ptr<SkinShared> shared_;

@@ -1,5 +1,6 @@
 #include "skin_blur_pass.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace medusa {
@@ -43,8 +44,8 @@ SkinBlurPass::SkinBlurPass(Context& context, FrameGraph& graph, const GpuScene& 
 }
 
 SkinBlurPass::Chain SkinBlurPass::add(FrameGraph& graph, ImageRef irradiance, ImageRef stretch,
-                                      const std::string& surface, float mmPerUnit, uint32_t size, uint32_t texels,
-                                      KernelKind kind)
+                                      const std::string& surface, float mmPerUnit, float densestStretch, uint32_t size,
+                                      uint32_t texels, KernelKind kind)
 {
     ImageDesc desc;
     desc.format = kHdrFormat;
@@ -52,15 +53,25 @@ SkinBlurPass::Chain SkinBlurPass::add(FrameGraph& graph, ImageRef irradiance, Im
     const BlurKernel kernel = blur_kernel(kind);
     glsl::SkinBlurPush push{};
     push.tapWeights = glm::vec4(kernel.weights[0], kernel.weights[1], kernel.weights[2], kernel.weights[3]);
+    push.kernelVariance = kernel_variance(kernel.weights);
+    push.kernelWeightSum = kernel.weights[0] + 2.0f * (kernel.weights[1] + kernel.weights[2] + kernel.weights[3]);
     push.detailScale = float(texels) / float(size);
     push.invSize = 1.0f / float(size);
     Chain chain;
     chain.temp = graph.create("skin/temp/" + surface, desc);
+    // Blur 1 at the densest texels, in texels^2: below kSubTexelVariance it is the irradiance.
+    const float texelsPerMm = densestStretch * float(texels) / mmPerUnit;
+    const bool skipFirst = densestStretch > 0.0f && kSkinVariances[0] * texelsPerMm * texelsPerMm < kSubTexelVariance;
     ImageRef source = irradiance;
+    float realized = 0.0f;  // the variance (mm^2) of `source`
     for (int i = 0; i < SKIN_GAUSSIANS; ++i) {
+        if (i == 0 && skipFirst) {
+            chain.blurs[0] = irradiance;
+            continue;
+        }
         const std::string step = std::to_string(i + 1);
         chain.blurs[i] = graph.create("skin/blur" + step + "/" + surface, desc);
-        push.sigmaWorld = std::sqrt(skin_step_variance(i)) / mmPerUnit * kernel.spacingScale;
+        push.sigmaWorld = std::sqrt(kSkinVariances[i] - realized) / mmPerUnit;
         push.directionU = 1.0f;
         push.directionV = 0.0f;
         add_direction(graph, "skin-blur" + step + "-h/" + surface, source, stretch, chain.temp, push, texels);
@@ -68,8 +79,38 @@ SkinBlurPass::Chain SkinBlurPass::add(FrameGraph& graph, ImageRef irradiance, Im
         push.directionV = 1.0f;
         add_direction(graph, "skin-blur" + step + "-v/" + surface, chain.temp, stretch, chain.blurs[i], push, texels);
         source = chain.blurs[i];
+        realized = kSkinVariances[i];
     }
     return chain;
+}
+
+float densest_stretch(const Object& object)
+{
+    const MeshData& mesh = *object.mesh;
+    const glm::mat3 model(object.transform);
+    std::vector<std::pair<float, float>> stretchAndArea;
+    double totalArea = 0.0;
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const Vertex& a = mesh.vertices[mesh.indices[t]];
+        const Vertex& b = mesh.vertices[mesh.indices[t + 1]];
+        const Vertex& c = mesh.vertices[mesh.indices[t + 2]];
+        const glm::vec3 e1 = model * (b.position - a.position), e2 = model * (c.position - a.position);
+        const glm::vec2 d1 = b.uv - a.uv, d2 = c.uv - a.uv;
+        const float det = d1.x * d2.y - d2.x * d1.y;
+        const float area = glm::length(glm::cross(e1, e2));
+        if (std::abs(det) < 1e-20f || area <= 0.0f) continue;
+        const glm::vec3 dPdu = (e1 * d2.y - e2 * d1.y) / det, dPdv = (e2 * d1.x - e1 * d2.x) / det;
+        stretchAndArea.push_back({1.0f / std::min(glm::length(dPdu), glm::length(dPdv)), area});
+        totalArea += area;
+    }
+    if (stretchAndArea.empty()) return 0.0f;
+    std::sort(stretchAndArea.begin(), stretchAndArea.end());
+    double below = 0.0;
+    for (const auto& [stretch, area] : stretchAndArea) {
+        below += area;
+        if (below >= 0.99 * totalArea) return stretch;
+    }
+    return stretchAndArea.back().first;
 }
 
 void SkinBlurPass::add_direction(FrameGraph& graph, const std::string& name, ImageRef source, ImageRef stretch,

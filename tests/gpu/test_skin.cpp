@@ -112,9 +112,10 @@ Spread spread(const ImageData& image, int texels)
     return {std::sqrt(vx / sum), std::sqrt(vy / sum)};
 }
 
-// Runs the blur chain on an injected irradiance with a uniform stretch; returns the six blurs.
-std::vector<ImageData> blur_chain(GpuScene& scene, uint32_t size, uint32_t texels, float stretch, KernelKind kind,
-                                  const std::vector<RectFill>& inject)
+// Runs the blur chain on an injected irradiance with a uniform stretch (UV units per world unit
+// along u and v) and mmPerUnit 1; returns the six blurs.
+std::vector<ImageData> blur_chain(GpuScene& scene, uint32_t size, uint32_t texels, glm::vec2 stretch, KernelKind kind,
+                                  const std::vector<RectFill>& inject, float densestStretch = 0.0f)
 {
     FrameGraph graph(gpu());
     SkinBlurPass blur(gpu(), graph, scene);
@@ -125,8 +126,9 @@ std::vector<ImageData> blur_chain(GpuScene& scene, uint32_t size, uint32_t texel
         d.format = VK_FORMAT_R16G16_SFLOAT;
         const ImageRef stretchMap = g.create("skin/stretch/test", d);
         g.add_pass("inject").color(irradiance, LoadOp::Clear, glm::vec4(0.0f)).record(inject, record_fills);
-        g.add_pass("stretch").color(stretchMap, LoadOp::Clear, glm::vec4(stretch, stretch, 0.0f, 0.0f));
-        const SkinBlurPass::Chain chain = blur.add(g, irradiance, stretchMap, "test", 1.0f, size, texels, kind);
+        g.add_pass("stretch").color(stretchMap, LoadOp::Clear, glm::vec4(stretch, 0.0f, 0.0f));
+        const SkinBlurPass::Chain chain =
+            blur.add(g, irradiance, stretchMap, "test", 1.0f, densestStretch, size, texels, kind);
         return std::vector<ImageRef>(chain.blurs.begin(), chain.blurs.end());
     });
 }
@@ -146,7 +148,7 @@ TEST_CASE("skin: the blur chain reproduces the profile's variances (point spread
     for (KernelKind kind : {KernelKind::ExactGaussian, KernelKind::Reference7Tap})
         for (uint32_t texels : {kSize, kSize / 2}) {
             const int c = int(texels / 2);
-            const auto blurs = blur_chain(scene, kSize, texels, stretch, kind,
+            const auto blurs = blur_chain(scene, kSize, texels, glm::vec2(stretch), kind,
                                           {{{0, 0, int(texels), int(texels)}, glm::vec4(0, 0, 0, 1)},
                                            {{c, c, 1, 1}, glm::vec4(1000.0f, 1000.0f, 1000.0f, 1.0f)}});
             const double texelsPerMm = stretch * texels;
@@ -162,13 +164,52 @@ TEST_CASE("skin: the blur chain reproduces the profile's variances (point spread
     EXPECT_NO_VALIDATION();
 }
 
+// Variance (texels^2) of channel 0 along x and y, from the second moments of the marginals.
+glm::dvec2 variance(const ImageData& image, int texels)
+{
+    const Spread s = spread(image, texels);
+    return glm::dvec2(s.x * s.x, s.y * s.y);
+}
+
+TEST_CASE("skin: each blur step adds the profile's variance at 0.1, 0.5 and 2 mm texels, along u and v")
+{
+    // A point of irradiance blurred on a patch whose texels are `texelMm` along u and twice that
+    // along v at scale 1 (a 2:1 stretch), and 4 times larger at scale 0.25. Each step must add
+    // v_i - v_(i-1) within 5% or 0.05 texel^2, whichever is larger (sub-texel steps included).
+    Scene s = parse(scene_json(std::string(kPlaneSkin) + "}", ""));
+    GpuScene scene(gpu(), s);
+    constexpr uint32_t kSize = 512;
+    for (float texelMm : {0.1f, 0.5f, 2.0f})
+        for (uint32_t texels : {kSize, kSize / 4}) {
+            const glm::vec2 stretch = glm::vec2(1.0f, 0.5f) / (texelMm * float(kSize));  // UV per mm
+            const int c = int(texels / 2);
+            const auto blurs = blur_chain(scene, kSize, texels, stretch, KernelKind::ExactGaussian,
+                                          {{{0, 0, int(texels), int(texels)}, glm::vec4(0, 0, 0, 1)},
+                                           {{c, c, 1, 1}, glm::vec4(1000.0f, 1000.0f, 1000.0f, 1.0f)}},
+                                          std::max(stretch.x, stretch.y));
+            const glm::dvec2 texelsPerMm = glm::dvec2(stretch) * double(texels);
+            glm::dvec2 before(0.0);
+            for (int i = 0; i < 6; ++i) {
+                const glm::dvec2 now = variance(blurs[i], int(texels));
+                const glm::dvec2 added = now - before;
+                const glm::dvec2 want = double(skin_step_variance(i)) * texelsPerMm * texelsPerMm;
+                INFO("texel " << texelMm << " mm, texels " << texels << ", blur " << i + 1 << ": added " << added.x
+                              << " / " << added.y << " texel^2, profile " << want.x << " / " << want.y);
+                CHECK(std::abs(added.x - want.x) <= std::max(0.05 * want.x, 0.05));
+                CHECK(std::abs(added.y - want.y) <= std::max(0.05 * want.y, 0.05));
+                before = now;
+            }
+        }
+    EXPECT_NO_VALIDATION();
+}
+
 TEST_CASE("skin: a uniform irradiance stays uniform inside a chart; without the mask the edge darkens")
 {
     Scene s = parse(scene_json(std::string(kPlaneSkin) + "}", ""));
     GpuScene scene(gpu(), s);
     constexpr uint32_t kSize = 256;
     // The chart: covered, irradiance 1.
-    const auto blurs = blur_chain(scene, kSize, kSize, 10.0f / 256.0f, KernelKind::ExactGaussian,
+    const auto blurs = blur_chain(scene, kSize, kSize, glm::vec2(10.0f / 256.0f), KernelKind::ExactGaussian,
                                   {{{0, 32, 128, 192}, glm::vec4(1.0f)}});
     double worstMasked = 0.0, edgePlain = 1.0;
     for (int y = 32; y < 224; ++y)
@@ -404,7 +445,7 @@ TEST_CASE("skin: translucency adds no light along the terminator of a head-sized
     for (int x = 0; x < 64; ++x) added = std::max(added, with[size_t(x)] - without[size_t(x)]);  // the shadowed half
     MESSAGE("largest light translucency adds on the shadowed half: " << added << " against " << lit << " lit");
     CHECK(lit > 0.1f);
-    CHECK(added < 0.01f * lit);  // 0.19% here; 2.1% when N.L was taken at the exit point
+    CHECK(added < 0.01f * lit);  // 0 here; 2.1% when N.L was taken at the exit point
     EXPECT_NO_VALIDATION();
 }
 
