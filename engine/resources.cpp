@@ -205,6 +205,12 @@ std::vector<uint8_t> encode_pixels(const ImageData& image, VkFormat format)
                 std::memcpy(&out[i * 8 + c * 2], &h, 2);
             }
             break;
+        case VK_FORMAT_R16G16_SFLOAT:
+            for (int c = 0; c < 2; ++c) {
+                const uint16_t h = glm::packHalf1x16(channel(i, c));
+                std::memcpy(&out[i * 4 + c * 2], &h, 2);
+            }
+            break;
         default: throw std::logic_error("upload_texture: unsupported format");
         }
     }

@@ -21,7 +21,7 @@
 #include "bump/bump_shared.h"
 
 layout(set = BUMP_SET, binding = BUMP_BINDING_UNIFORMS) uniform BumpBlock { BumpUniforms bump; };
-layout(set = BUMP_SET, binding = BUMP_BINDING_NORMAL0) uniform sampler2D bumpNormal0;
+layout(set = BUMP_SET, binding = BUMP_BINDING_NORMAL0) uniform sampler2D bumpNormal0;  // slope maps
 layout(set = BUMP_SET, binding = BUMP_BINDING_NORMAL1) uniform sampler2D bumpNormal1;
 
 // h(uv + dFdx(uv)) - h(uv) and h(uv + dFdy(uv)) - h(uv): the talk's three taps, all at the
@@ -48,6 +48,19 @@ vec3 bump_screen_space(vec2 duvdx, vec2 duvdy, vec2 dH, vec2 uvWorld, vec3 N, ve
     return normalize(n.x * T - n.y * B + n.z * N);
 }
 
+// The world length of one UV unit along u and along v at this pixel: dP/du and dP/dv from the
+// screen derivatives of the position and of the UVs (inverting their 2x2 Jacobian). The mesh's
+// parametrization stretches differently over its parts; one scale per object would bump some
+// parts more than others. The object's mean where the UVs do not vary across the pixel.
+vec2 bump_local_uv_world(vec3 dPdx, vec3 dPdy, vec2 duvdx, vec2 duvdy)
+{
+    float det = duvdx.x * duvdy.y - duvdy.x * duvdx.y;
+    if (det == 0.0) return vec2(bump.uvWorldU, bump.uvWorldV);
+    vec3 dPdu = (dPdx * duvdy.y - dPdy * duvdx.y) / det;
+    vec3 dPdv = (dPdy * duvdx.x - dPdx * duvdy.x) / det;
+    return vec2(length(dPdu), length(dPdv));
+}
+
 // Mikkelsen 2010: tangent-free, from screen derivatives of position and of the world height.
 vec3 bump_surface_gradient(vec3 dPdx, vec3 dPdy, vec2 dH, vec3 N)
 {
@@ -58,17 +71,18 @@ vec3 bump_surface_gradient(vec3 dPdx, vec3 dPdy, vec2 dH, vec3 N)
     return normalize(abs(det) * N - sign(det) * (dH.x * R1 + dH.y * R2));
 }
 
-// Tangent-space slope (n.xy / n.z of a normal map, summed over maps) to a world normal.
+// Tangent-space world slope (n.xy / n.z of a normal map, summed over maps) to a world normal.
 vec3 bump_normal_map(vec2 slope, vec3 N, vec3 T, vec3 B)
 {
     return normalize(slope.x * T + slope.y * B + N);
 }
 
-vec2 bump_normal_slope(sampler2D normalMap, vec2 uv)
+// The slope map's tangent-space slopes per UV unit (passes/bump/bump_sets.cpp). A texel's u slope
+// belongs half a texel further along u, its v slope half a texel along v: two taps, shifted back.
+vec2 bump_normal_slope(sampler2D slopeMap, vec2 uv)
 {
-    // Encoded as (128 + 127 n) / 255 (passes/bump/bump_sets.cpp) so that 0 is exact.
-    vec3 n = (texture(normalMap, uv).xyz * 255.0 - 128.0) / 127.0;
-    return n.xy / max(n.z, 0.05);
+    vec2 half_texel = 0.5 / vec2(textureSize(slopeMap, 0));
+    return vec2(texture(slopeMap, uv - vec2(half_texel.x, 0.0)).r, texture(slopeMap, uv - vec2(0.0, half_texel.y)).g);
 }
 
 vec3 bumped_normal(uint form, vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 worldTangent)
@@ -78,12 +92,15 @@ vec3 bumped_normal(uint form, vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 wor
     vec3 B = cross(N, T) * worldTangent.w;
     uint count = bump.mapCount;
     if (count == 0u) return N;
+    vec2 duvdx = dFdx(uv), duvdy = dFdy(uv);
+    vec3 dPdx = dFdx(worldPos), dPdy = dFdy(worldPos);
+    vec2 uvWorld = bump_local_uv_world(dPdx, dPdy, duvdx, duvdy);
     if (form == BUMP_NORMAL_MAP) {
+        // Slopes per UV unit, to world slopes with this pixel's UV-to-world scale.
         vec2 slope = bump_normal_slope(bumpNormal0, uv);
         if (count > 1u) slope += bump_normal_slope(bumpNormal1, uv);
-        return bump_normal_map(slope, N, T, B);
+        return bump_normal_map(slope / uvWorld, N, T, B);
     }
-    vec2 duvdx = dFdx(uv), duvdy = dFdy(uv);
 #ifdef BUMP_ISOTROPIC_FOOTPRINT
     vec2 dH = bump.height0 * bump_height_differences(displacement0Trilinear, uv, duvdx, duvdy);
     if (count > 1u) dH += bump.height1 * bump_height_differences(displacement1Trilinear, uv, duvdx, duvdy);
@@ -91,8 +108,8 @@ vec3 bumped_normal(uint form, vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 wor
     vec2 dH = bump.height0 * bump_height_differences(displacement0, uv, duvdx, duvdy);
     if (count > 1u) dH += bump.height1 * bump_height_differences(displacement1, uv, duvdx, duvdy);
 #endif
-    if (form == BUMP_SURFACE_GRADIENT) return bump_surface_gradient(dFdx(worldPos), dFdy(worldPos), dH, N);
-    return bump_screen_space(duvdx, duvdy, dH, vec2(bump.uvWorldU, bump.uvWorldV), N, T, B);
+    if (form == BUMP_SURFACE_GRADIENT) return bump_surface_gradient(dPdx, dPdy, dH, N);
+    return bump_screen_space(duvdx, duvdy, dH, uvWorld, N, T, B);
 }
 
 #endif

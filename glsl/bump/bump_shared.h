@@ -18,7 +18,7 @@
 #define BUMP_SET 2
 #endif
 #define BUMP_BINDING_UNIFORMS 0
-#define BUMP_BINDING_NORMAL0 1  // normal map derived from displacement0
+#define BUMP_BINDING_NORMAL0 1  // slope (two-channel normal) map derived from displacement0
 #define BUMP_BINDING_NORMAL1 2
 
 GPU_SHARED_BEGIN

@@ -11,12 +11,13 @@ namespace medusa {
 
 namespace {
 
-ImageData flat_normal()
+ImageData flat_slopes()
 {
     ImageData image;
-    image.name = "flat-normal";
+    image.name = "flat-slopes";
     image.width = image.height = 1;
-    image.pixels = {128.0f / 255.0f, 128.0f / 255.0f, 1.0f, 1.0f};
+    image.channels = 2;
+    image.pixels = {0.0f, 0.0f};
     return image;
 }
 
@@ -32,26 +33,26 @@ VkDeviceSize mip_chain_texels(const ImageData& image)
 
 }  // namespace
 
-ImageData normal_from_height(const ImageData& height, glm::vec2 uvHeight)
+ImageData slope_map_from_height(const ImageData& height, float heightWorld)
 {
     ImageData out;
-    out.name = height.name + " (normal map)";
+    out.name = height.name + " (slope map)";
     out.width = height.width;
     out.height = height.height;
-    out.channels = 4;
-    out.pixels.resize(size_t(out.width) * out.height * 4);
+    out.channels = 2;
+    out.pixels.resize(size_t(out.width) * out.height * 2);
     const int w = height.width, h = height.height, c = height.channels;
     auto at = [&](int x, int y) { return height.pixels[(size_t((y + h) % h) * w + size_t((x + w) % w)) * c]; };
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
-            // Central differences per UV unit (the map tiles, as the repeat sampler does).
-            const float du = (at(x + 1, y) - at(x - 1, y)) * 0.5f * float(w);
-            const float dv = (at(x, y + 1) - at(x, y - 1)) * 0.5f * float(h);
-            const glm::vec3 n = glm::normalize(glm::vec3(-uvHeight.x * du, uvHeight.y * dv, 1.0f));
-            float* p = &out.pixels[(size_t(y) * w + x) * 4];
-            // 128 + 127 n: a flat normal encodes exactly (0.5 + 0.5 n would give 0.5 -> 128/255).
-            for (int i = 0; i < 3; ++i) p[i] = (128.0f + 127.0f * n[i]) / 255.0f;
-            p[3] = 1.0f;
+            // Forward differences per UV unit (the map tiles, as the repeat sampler does): the
+            // slope of the bilinear height between this texel and the next, which lies half a
+            // texel along u (for the first channel) or v (the second) from this texel's centre.
+            const float du = (at(x + 1, y) - at(x, y)) * float(w);
+            const float dv = (at(x, y + 1) - at(x, y)) * float(h);
+            float* p = &out.pixels[(size_t(y) * w + x) * 2];
+            p[0] = -heightWorld * du;
+            p[1] = heightWorld * dv;
         }
     return out;
 }
@@ -118,9 +119,9 @@ BumpSets::BumpSets(Context& context, const GpuScene& scene, const std::vector<co
     const VkDeviceSize alignment = context.properties().limits.minUniformBufferOffsetAlignment;
     const VkDeviceSize stride = (sizeof(BumpUniforms) + alignment - 1) / alignment * alignment;
     uniformBuffer_ = Buffer(context, sets * stride, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
-    flatNormal_ = upload_texture(context, flat_normal(), VK_FORMAT_R8G8B8A8_UNORM, false);
+    flatSlopes_ = upload_texture(context, flat_slopes(), VK_FORMAT_R16G16_SFLOAT, false);
 
-    std::map<std::tuple<const ImageData*, float, float>, const Image*> cache;
+    std::map<std::pair<const ImageData*, float>, const Image*> cache;
     std::set<const ImageData*> heightsSeen;
     const VkSampler aniso = scene.sampler(SamplerKind::TrilinearAnisoRepeat);
     const std::string file = scene.scene().file.string();
@@ -128,27 +129,27 @@ BumpSets::BumpSets(Context& context, const GpuScene& scene, const std::vector<co
         const GpuObject& object = *objects[i];
         const BumpUniforms u = read_bump_params(ParamReader(file, *object.object), defaultHeight);
         const auto& maps = object.object->material.displacementTextures;
-        const Image* normals[2] = {&flatNormal_, &flatNormal_};
+        const Image* slopes[2] = {&flatSlopes_, &flatSlopes_};
         for (size_t m = 0; m < std::min<size_t>(maps.size(), 2); ++m) {
             const ImageData& height = *maps[m];
             if (heightsSeen.insert(&height).second) heightBytes_ += 2 * mip_chain_texels(height);
-            const glm::vec2 uvHeight = glm::vec2(m == 0 ? u.height0 : u.height1) / glm::vec2(u.uvWorldU, u.uvWorldV);
-            const Image*& cached = cache[{&height, uvHeight.x, uvHeight.y}];
+            const float heightWorld = m == 0 ? u.height0 : u.height1;
+            const Image*& cached = cache[{&height, heightWorld}];
             if (!cached) {
-                normalMaps_.push_back(std::make_unique<Image>(
-                    upload_texture(context, normal_from_height(height, uvHeight), VK_FORMAT_R8G8B8A8_UNORM, true)));
+                slopeMaps_.push_back(std::make_unique<Image>(upload_texture(
+                    context, slope_map_from_height(height, heightWorld), VK_FORMAT_R16G16_SFLOAT, true)));
                 normalBytes_ += 4 * mip_chain_texels(height);
-                cached = normalMaps_.back().get();
+                cached = slopeMaps_.back().get();
             }
-            normals[m] = cached;
+            slopes[m] = cached;
         }
         const VkDeviceSize offset = i * stride;
         uniformBuffer_.write(&u, sizeof u, offset);
         const VkDescriptorSet set = allocate_descriptor_set(context.device(), pool_, layout_);
         DescriptorWriter(set)
             .buffer(BUMP_BINDING_UNIFORMS, uniformBuffer_.get(), offset, sizeof(BumpUniforms))
-            .image(BUMP_BINDING_NORMAL0, normals[0]->view(), aniso)
-            .image(BUMP_BINDING_NORMAL1, normals[1]->view(), aniso)
+            .image(BUMP_BINDING_NORMAL0, slopes[0]->view(), aniso)
+            .image(BUMP_BINDING_NORMAL1, slopes[1]->view(), aniso)
             .update(context.device());
         sets_[&object] = set;
         uniforms_[&object] = u;

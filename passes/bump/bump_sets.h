@@ -1,9 +1,10 @@
 // Bump-mapping inputs shared by every pass that includes glsl/bump/bump.glsl:
-//  - normal_from_height(): the classic tangent-space normal map derived on the CPU from a height map,
-//    so that the normal-map form can be compared with the two height-based forms in one run;
+//  - slope_map_from_height(): the tangent-space normal map derived on the CPU from a height map,
+//    stored as its slopes, so that the normal-map form can be compared with the two height-based
+//    forms in one run;
 //  - BumpSets: descriptor set BUMP_SET (2 by default) of glsl/bump/bump.glsl for each object with
-//    displacement maps: the bump uniforms (world displacement per map, world size of one UV unit)
-//    and the derived normal maps.
+//    displacement maps: the bump uniforms (world displacement per map, mean world size of one UV
+//    unit) and the derived slope maps.
 // Material keys (read by read_bump_params, through the technique's ParamReader):
 //   "bumpHeight": world displacement of a height of 1, a number or one number per displacement map;
 //   "uvScale":    world size of one UV unit, a number or [u, v]; default: measured on the mesh.
@@ -22,11 +23,14 @@
 
 namespace medusa {
 
-// Tangent-space normal map (RGBA, (128 + 127 n) / 255 so that a flat normal is exact) of `height`
-// (one channel, tiling) displaced by
-// `uvHeight` UV units per unit height along u and v: n = normalize(-k.x dh/du, +k.y dh/dv, 1) in the
-// glTF frame (T along +u, B along -v).
-ImageData normal_from_height(const ImageData& height, glm::vec2 uvHeight);
+// The tangent-space normal map of `height` (one channel, tiling) displaced by `heightWorld` world
+// units per unit height, as its slopes per UV unit: (-k dh/du, +k dh/dv) with k = heightWorld, in
+// the glTF frame (T along +u, B along -v), two channels (uploaded as RG16F). Each slope is the
+// forward difference to the next texel, so it belongs half a texel further along its axis (the
+// shader samples it there). The normal at a pixel is
+// normalize(s.x / |dP/du| T + s.y / |dP/dv| B + N) with that pixel's UV-to-world scale: a
+// two-channel normal map that filters linearly and needs no per-object scale.
+ImageData slope_map_from_height(const ImageData& height, float heightWorld);
 
 using BumpUniforms = glsl::BumpUniforms;
 static_assert(sizeof(BumpUniforms) == 32, "glsl/bump/bump_shared.h: BumpUniforms layout");
@@ -49,7 +53,7 @@ public:
     VkDescriptorSet set(const GpuObject& object) const { return sets_.at(&object); }
     const BumpUniforms& uniforms(const GpuObject& object) const { return uniforms_.at(&object); }
     // Storage of the maps each form reads, mips included: R16 heights (2 B/texel) and the
-    // derived RGBA8 normal maps (4 B/texel).
+    // derived RG16F slope maps (4 B/texel, as an RGBA8 normal map).
     VkDeviceSize height_bytes() const { return heightBytes_; }
     VkDeviceSize normal_map_bytes() const { return normalBytes_; }
 
@@ -58,8 +62,8 @@ private:
     DescriptorSetLayoutHandle layout_;
     DescriptorPoolHandle pool_;
     Buffer uniformBuffer_;
-    std::vector<std::unique_ptr<Image>> normalMaps_;
-    Image flatNormal_;
+    std::vector<std::unique_ptr<Image>> slopeMaps_;
+    Image flatSlopes_;
     std::map<const GpuObject*, VkDescriptorSet> sets_;
     std::map<const GpuObject*, BumpUniforms> uniforms_;
     VkDeviceSize heightBytes_ = 0, normalBytes_ = 0;

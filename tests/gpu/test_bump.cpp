@@ -13,6 +13,7 @@
 #include "harness.h"
 #include "passes/bump/bump_probe.h"
 #include "passes/registry.h"
+#include "passes/skin/skin_profile.h"
 
 using namespace medusa;
 using namespace medusa::test;
@@ -123,8 +124,7 @@ TEST_CASE("bump: a linear ramp gives normalize(-s/L, 0, 1)")
     const glm::vec3 expected = glm::normalize(glm::vec3(-s, 0.0f, 1.0f));
     for (BumpForm form : kForms) {
         CAPTURE(form_name(form));
-        // The 8-bit normal map quantizes each component to 1/127: 0.5 degree there.
-        const double tolerance = form == BumpForm::NormalMap ? 0.5 : 0.1;
+        const double tolerance = 0.1;
         const double angle = max_angle(probe(scene, form, 64), expected, 4);
         MESSAGE(form_name(form), ": max angle ", angle, " degrees");
         CHECK(angle < tolerance);
@@ -142,7 +142,7 @@ TEST_CASE("bump: two displacement maps add (ramps along u and v)")
     const glm::vec3 expected = glm::normalize(glm::vec3(-s0, s1, 1.0f));
     for (BumpForm form : kForms) {
         CAPTURE(form_name(form));
-        CHECK(max_angle(probe(scene, form, 64), expected, 4) < (form == BumpForm::NormalMap ? 0.5 : 0.1));
+        CHECK(max_angle(probe(scene, form, 64), expected, 4) < 0.1);
     }
     EXPECT_NO_VALIDATION();
 }
@@ -157,7 +157,7 @@ TEST_CASE("bump: a mirrored UV island is not inverted")
         CAPTURE(form_name(form));
         const ImageData n = probe(scene, form, 64);
         CHECK(normal_at(n, 32, 32).z > 0.9f);
-        CHECK(max_angle(n, expected, 4) < (form == BumpForm::NormalMap ? 0.5 : 0.1));
+        CHECK(max_angle(n, expected, 4) < 0.1);
     }
     EXPECT_NO_VALIDATION();
 }
@@ -241,5 +241,80 @@ TEST_CASE("bump: the three forms shade the boa demo alike")
     }
     for (size_t f = 1; f < means.size(); ++f)
         for (int c = 0; c < 3; ++c) CHECK(means[f][c] == doctest::Approx(means[0][c]).epsilon(0.03));
+    EXPECT_NO_VALIDATION();
+}
+
+namespace {
+
+// Mean angle (degrees) between `bumped` and `plain` normals over the covered pixels of the
+// central window (a quarter of the frame each way).
+double mean_bump_angle(const ImageData& bumped, const ImageData& plain)
+{
+    double sum = 0.0;
+    int count = 0;
+    for (int y = bumped.height * 3 / 8; y < bumped.height * 5 / 8; ++y)
+        for (int x = bumped.width * 3 / 8; x < bumped.width * 5 / 8; ++x) {
+            if (texel(plain, x, y, 3) < 0.5f) continue;  // not covered
+            sum += angle_degrees(normal_at(bumped, x, y), normal_at(plain, x, y));
+            ++count;
+        }
+    return count ? sum / count : 0.0;
+}
+
+// The probe's normals of `scene` seen by `camera` (perspective, 96x96), with the skin's default
+// bump height.
+ImageData probe_view(const Scene& scene, BumpForm form, const Camera& camera)
+{
+    GpuScene gpuScene(gpu(), scene);
+    FrameGraph graph(gpu());
+    BumpProbePass pass(gpu(), graph, gpuScene, kSkinDefaultBumpHeight);
+    gpuScene.write_frame(make_frame_uniforms(gpuScene, camera, 96, 96));
+    return run_frame(graph, [&](FrameGraph& g) { return std::vector<ImageRef>{pass.add(g, form, 96, 96)}; })[0];
+}
+
+Camera look(glm::vec3 position, glm::vec3 target, float fov)
+{
+    Camera camera;
+    camera.position = position;
+    camera.target = target;
+    camera.fovYDegrees = fov;
+    return camera;
+}
+
+}  // namespace
+
+TEST_CASE("bump: the three forms bump the bust's face, crown and shoulders alike")
+{
+    // The bust's UV chart stretches differently over its parts (|dP/dv| on the face is 0.59x the
+    // mean over the mesh): a form that converts heights with one UV-to-world scale per object
+    // bumps the face, crown and shoulders by different amounts from the local forms. The
+    // screen-space form must match the surface gradient everywhere. The normal-map form (a slope
+    // map, interpolated between texels) matches where a pixel covers a texel or more: on the face
+    // and on the shoulder seen from further away (docs/bump.md says where it does not).
+    const Scene bust =
+        load_scene(std::string(MEDUSA_SOURCE_DIR) + "/scenes/skin-demo.json", scene_schema(technique_registry()));
+    Scene smooth = bust;
+    smooth.objects[0].material.displacementTextures.clear();
+    const struct {
+        const char* name;
+        Camera camera;
+        bool normalMapToo;
+    } regions[] = {{"face", look({0.0f, 0.33f, 0.5f}, {0.0f, 0.33f, 0.0f}, 8.0f), true},
+                   {"crown", look({0.0f, 0.95f, 0.08f}, {0.0f, 0.44f, 0.0f}, 8.0f), false},
+                   {"shoulder", look({0.16f, 0.2f, 0.6f}, {0.16f, 0.1f, 0.0f}, 8.0f), false},
+                   {"shoulder, wider view", look({0.16f, 0.2f, 0.6f}, {0.16f, 0.1f, 0.0f}, 24.0f), true}};
+    for (const auto& region : regions) {
+        CAPTURE(region.name);
+        const ImageData plain = probe_view(smooth, BumpForm::ScreenSpace, region.camera);
+        const double gradient = mean_bump_angle(probe_view(bust, BumpForm::SurfaceGradient, region.camera), plain);
+        const double screen = mean_bump_angle(probe_view(bust, BumpForm::ScreenSpace, region.camera), plain);
+        const double normalMap = mean_bump_angle(probe_view(bust, BumpForm::NormalMap, region.camera), plain);
+        MESSAGE(std::string(region.name) << ": mean bump angle, surface gradient " << gradient << " deg, screen-space "
+                                         << screen << " (x" << screen / gradient << "), normal map " << normalMap
+                                         << " (x" << normalMap / gradient << ")");
+        CHECK(gradient > 0.2);
+        CHECK(screen == doctest::Approx(gradient).epsilon(0.05));
+        if (region.normalMapToo) CHECK(normalMap == doctest::Approx(gradient).epsilon(0.05));
+    }
     EXPECT_NO_VALIDATION();
 }

@@ -30,7 +30,8 @@ ImageData height_field(int size)
 
 // The tangent-space normal map an artist's baker writes for `height` stored for a bottom-left
 // origin: row 0 is the top of the picture, v (upwards) = 1 - (row + 0.5) / size, and the green
-// channel is the component along +v. Encoded as glTF decodes it: n = 2 c - 1.
+// channel is the component along +v. Slopes are forward differences along +u and +v, as the
+// engine's baker takes them. Encoded as glTF decodes it: n = 2 c - 1.
 ImageData normal_map_bottom_left(const ImageData& height, float k)
 {
     const int n = height.width;
@@ -40,8 +41,8 @@ ImageData normal_map_bottom_left(const ImageData& height, float k)
     out.channels = 3;
     for (int y = 0; y < n; ++y)
         for (int x = 0; x < n; ++x) {
-            const float du = (at(x + 1, y) - at(x - 1, y)) * 0.5f * float(n);
-            const float dv = (at(x, y - 1) - at(x, y + 1)) * 0.5f * float(n);  // row - 1 is higher v
+            const float du = (at(x + 1, y) - at(x, y)) * float(n);
+            const float dv = (at(x, y - 1) - at(x, y)) * float(n);  // row - 1 is higher v
             const glm::vec3 normal = glm::normalize(glm::vec3(-k * du, -k * dv, 1.0f));
             for (int c = 0; c < 3; ++c) out.pixels.push_back(0.5f + 0.5f * normal[c]);
         }
@@ -56,25 +57,28 @@ TEST_CASE("flipY: a flipped bottom-left normal map equals the top-left map of th
     constexpr float kSlope = 0.02f;
     const ImageData height = height_field(kSize);
     // The engine's baker (glTF frame: T along +u, B along -v), checked on the GPU by the bump
-    // tests, applied to the heights as this renderer samples them.
-    const ImageData expected = normal_from_height(flipped_vertically(height, false), glm::vec2(kSlope));
+    // tests, applied to the heights as this renderer samples them: slopes per UV unit.
+    const ImageData expected = slope_map_from_height(flipped_vertically(height, false), kSlope);
+    auto slopes_of = [](const ImageData& normalMap, int i) {
+        const glm::vec3 n = glm::vec3(normalMap.pixels[size_t(i) * 3], normalMap.pixels[size_t(i) * 3 + 1],
+                                      normalMap.pixels[size_t(i) * 3 + 2]) *
+                                2.0f -
+                            1.0f;
+        return glm::vec2(n.x, n.y) / n.z;
+    };
     const ImageData got = flipped_vertically(normal_map_bottom_left(height, kSlope), true);
-    double worst = 0.0;
-    for (int i = 0; i < kSize * kSize; ++i)
-        for (int c = 0; c < 3; ++c) {
-            const double e = (expected.pixels[size_t(i) * 4 + c] * 255.0 - 128.0) / 127.0;
-            const double g = got.pixels[size_t(i) * 3 + c] * 2.0 - 1.0;
-            worst = std::max(worst, std::abs(e - g));
-        }
-    MESSAGE("largest component difference: " << worst);
-    CHECK(worst < 0.01);
-    // Without negating green the slopes along v would point the other way.
     const ImageData wrong = flipped_vertically(normal_map_bottom_left(height, kSlope), false);
-    double wrongest = 0.0;
-    for (int i = 0; i < kSize * kSize; ++i)
-        wrongest = std::max(wrongest, std::abs((expected.pixels[size_t(i) * 4 + 1] * 255.0 - 128.0) / 127.0 -
-                                               (wrong.pixels[size_t(i) * 3 + 1] * 2.0 - 1.0)));
-    CHECK(wrongest > 0.05);
+    double worst = 0.0, wrongest = 0.0, largest = 0.0;
+    for (int i = 0; i < kSize * kSize; ++i) {
+        const glm::vec2 e(expected.pixels[size_t(i) * 2], expected.pixels[size_t(i) * 2 + 1]);
+        worst = std::max(worst, double(glm::length(slopes_of(got, i) - e)));
+        wrongest = std::max(wrongest, double(glm::length(slopes_of(wrong, i) - e)));
+        largest = std::max(largest, double(glm::length(e)));
+    }
+    MESSAGE("largest slope difference " << worst << " (slopes up to " << largest << "), without the green negation "
+                                        << wrongest);
+    CHECK(worst < 1e-3 * largest);
+    CHECK(wrongest > 0.5 * largest);  // the slopes along v would point the other way
 }
 
 namespace {
