@@ -111,12 +111,45 @@ CrystalParams read_crystal_params(const ParamReader& reader)
     return p;
 }
 
-Sphere crystal_sphere(const GpuObject& object, const CrystalParams& params)
+namespace {
+
+struct VolumeArea {
+    double volume = 0.0, area = 0.0;
+};
+
+// Volume (divergence theorem, about `centre`) and surface area of a closed mesh in world space.
+VolumeArea volume_and_area(const Object& object, glm::vec3 centre)
+{
+    const MeshData& mesh = *object.mesh;
+    VolumeArea out;
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        glm::dvec3 p[3];
+        for (int k = 0; k < 3; ++k)
+            p[k] = glm::dvec3(glm::vec3(object.transform * glm::vec4(mesh.vertices[mesh.indices[t + k]].position, 1.0f)) -
+                              centre);
+        out.volume += glm::dot(p[0], glm::cross(p[1], p[2])) / 6.0;
+        out.area += 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
+    }
+    out.volume = std::abs(out.volume);
+    return out;
+}
+
+}  // namespace
+
+Sphere crystal_sphere(const GpuObject& object, const CrystalParams& params, CrystalFit fit)
 {
     Sphere s{object.bounds.center, 0.0f};
     if (params.sphereRadius) {
         s.radius = *params.sphereRadius;
         return s;
+    }
+    if (fit != CrystalFit::FarthestVertex) {
+        const VolumeArea m = volume_and_area(*object.object, s.center);
+        if (m.volume > 0.0 && m.area > 0.0) {
+            s.radius = fit == CrystalFit::EqualVolume ? float(std::cbrt(3.0 * m.volume / (4.0 * M_PI)))
+                                                      : float(3.0 * m.volume / m.area);
+            return s;
+        }
     }
     const glm::mat4& model = object.object->transform;
     for (const Vertex& v : object.object->mesh->vertices)

@@ -24,9 +24,18 @@ struct CrystalParams {
 // Reads (and so validates) one crystal material.
 CrystalParams read_crystal_params(const ParamReader& reader);
 
-// The sphere the internal segments are traced against: GpuObject::bounds' centre and the
-// smallest radius about it that holds every vertex (or the "sphereRadius" override).
-Sphere crystal_sphere(const GpuObject& object, const CrystalParams& params);
+// How the sphere the internal segments are traced against is fitted to the crystal's mesh. Its
+// centre is GpuObject::bounds' centre; "sphereRadius" overrides the radius.
+enum class CrystalFit {
+    FarthestVertex,  // the smallest sphere about the centre that holds every vertex
+    EqualVolume,     // the sphere of the mesh's volume
+    EqualMeanChord,  // the sphere whose mean chord 4V/S is the mesh's: radius 3V/S
+};
+// The default, the one nearest an exact trace of the faceted crystal (docs/crystal.md): the
+// smaller spheres leave entry points outside them, and the model then traps more light than the
+// crystal does.
+inline constexpr CrystalFit kCrystalFit = CrystalFit::FarthestVertex;
+Sphere crystal_sphere(const GpuObject& object, const CrystalParams& params, CrystalFit fit = kCrystalFit);
 
 const Option& fresnel_option();
 const TechniqueInfo& crystal_technique();

@@ -395,3 +395,138 @@ TEST_CASE("crystal: bad material parameters name the object and the key")
     CHECK(p.absorption.b == doctest::Approx(1.0));
     EXPECT_NO_VALIDATION();
 }
+
+namespace {
+
+// An exact trace of a faceted (convex, closed) crystal in a uniform white environment with the
+// shader's light transport (docs/crystal.md): exact Fresnel at the entry, then up to `segments`
+// internal segments against the mesh's own faces instead of a sphere, absorbed on the way; at
+// each exit the transmitted part leaves (white), the rest reflects on; what is still inside at the
+// end is dropped.
+struct Facet {
+    glm::dvec3 a, b, c, n;  // n outward
+};
+
+std::vector<Facet> facets_of(const MeshData& mesh)
+{
+    std::vector<Facet> out;
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const glm::dvec3 a(mesh.vertices[mesh.indices[t]].position), b(mesh.vertices[mesh.indices[t + 1]].position),
+            c(mesh.vertices[mesh.indices[t + 2]].position);
+        out.push_back({a, b, c, glm::normalize(glm::cross(b - a, c - a))});
+    }
+    return out;
+}
+
+// Nearest hit of the ray with a facet the ray meets from the side `entering` says; t < 0: none.
+double hit(const std::vector<Facet>& facets, glm::dvec3 o, glm::dvec3 d, bool entering, const Facet*& which)
+{
+    double best = -1.0;
+    for (const Facet& f : facets) {
+        const double dn = glm::dot(d, f.n);
+        if (entering ? dn >= 0.0 : dn <= 0.0) continue;
+        const glm::dvec3 e1 = f.b - f.a, e2 = f.c - f.a, p = glm::cross(d, e2);
+        const double det = glm::dot(e1, p);
+        if (std::abs(det) < 1e-14) continue;
+        const glm::dvec3 s = o - f.a;
+        const double u = glm::dot(s, p) / det;
+        const glm::dvec3 q = glm::cross(s, e1);
+        const double v = glm::dot(d, q) / det, t = glm::dot(e2, q) / det;
+        if (u < -1e-9 || v < -1e-9 || u + v > 1.0 + 1e-9 || t <= 1e-9) continue;
+        if (best < 0.0 || t < best) best = t, which = &f;
+    }
+    return best;
+}
+
+glm::dvec3 trace_facets(const std::vector<Facet>& facets, glm::dvec3 o, glm::dvec3 d, double n, glm::dvec3 a,
+                        int segments, bool& covered)
+{
+    const Facet* f = nullptr;
+    const double t0 = hit(facets, o, d, true, f);
+    covered = t0 > 0.0;
+    if (!covered) return glm::dvec3(0.0);
+    const double cosV = -glm::dot(d, f->n);
+    const glm::dvec3 inside = glm::refract(d, f->n, 1.0 / n);
+    const double cosInside = -glm::dot(inside, f->n);
+    double rs = (cosV - n * cosInside) / (cosV + n * cosInside), rp = (n * cosV - cosInside) / (n * cosV + cosInside);
+    const double F0 = 0.5 * (rs * rs + rp * rp);
+    glm::dvec3 result(F0), throughput(1.0 - F0), p = o + t0 * d, dir = inside;
+    for (int k = 0; k < segments; ++k) {
+        const double t = hit(facets, p, dir, false, f);
+        if (t < 0.0) break;
+        p += t * dir;
+        throughput *= glm::exp(-t * a);
+        const double c = glm::dot(dir, f->n);
+        const double sinOut2 = n * n * (1.0 - c * c);
+        double reflected = 1.0;
+        if (sinOut2 < 1.0) {
+            const double cosOut = std::sqrt(1.0 - sinOut2);
+            rs = (cosOut - n * c) / (cosOut + n * c), rp = (n * cosOut - c) / (n * cosOut + c);
+            reflected = 0.5 * (rs * rs + rp * rp);
+        }
+        result += throughput * (1.0 - reflected);
+        throughput *= reflected;
+        dir = glm::reflect(dir, f->n);
+    }
+    return result;
+}
+
+}  // namespace
+
+TEST_CASE("crystal: the fitted sphere against an exact trace of the faceted crystal")
+{
+    // The default crystal (8 facets, a prism with a pyramid at each end, twice as tall as wide),
+    // absorbing, exact Fresnel, 6 segments, white environment: the rendered mean colour over its
+    // pixels with each sphere fit against a CPU trace of the faceted mesh itself.
+    const glm::dvec3 absorption(0.4, 1.0, 2.5);
+    const double ior = 1.5;
+    Scene scene = sphere_scene({{"ior", ior}, {"absorption", {absorption.r, absorption.g, absorption.b}},
+                                {"bounces", 6}});
+    scene.objects[0].mesh = generate_mesh("crystal", {{"radius", 0.5}}, "test");
+    const std::vector<Facet> facets = facets_of(*scene.objects[0].mesh);
+    const Camera camera = test_camera();
+    const double t = std::tan(camera.fovYDegrees * 0.5 * kDeg);
+    glm::dvec3 exact(0.0);
+    int covered = 0;
+    std::vector<bool> mask(size_t(kSize) * kSize, false);
+    for (int y = 0; y < int(kSize); ++y)
+        for (int x = 0; x < int(kSize); ++x) {
+            const glm::dvec3 d = glm::normalize(glm::dvec3(((x + 0.5) / kSize * 2.0 - 1.0) * t,
+                                                           -((y + 0.5) / kSize * 2.0 - 1.0) * t, -1.0));
+            bool hitIt = false;
+            const glm::dvec3 c = trace_facets(facets, glm::dvec3(camera.position), d, ior, absorption, 6, hitIt);
+            if (!hitIt) continue;
+            exact += c;
+            ++covered;
+            mask[size_t(y) * kSize + x] = true;
+        }
+    exact /= double(covered);
+    GpuScene probe(gpu(), scene);
+    double error[3] = {0, 0, 0};
+    const CrystalFit fits[] = {CrystalFit::FarthestVertex, CrystalFit::EqualVolume, CrystalFit::EqualMeanChord};
+    for (int k = 0; k < 3; ++k) {
+        const float radius = crystal_sphere(probe.objects()[0], CrystalParams{}, fits[k]).radius;
+        Scene fitted = scene;
+        fitted.objects[0].material.params["sphereRadius"] = radius;
+        const ImageData hdr = render_hdr(fitted, {true})[0];
+        glm::dvec3 mean(0.0);
+        int agreeing = 0;
+        for (int i = 0; i < int(kSize * kSize); ++i) {
+            if (!mask[size_t(i)]) continue;
+            agreeing += hdr.pixels[size_t(i) * 4 + 3] > 0.5f ? 1 : 0;
+            mean += glm::dvec3(hdr.pixels[size_t(i) * 4], hdr.pixels[size_t(i) * 4 + 1], hdr.pixels[size_t(i) * 4 + 2]);
+        }
+        mean /= double(covered);
+        error[k] = glm::length(mean - exact) / glm::length(exact);
+        MESSAGE("fit " << k << ": radius " << radius << ", mean colour (" << mean.r << ", " << mean.g << ", " << mean.b
+                       << ") against the exact trace (" << exact.r << ", " << exact.g << ", " << exact.b
+                       << "): relative error " << error[k] << " (" << agreeing << " of " << covered
+                       << " traced pixels covered)");
+        CHECK(agreeing > covered * 99 / 100);
+    }
+    // The bounding sphere is 13% off (darker and more saturated: longer chords); the spheres of
+    // equal volume and equal mean chord are further off still (docs/crystal.md).
+    CHECK(error[int(kCrystalFit)] <= std::min(error[1], error[2]));
+    CHECK(error[int(kCrystalFit)] < 0.15);
+    EXPECT_NO_VALIDATION();
+}
