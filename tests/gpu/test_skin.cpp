@@ -471,3 +471,188 @@ TEST_CASE("skin: a millimetre-thin ball lit from behind lets red light through")
     CHECK(centre[0].r > 2.0f * centre[0].g);
     EXPECT_NO_VALIDATION();
 }
+
+namespace {
+
+// The luminance of the HDR frame over a window at the centre of the closeup shot (the face),
+// rendered with the whole renderer.
+double face_luminance(const Scene& scene)
+{
+    GpuScene gpuScene(gpu(), scene);
+    FrameGraph graph(gpu());
+    Renderer renderer(gpu(), graph, gpuScene, VK_FORMAT_R8G8B8A8_SRGB, technique_registry());
+    const Camera camera = Camera::from_shot(scene.shots[find_shot(scene, "closeup")]);
+    const ImageData hdr = run_frame(graph, [&](FrameGraph& g) {
+        ImageDesc desc;
+        desc.format = VK_FORMAT_R8G8B8A8_SRGB;
+        desc.width = 160;
+        desc.height = 90;
+        FrameRequest request{camera, 160, 90, g.create("output", desc), OptionValues(all_options(technique_registry())),
+                             ""};
+        renderer.build_frame(g, request);
+        return std::vector<ImageRef>{g.find("hdr")};
+    })[0];
+    double sum = 0.0;
+    int count = 0;
+    for (int y = 40; y < 50; ++y)
+        for (int x = 70; x < 90; ++x, ++count)
+            sum += 0.2126 * texel(hdr, x, y, 0) + 0.7152 * texel(hdr, x, y, 1) + 0.0722 * texel(hdr, x, y, 2);
+    return sum / count;
+}
+
+}  // namespace
+
+TEST_CASE("skin: the default scene lights the face 4:1, key to fill and ambient")
+{
+    const Scene scene =
+        load_scene(std::filesystem::path(MEDUSA_SOURCE_DIR) / "scenes/medusa.json", scene_schema(technique_registry()));
+    Scene keyOnly = scene, noKey = scene;
+    keyOnly.environment.intensity = 0.0f;
+    keyOnly.environment.sunIntensity = 0.0f;
+    keyOnly.lights.resize(1);
+    REQUIRE(noKey.lights[0].castsShadow);
+    noKey.lights[0].intensity = 0.0f;
+    const double key = face_luminance(keyOnly), rest = face_luminance(noKey), all = face_luminance(scene);
+    MESSAGE("face luminance: key " << key << ", fill and ambient " << rest << " (" << key / rest << ":1), all " << all);
+    CHECK(key >= 4.0 * rest);
+    EXPECT_NO_VALIDATION();
+}
+
+namespace {
+
+// The default scene's bust alone, lit by the key light only, with a white untextured, unbumped skin
+// and no specular: what is left across a shadow edge is the diffusion profile (and the shadow
+// map's own filter).
+Scene default_bust_key_only()
+{
+    Scene scene =
+        load_scene(std::filesystem::path(MEDUSA_SOURCE_DIR) / "scenes/medusa.json", scene_schema(technique_registry()));
+    std::erase_if(scene.objects, [](const Object& o) { return o.name != "bust"; });
+    REQUIRE(scene.objects.size() == 1);
+    Material& material = scene.objects[0].material;
+    material.baseColorTexture = nullptr;
+    material.displacementTextures.clear();
+    material.params["rhoS"] = 0.0;
+    scene.lights.resize(1);
+    scene.environment.intensity = 0.0f;
+    return scene;
+}
+
+glm::vec3 unproject(const Camera& camera, int w, int h, double x, double y, float depth)
+{
+    const glm::mat4 inverse = glm::inverse(camera.projection(float(w) / float(h)) * camera.view());
+    const glm::vec4 p =
+        inverse * glm::vec4(2.0f * float(x + 0.5) / w - 1.0f, 2.0f * float(y + 0.5) / h - 1.0f, depth, 1.0f);
+    return glm::vec3(p) / p.w;
+}
+
+// Where, in pixels along the row from x0, channel c first crosses `fraction` of the way from its
+// value at x0 to its value at x1; linear between pixels.
+double crossing(const ImageData& image, int y, int x0, int x1, int c, double fraction)
+{
+    const double from = texel(image, x0, y, c), to = texel(image, x1, y, c);
+    const double level = from + fraction * (to - from);
+    for (int x = x0; x < x1; ++x) {
+        const double a = texel(image, x, y, c), b = texel(image, x + 1, y, c);
+        if ((a - level) * (b - level) <= 0.0 && a != b) return x + (a - level) / (a - b);
+    }
+    return x1;
+}
+
+// 10%-90% width (mm) of channel c's profile across a straight shadow edge whose own penumbra is a
+// Gaussian of variance edgeVariance: sum_i w_i Phi(x / sqrt(v_i + edgeVariance)).
+double profile_edge_width(int c, double edgeVariance)
+{
+    auto edge = [&](double x) {
+        double sum = 0.0;
+        for (int i = 0; i < SKIN_GAUSSIANS; ++i)
+            sum += kSkinWeights[i][c] * 0.5 * std::erfc(-x / std::sqrt(2.0 * (kSkinVariances[i] + edgeVariance)));
+        return sum / (kSkinWeights[0][c] + kSkinWeights[1][c] + kSkinWeights[2][c] + kSkinWeights[3][c] +
+                      kSkinWeights[4][c] + kSkinWeights[5][c]);
+    };
+    auto solve = [&](double level) {
+        double lo = -50.0, hi = 50.0;
+        for (int k = 0; k < 60; ++k) (edge(0.5 * (lo + hi)) < level ? lo : hi) = 0.5 * (lo + hi);
+        return lo;
+    };
+    return solve(0.9) - solve(0.1);
+}
+
+// Penumbra widths (mm on the surface, across the edge) of the shadow the chin casts on the neck in
+// the closeup: the frame divided by the same frame without the shadow (which leaves the shadow
+// term, diffused), then along rows of pixels the 10% and 90% crossings of each channel, measured
+// perpendicular to the edge (its direction from the green 50% crossings of neighbouring rows).
+// Returns the median over the rows, per channel.
+glm::dvec3 neck_penumbra_widths(int w, int h)
+{
+    const Scene scene = default_bust_key_only();
+    Scene unshadowed = scene;
+    unshadowed.lights[0].castsShadow = false;
+    const Camera camera = Camera::from_shot(scene.shots[find_shot(scene, "closeup")]);
+    const std::vector<ImageData> frame = SkinFrame(scene, 1024).render(camera, w, h, 1.0f);
+    const ImageData open = SkinFrame(unshadowed, 1024).render(camera, w, h, 1.0f)[0];
+    const ImageData& depth = frame[1];
+    ImageData ratio = frame[0];
+    for (size_t i = 0; i < ratio.pixels.size(); ++i)
+        ratio.pixels[i] = open.pixels[i] > 1e-4f ? ratio.pixels[i] / open.pixels[i] : 0.0f;
+    auto world = [&](int y, double x) {
+        const int xi = int(x);
+        const glm::vec3 a = unproject(camera, w, h, xi, y, texel(depth, xi, y, 0));
+        const glm::vec3 b = unproject(camera, w, h, xi + 1, y, texel(depth, xi + 1, y, 0));
+        return glm::mix(a, b, float(x - xi));
+    };
+    // The edge crosses the neck from the jaw (upper left) to the collar; rows in the lower part of
+    // the frame, each scanned from just inside the neck's left silhouette.
+    const int halfWindow = w / 32;
+    std::vector<std::array<glm::vec3, 7>> rows;  // green 50% crossing, then 10% and 90% per channel
+    for (int y = h * 5 / 6; y < h * 99 / 100; y += h / 108) {
+        int x0 = w * 3 / 8;
+        while (x0 < w / 2 && texel(depth, x0, y, 0) >= 1.0f) ++x0;
+        x0 += w / 240;
+        int x = x0;
+        while (x < w * 3 / 4 && texel(ratio, x, y, 1) >= 0.5f) ++x;
+        REQUIRE(x < w * 3 / 4);
+        x0 = std::max(x0, x - halfWindow);
+        const int x1 = x + halfWindow;
+        std::array<glm::vec3, 7> p;
+        p[0] = world(y, crossing(ratio, y, x0, x1, 1, 0.5));
+        for (int c = 0; c < 3; ++c) {
+            p[1 + 2 * c] = world(y, crossing(ratio, y, x0, x1, c, 0.1));
+            p[2 + 2 * c] = world(y, crossing(ratio, y, x0, x1, c, 0.9));
+        }
+        rows.push_back(p);
+    }
+    std::array<std::vector<double>, 3> widths;
+    for (size_t i = 1; i + 1 < rows.size(); ++i) {
+        const glm::vec3 along = glm::normalize(rows[i + 1][0] - rows[i - 1][0]);
+        for (int c = 0; c < 3; ++c) {
+            const glm::vec3 v = rows[i][2 + 2 * c] - rows[i][1 + 2 * c];
+            widths[c].push_back(glm::length(v - glm::dot(v, along) * along) * 1000.0);
+        }
+    }
+    glm::dvec3 median;
+    for (int c = 0; c < 3; ++c) {
+        std::sort(widths[c].begin(), widths[c].end());
+        median[c] = widths[c][widths[c].size() / 2];
+    }
+    return median;
+}
+
+}  // namespace
+
+// Blue's profile is nearly a delta (10%-90% 0.32 mm), so its width is the shadow's own penumbra;
+// red and green must widen it as their profiles say.
+TEST_CASE("skin: across the default scene's neck shadow red spreads 2.5 mm, green and blue 1 mm, as the profile says")
+{
+    const glm::dvec3 width = neck_penumbra_widths(1920, 1080);
+    double lo = 0.0, hi = 4.0;  // the shadow penumbra's variance (mm^2) that gives blue's width
+    for (int k = 0; k < 40; ++k) (profile_edge_width(2, 0.5 * (lo + hi)) < width.b ? lo : hi) = 0.5 * (lo + hi);
+    const double redExpected = profile_edge_width(0, lo), greenExpected = profile_edge_width(1, lo);
+    MESSAGE("neck penumbra 10%-90%: red " << width.r << " mm (profile " << redExpected << "), green " << width.g
+                                          << " mm (profile " << greenExpected << "), blue " << width.b
+                                          << " mm (shadow penumbra sigma " << std::sqrt(lo) << " mm)");
+    CHECK(width.r > 2.0 * width.g);
+    CHECK(width.r == doctest::Approx(redExpected).epsilon(0.15));
+    CHECK(width.g == doctest::Approx(greenExpected).epsilon(0.15));
+    EXPECT_NO_VALIDATION();
+}
