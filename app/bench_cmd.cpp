@@ -37,12 +37,13 @@ struct RunStats {
     std::vector<double> frameMs;
     std::vector<TechniqueReport> reports;  // of the last frame
 
-    // Sum of the median times of the passes in `groups`.
+    // Sum of the median times of the passes in `groups` (of every pass when `groups` is empty).
     double group_total(const std::vector<std::string>& groups) const
     {
         double total = 0.0;
         for (const PassStats& p : passes)
-            if (std::find(groups.begin(), groups.end(), p.pass.group) != groups.end()) total += p.median();
+            if (groups.empty() || std::find(groups.begin(), groups.end(), p.pass.group) != groups.end())
+                total += p.median();
         return total;
     }
 };
@@ -102,11 +103,19 @@ nlohmann::json print_passes(const RunStats& run)
     return passes;
 }
 
+// The frame's own entry (its options and the MSAA resolve's group), then every technique.
+TechniqueList bench_entries()
+{
+    TechniqueList entries{&frame_info()};
+    for (const TechniqueInfo* info : technique_registry()) entries.push_back(info);
+    return entries;
+}
+
 nlohmann::json print_groups(const RunStats& run)
 {
     std::printf("\n%-32s %-20s %12s\n", "technique", "bench group", "median ms");
     nlohmann::json groups = nlohmann::json::array();
-    for (const TechniqueInfo* info : technique_registry())
+    for (const TechniqueInfo* info : bench_entries())
         for (const BenchGroup& group : info->benchGroups) {
             const double ms = run.group_total({group.id});
             std::printf("%-32s %-20s %12.3f\n", info->name.c_str(), group.id.c_str(), ms);
@@ -130,8 +139,9 @@ std::string join(const std::vector<std::string>& items)
 nlohmann::json sweep(Headless& headless, const OptionValues& base, const TechniqueInfo& info, const Option& option,
                      int frames)
 {
-    std::printf("\n--%s (%d frames each): %s, ratio to %s\n", option.name.c_str(), frames,
-                join(option.sweep.groups).c_str(), option.sweep.values.front().c_str());
+    const std::string groups = option.sweep.groups.empty() ? "every pass" : join(option.sweep.groups);
+    std::printf("\n--%s (%d frames each): %s, ratio to %s\n", option.name.c_str(), frames, groups.c_str(),
+                option.sweep.values.front().c_str());
     nlohmann::json variants = nlohmann::json::array();
     double baseline = 0.0;
     for (const std::string& value : option.sweep.values) {
@@ -195,7 +205,7 @@ int run_bench(const CommonOptions& common, uint32_t width, uint32_t height, int 
 
     const int sweepFrames = std::max(3, frames / 3);
     nlohmann::json sweeps = nlohmann::json::array();
-    for (const TechniqueInfo* info : technique_registry())
+    for (const TechniqueInfo* info : bench_entries())
         for (const Option* option : info->options)
             if (!option->sweep.values.empty()) sweeps.push_back(sweep(headless, base, *info, *option, sweepFrames));
     out["sweeps"] = sweeps;

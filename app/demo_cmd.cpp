@@ -8,6 +8,7 @@
 #include "demo_overlay.h"
 #include "demo_window.h"
 #include "engine/image_io.h"
+#include "engine/msaa.h"
 #include "engine/texels.h"
 #include "engine/vk_check.h"
 #include "passes/registry.h"
@@ -196,8 +197,23 @@ private:
         return true;
     }
 
+    // An --msaa the device lacks: from the command line an error (before the first frame), from
+    // the overlay a message and the last count that worked.
+    void keep_supported_msaa()
+    {
+        try {
+            msaa_samples(options_, context_);
+            supportedMsaa_ = options_.text(msaa_option());
+        } catch (const InputError& e) {
+            if (supportedMsaa_.empty()) throw;
+            std::fprintf(stderr, "medusa: %s\n", e.what());
+            options_.set(msaa_option(), supportedMsaa_);
+        }
+    }
+
     void declare_frame(uint32_t imageIndex, bool screenshot)
     {
+        keep_supported_msaa();
         graph_->begin_frame();
         ImageDesc desc;
         desc.format = swapchain_.format;
@@ -272,6 +288,7 @@ private:
     Scene scene_;
     size_t shot_;
     OptionValues options_;
+    std::string supportedMsaa_;  // the last --msaa value the device had
     std::string screenshotFile_;
     Window window_;
     Context context_;

@@ -55,6 +55,16 @@ void record_image_copy(PassContext& ctx, const ImageCopy& copy)
                            &region);
 }
 
+void record_image_resolve(PassContext& ctx, const ImageResolve& resolve)
+{
+    const ImageDesc& d = ctx.desc(resolve.source);
+    VkImageResolve region{};
+    region.srcSubresource = region.dstSubresource = {aspect_of(d.format), 0, 0, 1};
+    region.extent = {d.width, d.height, 1};
+    vkCmdResolveImage(ctx.cmd, ctx.image(resolve.source), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                      ctx.image(resolve.target), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+}
+
 VkDescriptorSet PassContext::allocate_set(VkDescriptorSetLayout layout) const
 {
     return allocate_descriptor_set(context.device(), graph.descriptorPool_, layout);
@@ -170,8 +180,8 @@ bool is_attachment(Use use)
 std::string shape_key(const ImageDesc& d)
 {
     char key[128];
-    std::snprintf(key, sizeof key, "%d:%ux%u:m%u:l%u:c%d:u%x", d.format, d.width, d.height, d.mipLevels, d.layers,
-                  d.cube ? 1 : 0, d.usage);
+    std::snprintf(key, sizeof key, "%d:%ux%u:m%u:l%u:c%d:u%x:s%d", d.format, d.width, d.height, d.mipLevels, d.layers,
+                  d.cube ? 1 : 0, d.usage, int(d.samples));
     return key;
 }
 
@@ -265,16 +275,18 @@ std::vector<std::string> FrameGraph::written_image_names() const
             if (is_write(use.use)) written[use.image.index] = true;
     std::vector<std::string> names;
     for (uint32_t i = 0; i < images_.size(); ++i)
-        if (written[i] && !images_[i].imported) names.push_back(images_[i].name);
+        if (written[i] && !images_[i].imported && images_[i].desc.samples == VK_SAMPLE_COUNT_1_BIT)
+            names.push_back(images_[i].name);
     return names;
 }
 
-VkRenderPass FrameGraph::compatible_render_pass(const std::vector<VkFormat>& colors, VkFormat depth)
+VkRenderPass FrameGraph::compatible_render_pass(const std::vector<VkFormat>& colors, VkFormat depth,
+                                                VkSampleCountFlagBits samples)
 {
-    // Load ops and layouts do not affect render pass compatibility; formats do.
+    // Load ops and layouts do not affect render pass compatibility; formats and sample counts do.
     std::vector<Attachment> attachments;
-    for (VkFormat format : colors) attachments.push_back({format, Use::ColorAttachment, LoadOp::Clear});
-    if (depth != VK_FORMAT_UNDEFINED) attachments.push_back({depth, Use::DepthAttachment, LoadOp::Clear});
+    for (VkFormat format : colors) attachments.push_back({format, Use::ColorAttachment, LoadOp::Clear, samples});
+    if (depth != VK_FORMAT_UNDEFINED) attachments.push_back({depth, Use::DepthAttachment, LoadOp::Clear, samples});
     return render_pass_for(attachments);
 }
 
@@ -282,7 +294,10 @@ std::vector<FrameGraph::Attachment> FrameGraph::attachments_of(const PassDecl& p
 {
     std::vector<Attachment> attachments;
     for (const ImageUse& use : pass.uses)
-        if (is_attachment(use.use)) attachments.push_back({images_[use.image.index].desc.format, use.use, use.load});
+        if (is_attachment(use.use)) {
+            const ImageDesc& desc = images_[use.image.index].desc;
+            attachments.push_back({desc.format, use.use, use.load, desc.samples});
+        }
     return attachments;
 }
 
@@ -310,7 +325,8 @@ void FrameGraph::add_dump_passes()
     for (size_t number = 0; number < declared.size(); ++number) {
         std::vector<ImageRef> written;
         for (const ImageUse& use : declared[number].uses)
-            if (is_write(use.use)) written.push_back(use.image);
+            if (is_write(use.use) && images_[use.image.index].desc.samples == VK_SAMPLE_COUNT_1_BIT)
+                written.push_back(use.image);
         const std::string name = declared[number].name;
         passes_.push_back(std::move(declared[number]));
         if (written.empty()) continue;
@@ -455,7 +471,7 @@ VkRenderPass FrameGraph::render_pass_for(const std::vector<Attachment>& uses)
         const Access access = access_for(use.use);
         VkAttachmentDescription a{};
         a.format = use.format;
-        a.samples = VK_SAMPLE_COUNT_1_BIT;
+        a.samples = use.samples;
         a.loadOp = load_op(use.load);
         a.storeOp = use.use == Use::DepthRead ? VK_ATTACHMENT_STORE_OP_NONE : VK_ATTACHMENT_STORE_OP_STORE;
         a.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
@@ -468,7 +484,7 @@ VkRenderPass FrameGraph::render_pass_for(const std::vector<Attachment>& uses)
             depthRef = ref;
         attachments.push_back(a);
         key += std::to_string(a.format) + "/" + std::to_string(a.loadOp) + "/" + std::to_string(a.storeOp) + "/" +
-               std::to_string(a.initialLayout) + ";";
+               std::to_string(a.initialLayout) + "/" + std::to_string(a.samples) + ";";
     }
     auto found = renderPasses_.find(key);
     if (found != renderPasses_.end()) return found->second;

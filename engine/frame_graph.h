@@ -60,6 +60,14 @@ struct ImageCopy {
 };
 void record_image_copy(PassContext& ctx, const ImageCopy& copy);
 
+// Resolves multisampled `source` (declared transfer_src) into single-sampled `target` (declared
+// transfer_dst) of the same format and size: the MSAA resolve.
+struct ImageResolve {
+    ImageRef source;
+    ImageRef target;
+};
+void record_image_resolve(PassContext& ctx, const ImageResolve& resolve);
+
 struct ImageUse {
     ImageRef image;
     Use use;
@@ -144,7 +152,8 @@ public:
     ImageRef find(const std::string& name) const;
     // What an image of this frame was created or imported with.
     const ImageDesc& desc(ImageRef image) const { return images_.at(image.index).desc; }
-    // Names of this frame's images that some pass writes, in creation order.
+    // Names of this frame's single-sampled images that some pass writes, in creation order (what
+    // can be shown or dumped: a multisampled image is seen through its resolve).
     std::vector<std::string> written_image_names() const;
 
     // Plans the frame (aliasing, barriers) and records it. Throws std::logic_error on a read of
@@ -154,14 +163,15 @@ public:
     // After the frame's fence: per-pass GPU times, in execution order.
     std::vector<PassTiming> read_timings();
 
-    // --dump-passes: after each pass, copy every image it wrote; write_dumps() (after the fence)
+    // --dump-passes: after each pass, copy every single-sampled image it wrote; write_dumps() (after the fence)
     // writes them as EXR files NN-<pass>-<image>.exr into `directory`.
     void set_dump(bool enabled) { dump_ = enabled; }
     void write_dumps(const std::filesystem::path& directory);
 
     // A render pass with these attachment formats; every pass with the same formats is compatible
     // with it, so pipelines can be created before the frame.
-    VkRenderPass compatible_render_pass(const std::vector<VkFormat>& colors, VkFormat depth);
+    VkRenderPass compatible_render_pass(const std::vector<VkFormat>& colors, VkFormat depth,
+                                        VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
     // Bytes of the pool's physical images, and the number of them, after the last execute().
     VkDeviceSize transient_bytes() const;
@@ -213,6 +223,7 @@ private:
         VkFormat format;
         Use use;
         LoadOp load;
+        VkSampleCountFlagBits samples;
     };
     std::vector<Attachment> attachments_of(const PassDecl& pass) const;
     VkRenderPass render_pass_for(const std::vector<Attachment>& attachments);

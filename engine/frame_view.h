@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 
 #include "camera.h"
@@ -24,11 +25,12 @@ struct FrameView {
     uint32_t width = 0;
     uint32_t height = 0;
     ImageRef shadowMap;   // the key light's depth map (kShadowMapSize^2)
-    ImageRef hdr;         // scene radiance, kHdrFormat
-    ImageRef depth;       // scene depth, kDepthFormat
+    ImageRef hdr;         // scene radiance, kHdrFormat, `samples` per pixel (one after the resolve)
+    ImageRef depth;       // scene depth, kDepthFormat, `samples` per pixel
     ImageRef output;      // the display image the frame ends in
     ImageRef shownImage;  // the demo's image viewer: show this image instead of hdr (may be invalid)
     OptionValues options;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;  // of hdr and depth while the scene is drawn (--msaa)
 };
 
 // A pass that shades meshes into the frame's HDR target over the scene depth, lit with the key
@@ -41,16 +43,32 @@ inline PassBuilder add_scene_pass(FrameGraph& graph, const FrameView& frame, con
 }
 
 // The pipeline of such a pass: glsl/common/mesh.vert and `fragmentShader`, depth-tested, into
-// kHdrFormat.
-inline GraphicsPipelineDesc scene_pipeline_desc(FrameGraph& graph, const std::string& fragmentShader,
-                                                VkPipelineLayout layout)
+// kHdrFormat (its render pass and sample count are ScenePipeline's).
+inline GraphicsPipelineDesc scene_pipeline_desc(const std::string& fragmentShader, VkPipelineLayout layout)
 {
     GraphicsPipelineDesc desc;
     desc.vertexShader = "common/mesh.vert";
     desc.fragmentShader = fragmentShader;
     desc.layout = layout;
-    desc.renderPass = graph.compatible_render_pass({kHdrFormat}, kDepthFormat);
     return desc;
 }
+
+// A pipeline that draws into the frame's hdr and depth targets, in one variant per sample count
+// (the frame's --msaa), each created the first time a frame asks for it.
+class ScenePipeline {
+public:
+    ScenePipeline() = default;
+    ScenePipeline(Context& context, FrameGraph& graph, GraphicsPipelineDesc desc)
+        : context_(&context), graph_(&graph), desc_(std::move(desc))
+    {
+    }
+    VkPipeline get(VkSampleCountFlagBits samples);
+
+private:
+    Context* context_ = nullptr;
+    FrameGraph* graph_ = nullptr;
+    GraphicsPipelineDesc desc_;
+    std::map<VkSampleCountFlagBits, PipelineHandle> variants_;
+};
 
 }  // namespace medusa

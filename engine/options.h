@@ -20,7 +20,8 @@ enum class OptionKind {
 };
 
 // The bench's variants of an option: each value in turn, compared on the total GPU time of the
-// passes in `groups` (pass groups, see TechniqueInfo::benchGroups), as a ratio to the first value.
+// passes in `groups` (pass groups, see TechniqueInfo::benchGroups; empty: every pass of the
+// frame), as a ratio to the first value.
 struct Sweep {
     std::vector<std::string> values;
     std::vector<std::string> groups;

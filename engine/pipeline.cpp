@@ -82,7 +82,7 @@ PipelineHandle create_graphics_pipeline(Context& context, const GraphicsPipeline
     viewport.scissorCount = 1;
     const VkPipelineRasterizationStateCreateInfo raster = rasterization_state(desc);
     VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    multisample.rasterizationSamples = desc.samples;
     const VkPipelineDepthStencilStateCreateInfo depth = depth_state(desc);
     VkPipelineColorBlendAttachmentState opaque{};
     opaque.colorWriteMask = 0xF;

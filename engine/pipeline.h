@@ -26,6 +26,7 @@ struct GraphicsPipelineDesc {
     VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
     bool depthBias = false;  // slope-scaled bias, for shadow maps
     bool depthClamp = false;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;  // the render pass's attachments' samples
 };
 
 PipelineHandle create_graphics_pipeline(Context& context, const GraphicsPipelineDesc& desc);

@@ -3,12 +3,13 @@
 #include <stdexcept>
 
 #include "frame_uniforms.h"
+#include "msaa.h"
 
 namespace medusa {
 
 Renderer::Renderer(Context& context, FrameGraph& graph, GpuScene& scene, VkFormat outputFormat,
                    const TechniqueList& techniques)
-    : scene_(scene), list_(techniques)
+    : context_(context), scene_(scene), list_(techniques)
 {
     const TechniqueSetup setup{context, graph, scene, outputFormat};
     for (const TechniqueInfo* info : techniques)
@@ -24,26 +25,44 @@ void Renderer::build_frame(FrameGraph& graph, const FrameRequest& request)
     ImageDesc shadowDesc;
     shadowDesc.format = kDepthFormat;
     shadowDesc.width = shadowDesc.height = kShadowMapSize;
+    FrameView frame;
+    frame.samples = msaa_samples(request.options, context_);
     ImageDesc hdrDesc;
     hdrDesc.format = kHdrFormat;
     hdrDesc.width = request.width;
     hdrDesc.height = request.height;
+    hdrDesc.samples = frame.samples;
     ImageDesc depthDesc = hdrDesc;
     depthDesc.format = kDepthFormat;
+    const bool multisampled = frame.samples != VK_SAMPLE_COUNT_1_BIT;
 
-    FrameView frame;
     frame.scene = &scene_;
     frame.camera = request.camera;
     frame.width = request.width;
     frame.height = request.height;
     frame.shadowMap = graph.create("shadow-map", shadowDesc);
-    frame.hdr = graph.create("hdr", hdrDesc);
-    frame.depth = graph.create("depth", depthDesc);
+    frame.hdr = graph.create(multisampled ? "hdr/msaa" : "hdr", hdrDesc);
+    frame.depth = graph.create(multisampled ? "depth/msaa" : "depth", depthDesc);
     frame.output = request.output;
     frame.options = request.options;
-    if (!request.showImage.empty()) frame.shownImage = graph.find(request.showImage);
 
+    declare(graph, frame, false);
+    if (multisampled) {
+        const size_t firstPass = graph.passes().size();
+        frame.hdr = add_msaa_resolve(graph, frame.hdr, "hdr");
+        label_passes(graph, firstPass, frame_info());
+        frame.samples = VK_SAMPLE_COUNT_1_BIT;
+        frame.depth = {};  // not resolved: nothing after the scene passes reads depth
+    }
+    // Looked up once every image the viewer may show exists (the techniques create theirs).
+    if (!request.showImage.empty()) frame.shownImage = graph.find(request.showImage);
+    declare(graph, frame, true);
+}
+
+void Renderer::declare(FrameGraph& graph, const FrameView& frame, bool afterResolve) const
+{
     for (const Entry& entry : entries_) {
+        if (entry.info->afterResolve != afterResolve) continue;
         const size_t firstPass = graph.passes().size();
         entry.technique->declare(graph, frame);
         label_passes(graph, firstPass, *entry.info);

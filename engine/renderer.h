@@ -1,6 +1,8 @@
 // Builds each frame from the registered techniques: writes the frame uniforms, creates the
-// frame's shared targets (shadow map, HDR, depth) and lets every technique declare its passes, in
-// the list's order. One core for the three entry points; they differ only in the output image and
+// frame's shared targets (shadow map, HDR, depth; the last two with --msaa samples per pixel) and
+// lets every technique declare its passes, in the list's order; then resolves the HDR target to
+// one sample per pixel, the image named "hdr", for the techniques that come after the resolve
+// (tone mapping). One core for the three entry points; they differ only in the output image and
 // what they do with it.
 #pragma once
 
@@ -48,8 +50,10 @@ private:
         const TechniqueInfo* info;
         std::unique_ptr<Technique> technique;
     };
+    void declare(FrameGraph& graph, const FrameView& frame, bool afterResolve) const;
     void label_passes(FrameGraph& graph, size_t firstPass, const TechniqueInfo& info) const;
 
+    Context& context_;
     GpuScene& scene_;
     TechniqueList list_;
     std::vector<Entry> entries_;

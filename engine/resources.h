@@ -40,6 +40,7 @@ struct ImageDesc {
     uint32_t layers = 1;
     bool cube = false;
     VkImageUsageFlags usage = 0;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;  // > 1: a multisampled attachment (--msaa)
     bool operator==(const ImageDesc&) const = default;
 };
 

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "msaa.h"
+
 namespace medusa {
 
 SceneSchema scene_schema(const TechniqueList& techniques)
@@ -15,14 +17,24 @@ SceneSchema scene_schema(const TechniqueList& techniques)
     return schema;
 }
 
+const TechniqueInfo& frame_info()
+{
+    static const TechniqueInfo info{
+        .name = "frame",
+        .options = {&msaa_option()},
+        .benchGroups = {{kMsaaResolveGroup, "MSAA resolve"}},
+    };
+    return info;
+}
+
 std::vector<const Option*> all_options(const TechniqueList& techniques)
 {
-    std::vector<const Option*> options;
+    std::vector<const Option*> options = frame_info().options;
     for (const TechniqueInfo* info : techniques)
         for (const Option* option : info->options) {
             for (const Option* other : options)
                 if (other->name == option->name)
-                    throw std::logic_error("option --" + option->name + " is declared by two techniques");
+                    throw std::logic_error("option --" + option->name + " is declared twice");
             options.push_back(option);
         }
     return options;
@@ -30,6 +42,8 @@ std::vector<const Option*> all_options(const TechniqueList& techniques)
 
 const TechniqueInfo* technique_of_group(const TechniqueList& techniques, const std::string& id)
 {
+    for (const BenchGroup& group : frame_info().benchGroups)
+        if (group.id == id) return &frame_info();
     for (const TechniqueInfo* info : techniques)
         for (const BenchGroup& group : info->benchGroups)
             if (group.id == id) return info;

@@ -58,6 +58,9 @@ struct TechniqueInfo {
     // Builds the per-renderer object; empty for a technique that only declares options (or
     // only a material read by others).
     std::function<std::unique_ptr<Technique>(const TechniqueSetup&)> create;
+    // Declared after the MSAA resolve: its passes read FrameView::hdr with one sample per pixel
+    // (tone mapping). The others draw into the multisampled targets.
+    bool afterResolve = false;
 };
 
 using TechniqueList = std::vector<const TechniqueInfo*>;
@@ -65,9 +68,13 @@ using TechniqueList = std::vector<const TechniqueInfo*>;
 // The scene format's additions from `techniques`: their material types (with their readers) and
 // the options a shot may set.
 SceneSchema scene_schema(const TechniqueList& techniques);
-// Every option of every technique, in registry order.
+// The renderer's own entry, listed beside the techniques where options and bench groups are: the
+// frame-wide options (--msaa) and the bench group of its one pass (the MSAA resolve). It has no
+// material and creates nothing; it is not in the technique registry.
+const TechniqueInfo& frame_info();
+// The frame's options, then every option of every technique in registry order.
 std::vector<const Option*> all_options(const TechniqueList& techniques);
-// The technique that declares the bench group `id`, or nullptr.
+// The technique (or frame_info()) that declares the bench group `id`, or nullptr.
 const TechniqueInfo* technique_of_group(const TechniqueList& techniques, const std::string& id);
 
 }  // namespace medusa

@@ -25,8 +25,7 @@ public:
     explicit ForwardPass(const TechniqueSetup& setup)
     {
         layout_ = create_pipeline_layout(setup.context, {setup.scene.frame_layout(), setup.scene.material_layout()});
-        pipeline_ =
-            create_graphics_pipeline(setup.context, scene_pipeline_desc(setup.graph, "base/standard.frag", layout_));
+        pipeline_ = ScenePipeline(setup.context, setup.graph, scene_pipeline_desc("base/standard.frag", layout_));
     }
 
     void declare(FrameGraph& graph, const FrameView& frame) override
@@ -35,12 +34,12 @@ public:
             .color(frame.hdr, LoadOp::Clear)
             .depth(frame.depth, LoadOp::Clear, 1.0f)
             .sample(frame.shadowMap)
-            .record(ForwardDraw{pipeline_, layout_, frame.scene, frame.shadowMap}, record_forward);
+            .record(ForwardDraw{pipeline_.get(frame.samples), layout_, frame.scene, frame.shadowMap}, record_forward);
     }
 
 private:
     PipelineLayoutHandle layout_;
-    PipelineHandle pipeline_;
+    ScenePipeline pipeline_;
 };
 
 // The common keys are the scene parser's; "roughness" is also copied into the parameters for the

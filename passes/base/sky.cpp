@@ -23,10 +23,9 @@ public:
     explicit SkyPass(const TechniqueSetup& setup)
     {
         layout_ = create_pipeline_layout(setup.context, {setup.scene.frame_layout()});
-        GraphicsPipelineDesc desc = fullscreen_pipeline_desc(
-            "base/sky.frag", layout_, setup.graph.compatible_render_pass({kHdrFormat}, kDepthFormat));
+        GraphicsPipelineDesc desc = fullscreen_pipeline_desc("base/sky.frag", layout_, VK_NULL_HANDLE);
         desc.depthTest = true;  // only where nothing was drawn: the far plane passes LESS_OR_EQUAL
-        pipeline_ = create_graphics_pipeline(setup.context, desc);
+        pipeline_ = ScenePipeline(setup.context, setup.graph, desc);
     }
 
     void declare(FrameGraph& graph, const FrameView& frame) override
@@ -34,12 +33,12 @@ public:
         graph.add_pass("sky")
             .color(frame.hdr, LoadOp::Load)
             .depth(frame.depth, LoadOp::Load)
-            .record(SkyDraw{pipeline_, layout_, frame.scene}, record_sky);
+            .record(SkyDraw{pipeline_.get(frame.samples), layout_, frame.scene}, record_sky);
     }
 
 private:
     PipelineLayoutHandle layout_;
-    PipelineHandle pipeline_;
+    ScenePipeline pipeline_;
 };
 
 }  // namespace

@@ -71,6 +71,7 @@ const TechniqueInfo& tonemap_technique()
         .create = [](const TechniqueSetup& setup) -> std::unique_ptr<Technique> {
             return std::make_unique<TonemapPass>(setup);
         },
+        .afterResolve = true,
     };
     return info;
 }

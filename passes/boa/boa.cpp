@@ -53,15 +53,14 @@ public:
         layout_ = create_pipeline_layout(
             setup.context, {setup.scene.frame_layout(), setup.scene.material_layout(), bumpSets_->layout()},
             sizeof(BoaPush));
-        pipeline_ = create_graphics_pipeline(setup.context, scene_pipeline_desc(setup.graph, "boa/boa.frag", layout_));
+        pipeline_ = ScenePipeline(setup.context, setup.graph, scene_pipeline_desc("boa/boa.frag", layout_));
     }
 
     void declare(FrameGraph& graph, const FrameView& frame) override
     {
         if (objects_.empty()) return;
-        const BoaDraw draw{pipeline_,       layout_,         &scene_,
-                           bumpSets_.get(), frame.shadowMap, uint32_t(bump_form(frame.options)),
-                           objects_};
+        const BoaDraw draw{pipeline_.get(frame.samples),       layout_, &scene_, bumpSets_.get(), frame.shadowMap,
+                           uint32_t(bump_form(frame.options)), objects_};
         add_scene_pass(graph, frame, "boa").record(draw, record_boa);
     }
 
@@ -70,7 +69,7 @@ private:
     std::unique_ptr<BumpSets> bumpSets_;
     std::vector<std::pair<const GpuObject*, BoaPush>> objects_;
     PipelineLayoutHandle layout_;
-    PipelineHandle pipeline_;
+    ScenePipeline pipeline_;
 };
 
 }  // namespace

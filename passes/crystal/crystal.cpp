@@ -64,8 +64,7 @@ public:
         if (items_.empty()) return;
         layout_ = create_pipeline_layout(setup.context, {setup.scene.frame_layout(), setup.scene.material_layout()},
                                          sizeof(CrystalPush));
-        pipeline_ =
-            create_graphics_pipeline(setup.context, scene_pipeline_desc(setup.graph, "crystal/crystal.frag", layout_));
+        pipeline_ = ScenePipeline(setup.context, setup.graph, scene_pipeline_desc("crystal/crystal.frag", layout_));
     }
 
     void declare(FrameGraph& graph, const FrameView& frame) override
@@ -73,13 +72,14 @@ public:
         if (items_.empty()) return;
         const bool exact = frame.options.choice(fresnel_option()) == 1;
         add_scene_pass(graph, frame, "crystal")
-            .record(CrystalDraw{pipeline_, layout_, &scene_, frame.shadowMap, exact, items_}, record_crystals);
+            .record(CrystalDraw{pipeline_.get(frame.samples), layout_, &scene_, frame.shadowMap, exact, items_},
+                    record_crystals);
     }
 
 private:
     const GpuScene& scene_;
     PipelineLayoutHandle layout_;
-    PipelineHandle pipeline_;
+    ScenePipeline pipeline_;
     std::vector<CrystalItem> items_;
 };
 
@@ -125,8 +125,8 @@ VolumeArea volume_and_area(const Object& object, glm::vec3 centre)
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         glm::dvec3 p[3];
         for (int k = 0; k < 3; ++k)
-            p[k] = glm::dvec3(glm::vec3(object.transform * glm::vec4(mesh.vertices[mesh.indices[t + k]].position, 1.0f)) -
-                              centre);
+            p[k] = glm::dvec3(
+                glm::vec3(object.transform * glm::vec4(mesh.vertices[mesh.indices[t + k]].position, 1.0f)) - centre);
         out.volume += glm::dot(p[0], glm::cross(p[1], p[2])) / 6.0;
         out.area += 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
     }

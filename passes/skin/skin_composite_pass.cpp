@@ -26,7 +26,7 @@ SkinCompositePass::SkinCompositePass(Context& context, FrameGraph& graph, const 
                                      const SkinShared& shared)
     : SkinSurfacePass(context, scene, shared, SKIN_BINDING_BLURRED + SKIN_GAUSSIANS)
 {
-    pipeline_ = create_graphics_pipeline(context, scene_pipeline_desc(graph, "skin/skin_composite.frag", layout_));
+    pipeline_ = ScenePipeline(context, graph, scene_pipeline_desc("skin/skin_composite.frag", layout_));
 }
 
 void SkinCompositePass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
@@ -37,7 +37,8 @@ void SkinCompositePass::add(FrameGraph& graph, const FrameView& frame, const Gpu
     pass.group(kSkinCompositeGroup).color(frame.hdr, LoadOp::Load).depth(frame.depth, LoadOp::Load);
     declare_skin_inputs(pass, frame, facial);
     for (ImageRef blur : blurs) pass.sample(blur);
-    pass.record(CompositeDraw{surface_draw(frame, object, facial, push), blurs}, record_composite);
+    pass.record(CompositeDraw{surface_draw(pipeline_.get(frame.samples), frame, object, facial, push), blurs},
+                record_composite);
 }
 
 }  // namespace medusa

@@ -15,6 +15,9 @@ public:
     // Declares "skin-composite/<surface>".
     void add(FrameGraph& graph, const FrameView& frame, const GpuObject& object, const std::string& surface,
              const FacialMaps& facial, const std::array<ImageRef, SKIN_GAUSSIANS>& blurs, const SkinPush& push);
+
+private:
+    ScenePipeline pipeline_;
 };
 
 }  // namespace medusa

@@ -19,6 +19,9 @@ public:
     // the scene has no key light, push.facialShadowPresent = 0).
     Output add(FrameGraph& graph, const FrameView& frame, const GpuObject& object, const std::string& surface,
                const FacialMaps& facial, const SkinPush& push, uint32_t size);
+
+private:
+    PipelineHandle pipeline_;
 };
 
 }  // namespace medusa

@@ -41,12 +41,12 @@ SkinSurfacePass::SkinSurfacePass(Context& context, const GpuScene& scene, const 
         context, {scene.frame_layout(), scene.material_layout(), shared.bump.layout(), setLayout_}, sizeof(SkinPush));
 }
 
-SkinSurfaceDraw SkinSurfacePass::surface_draw(const FrameView& frame, const GpuObject& object, const FacialMaps& facial,
-                                              const SkinPush& push) const
+SkinSurfaceDraw SkinSurfacePass::surface_draw(VkPipeline pipeline, const FrameView& frame, const GpuObject& object,
+                                              const FacialMaps& facial, const SkinPush& push) const
 {
     const SkinTables tables{shared_.beckmann.view(), shared_.rhod.view(), scene_.sampler(SamplerKind::ShadowCompare),
                             scene_.sampler(SamplerKind::NearestClamp), scene_.sampler(SamplerKind::LinearClamp)};
-    return {pipeline_,       layout_, setLayout_, tables, &scene_, &object, shared_.bump.set(object),
+    return {pipeline,        layout_, setLayout_, tables, &scene_, &object, shared_.bump.set(object),
             frame.shadowMap, facial,  push};
 }
 

@@ -52,19 +52,18 @@ void draw_skin_surface(PassContext& ctx, const SkinSurfaceDraw& draw, VkDescript
 void declare_skin_inputs(PassBuilder& pass, const FrameView& frame, const FacialMaps& facial);
 
 // The common part of the two pass objects: set 3 has `set3Samplers` samplers from binding 0 on
-// (the facial maps, the two tables, and what the pass adds); the derived pass creates pipeline_
+// (the facial maps, the two tables, and what the pass adds); the derived pass creates its pipeline
 // against layout_. Both passes declare the facial maps as sampled (declare_facial_maps).
 class SkinSurfacePass {
 protected:
     SkinSurfacePass(Context& context, const GpuScene& scene, const SkinShared& shared, uint32_t set3Samplers);
-    SkinSurfaceDraw surface_draw(const FrameView& frame, const GpuObject& object, const FacialMaps& facial,
-                                 const SkinPush& push) const;
+    SkinSurfaceDraw surface_draw(VkPipeline pipeline, const FrameView& frame, const GpuObject& object,
+                                 const FacialMaps& facial, const SkinPush& push) const;
 
     const GpuScene& scene_;
     SkinShared shared_;
     DescriptorSetLayoutHandle setLayout_;
     PipelineLayoutHandle layout_;
-    PipelineHandle pipeline_;
 };
 
 }  // namespace medusa

@@ -47,6 +47,17 @@ expect_exit 1 "standard.frag:$line" "$out" -- env MEDUSA_GLSL_DIR="$WORK/glsl" M
 # An output folder that does not exist: the render fails cleanly, naming it.
 expect_exit 1 "nowhere" - -- "$MEDUSA" render --out "$WORK/nowhere/frame.png" --width 64 --height 64
 
+# --msaa 8 on a device without 8-sample attachments (lavapipe has 1 and 4): a message naming the
+# option and what the device has, and no image. Where the device has 8, the image is rendered.
+if "$MEDUSA" render --msaa 8 --width 64 --height 64 --out "$out" > "$WORK/msaa8.txt" 2>&1; then
+    [ -s "$out" ] || fail "--msaa 8 succeeded without an image"
+    rm -f "$out"
+else
+    grep -qE -- "--msaa 8: .*supports .* samples" "$WORK/msaa8.txt" || fail "--msaa 8 message: $(cat "$WORK/msaa8.txt")"
+    [ ! -e "$out" ] || fail "--msaa 8 left $out behind"
+fi
+expect_exit 2 "--msaa.*not one of 1, 4, 8" "$out" -- "$MEDUSA" render --msaa 2 --out "$out"
+
 # A device that does not exist.
 expect_exit 1 "no-such-gpu" "$out" -- "$MEDUSA" render --device no-such-gpu --out "$out"
 finish

@@ -1,5 +1,6 @@
-# The bench prints a row per pass and writes the JSON it promises; --dump-passes writes every
-# image each pass wrote, named NN-<pass>-<image>.exr in execution order.
+# The bench prints a row per pass and writes the JSON it promises (the --msaa sweep among its
+# variants); --dump-passes writes every single-sampled image each pass wrote, named
+# NN-<pass>-<image>.exr in execution order (a multisampled target through its resolve).
 . "$(dirname "$0")/lib.bash"
 "$MEDUSA" bench --validation --width 160 --height 90 --frames 2 --warmup 0 --json "$WORK/bench.json" > "$WORK/bench.txt" \
     || fail "bench exited $?"
@@ -11,12 +12,18 @@ for key in ("device", "width", "height", "frames", "passes", "frame_ms_median"):
     assert key in b, key
 assert b["width"] == 160 and b["frames"] == 2
 names = [p["name"] for p in b["passes"]]
-assert "shadow" in names and "forward" in names and "tonemap" in names, names
+assert "shadow" in names and "forward" in names and "msaa-resolve" in names and "tonemap" in names, names
+msaa = [s for s in b["sweeps"] if s["option"] == "msaa"]
+assert len(msaa) == 1 and [v["value"] for v in msaa[0]["variants"]] == ["1", "4"], msaa
+assert any(g["id"] == "frame.msaa-resolve" for g in b["groups"]), b["groups"]
 for p in b["passes"]:
     assert p["gpu_ms_median"] >= 0 and p["gpu_ms_p95"] >= p["gpu_ms_median"] - 1e-9, p
 PY
 "$MEDUSA" render --validation --width 96 --height 54 --out "$WORK/f.png" --dump-passes "$WORK/dump" || fail "dump exited $?"
 ls "$WORK/dump" | grep -qE '^[0-9]{2}-shadow-shadow-map\.exr$' || fail "no shadow map dump: $(ls "$WORK/dump")"
-ls "$WORK/dump" | grep -qE '^[0-9]{2}-forward-hdr\.exr$' || fail "no forward hdr dump"
+ls "$WORK/dump" | grep -qE '^[0-9]{2}-msaa-resolve-hdr\.exr$' || fail "no resolved hdr dump: $(ls "$WORK/dump")"
+! ls "$WORK/dump" | grep -q 'msaa\.exr$' || fail "a multisampled image was dumped"
+"$MEDUSA" render --msaa 1 --width 96 --height 54 --out "$WORK/g.png" --dump-passes "$WORK/dump1" || fail "dump exited $?"
+ls "$WORK/dump1" | grep -qE '^[0-9]{2}-forward-hdr\.exr$' || fail "no forward hdr dump at --msaa 1: $(ls "$WORK/dump1")"
 ls "$WORK/dump" | grep -qE '^[0-9]{2}-tonemap-output\.exr$' || fail "no tonemap output dump"
 finish

@@ -8,6 +8,7 @@
 
 #include "harness.h"
 
+#include "engine/msaa.h"
 #include "engine/renderer.h"
 #include "passes/base/forward.h"
 #include "passes/base/shadow.h"
@@ -57,6 +58,7 @@ struct SkinFrame {
         return run_frame(*graph, [&](FrameGraph& g) {
             FrameRequest request{camera, w, h, {}, OptionValues(all_options(techniques)), ""};
             request.options.set(detail_scale_option(), std::to_string(detailScale));
+            request.options.set(msaa_option(), "1");  // one sample: the depth is read back
             renderer->build_frame(g, request);
             std::vector<ImageRef> out{g.find("hdr"), g.find("depth")};
             for (const std::string& name : extra) out.push_back(g.find(name));

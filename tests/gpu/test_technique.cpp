@@ -1,10 +1,12 @@
 // A technique defined outside passes/, in this one file (and its shader under tests/data/glsl):
 // the renderer, the scene parser, the option machinery and the bench groups take it without any
-// other change. docs/engine.md walks through the same technique.
+// other change. docs/engine.md walks through the same technique. Its uniform emission also makes
+// it the probe of --msaa: a pixel's value is its coverage.
 #include <filesystem>
 
 #include "harness.h"
 
+#include "engine/msaa.h"
 #include "engine/renderer.h"
 #include "passes/registry.h"
 #include "tests/data/glsl/flat/flat_shared.h"
@@ -61,13 +63,13 @@ public:
             objects_.emplace_back(object, read_flat_params(ParamReader("test", *object->object)));
         layout_ = create_pipeline_layout(setup.context, {setup.scene.frame_layout(), setup.scene.material_layout()},
                                          sizeof(glsl::FlatPush));
-        pipeline_ = create_graphics_pipeline(setup.context,
-                                             scene_pipeline_desc(setup.graph, kShaderDir + "/flat/flat.frag", layout_));
+        pipeline_ =
+            ScenePipeline(setup.context, setup.graph, scene_pipeline_desc(kShaderDir + "/flat/flat.frag", layout_));
     }
 
     void declare(FrameGraph& graph, const FrameView& frame) override
     {
-        FlatDraw draw{pipeline_, layout_, &scene_, frame.shadowMap, {}};
+        FlatDraw draw{pipeline_.get(frame.samples), layout_, &scene_, frame.shadowMap, {}};
         for (const auto& [object, emission] : objects_)
             draw.objects.push_back({object, {emission, *frame.options.scale(flat_gain_option())}});
         add_scene_pass(graph, frame, "flat").record(draw, record_flat);
@@ -82,7 +84,7 @@ private:
     const GpuScene& scene_;
     std::vector<std::pair<const GpuObject*, glm::vec3>> objects_;
     PipelineLayoutHandle layout_;
-    PipelineHandle pipeline_;
+    ScenePipeline pipeline_;
 };
 
 const TechniqueInfo& flat_technique()
@@ -171,6 +173,83 @@ TEST_CASE("technique: a pass in a bench group its technique does not declare is 
     FrameGraph graph(gpu());
     Renderer renderer(gpu(), graph, gpuScene, VK_FORMAT_R8G8B8A8_SRGB, {&stray});
     graph.begin_frame();
-    CHECK_THROWS_WITH_AS(renderer.build_frame(graph, FrameRequest{Camera{}, 16, 16, {}, OptionValues{}, ""}),
-                         doctest::Contains("'someone-else'"), std::logic_error);
+    CHECK_THROWS_WITH_AS(
+        renderer.build_frame(graph, FrameRequest{Camera{}, 16, 16, {}, OptionValues(all_options({&stray})), ""}),
+        doctest::Contains("'someone-else'"), std::logic_error);
+}
+
+namespace {
+
+struct SphereCoverage {
+    double meanError = 0.0;              // mean |rendered - exact| coverage over the pixels the edge crosses
+    int partial = 0;                     // pixels with a coverage strictly between 5% and 95%
+    bool quarterSteps = true;            // every pixel's value is a multiple of 1/4 (four samples averaged)
+    double area = 0.0, exactArea = 0.0;  // sum of coverages, and pi r^2
+};
+
+// A unit sphere of emission 1 at 4 units from the eye against a black sky, 128x128 at fov 30:
+// its outline is a circle of radius f / sqrt(d^2 - 1) px about the image centre. The rendered
+// (resolved) value of each pixel against the exact coverage of that disc (32x32 points a pixel).
+SphereCoverage sphere_coverage(const std::string& msaa)
+{
+    const char* json = R"({"shots": [{"name": "a", "position": [0, 0, 4], "target": [0, 0, 0], "fov": 30}],
+        "environment": {"type": "sky", "zenith": [0,0,0], "horizon": [0,0,0], "ground": [0,0,0], "sunIntensity": 0},
+        "objects": [{"name": "ball", "mesh": {"generator": "sphere", "params": {"radius": 1, "segments": 256, "rings": 128}},
+                     "material": {"type": "flat", "emission": [1, 1, 1]}}]})";
+    const TechniqueList list = with_flat();
+    const Scene scene = parse_scene(json, "msaa-test.json", scene_schema(list));
+    GpuScene gpuScene(gpu(), scene);
+    FrameGraph graph(gpu());
+    Renderer renderer(gpu(), graph, gpuScene, VK_FORMAT_R8G8B8A8_SRGB, list);
+    OptionValues options(all_options(list));
+    options.set(msaa_option(), msaa);
+    const int size = 128;
+    const ImageData hdr = run_frame(graph, [&](FrameGraph& g) {
+        ImageDesc desc;
+        desc.format = VK_FORMAT_R8G8B8A8_SRGB;
+        desc.width = desc.height = size;
+        renderer.build_frame(
+            g, FrameRequest{Camera::from_shot(scene.shots[0]), size, size, g.create("output", desc), options, ""});
+        return std::vector<ImageRef>{g.find("hdr")};
+    })[0];
+
+    const double radius = (size / 2.0) / std::tan(glm::radians(15.0)) / std::sqrt(15.0), centre = size / 2.0;
+    SphereCoverage out;
+    out.exactArea = M_PI * radius * radius;
+    int edgePixels = 0;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            int inside = 0;
+            for (int j = 0; j < 32; ++j)
+                for (int i = 0; i < 32; ++i) {
+                    const double px = x + (i + 0.5) / 32.0 - centre, py = y + (j + 0.5) / 32.0 - centre;
+                    inside += px * px + py * py < radius * radius;
+                }
+            const double exact = inside / 1024.0, rendered = texel(hdr, x, y, 0);
+            out.area += rendered;
+            out.partial += rendered > 0.05 && rendered < 0.95;
+            out.quarterSteps &= std::abs(rendered * 4.0 - std::round(rendered * 4.0)) < 0.01;
+            if (exact > 0.0 && exact < 1.0) {
+                out.meanError += std::abs(rendered - exact);
+                ++edgePixels;
+            }
+        }
+    out.meanError /= edgePixels;
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("msaa: a sphere's edge against the sky has intermediate coverage at 4 samples, none at 1")
+{
+    const SphereCoverage one = sphere_coverage("1"), four = sphere_coverage("4");
+    MESSAGE("edge coverage error: 1 sample " << one.meanError << ", 4 samples " << four.meanError << "; partial pixels "
+                                             << one.partial << " and " << four.partial << "; area " << one.area
+                                             << " and " << four.area << " (exact " << four.exactArea << ")");
+    CHECK(one.partial == 0);
+    CHECK(four.partial > 200);  // of the ~390 pixels along the outline
+    CHECK(four.quarterSteps);
+    CHECK(four.meanError < 0.5 * one.meanError);
+    CHECK(four.area == doctest::Approx(four.exactArea).epsilon(0.005));
+    EXPECT_NO_VALIDATION();
 }
