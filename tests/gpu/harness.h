@@ -43,6 +43,7 @@ inline std::vector<ImageData> run_frame(FrameGraph& graph,
     std::vector<std::unique_ptr<Buffer>> buffers;
     std::vector<ImageDesc> descs;
     for (ImageRef image : images) {
+        REQUIRE_MESSAGE(image.valid(), "run_frame: an image to read back is not in this frame");
         const ImageDesc& d = graph.desc(image);
         descs.push_back(d);
         buffers.push_back(std::make_unique<Buffer>(context,

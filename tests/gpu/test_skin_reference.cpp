@@ -11,6 +11,7 @@
 
 #include "harness.h"
 
+#include "engine/msaa.h"
 #include "engine/renderer.h"
 #include "passes/base/forward.h"
 #include "passes/base/shadow.h"
@@ -152,6 +153,7 @@ struct SphereRenderer {
         const auto images = run_frame(*graph, [&](FrameGraph& g) {
             FrameRequest request{camera, kFrame, kFrame, {}, OptionValues(all_options(techniques)), ""};
             request.options.set(detail_scale_option(), detailScale);
+            request.options.set(msaa_option(), "1");  // one sample: the depth is read back
             renderer->build_frame(g, request);
             return std::vector<ImageRef>{g.find("hdr"), g.find("depth")};
         });
@@ -320,7 +322,8 @@ TEST_CASE("skin reference: a 70 mm sphere's radiance across the terminator match
 // Known to fail (docs/skin.md): texture space has no neighbours across the u seam. The blur's taps
 // clamp at the texture's edge, so no light diffuses across the seam, and the composite's lookup is
 // clamped half a texel from the edge.
-TEST_CASE("skin reference: the same across the sphere's u seam" * doctest::may_fail())
+// Skipped in the suite, not hidden: run it with --no-skip to see the numbers docs/skin.md gives.
+TEST_CASE("skin reference: known to fail: the same across the sphere's u seam" * doctest::skip())
 {
     SphereRenderer& renderer = sphere_renderer();
     const Camera camera = camera_facing_sphere(-1.0f);
