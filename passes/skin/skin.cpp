@@ -1,6 +1,8 @@
 #include "skin.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 
 #include "detail_scale.h"
 #include "passes/bump/bump.h"
@@ -32,11 +34,21 @@ SkinTechnique::SkinTechnique(const TechniqueSetup& setup)
 
 SkinTechnique::~SkinTechnique() = default;
 
-float SkinTechnique::choose_detail_scale(const FrameView& frame) const
+float SkinTechnique::choose_detail_scale(const FrameView& frame, const GpuObject& object) const
 {
-    std::vector<Sphere> spheres;
-    for (const GpuObject* object : objects_) spheres.push_back(object->bounds);
-    return medusa::choose_detail_scale(frame.options.scale(detail_scale_option()), spheres, frame.camera, frame.height);
+    return medusa::choose_detail_scale(frame.options.scale(detail_scale_option()), {object.bounds}, frame.camera,
+                                       frame.height);
+}
+
+float SkinTechnique::last_detail_scale(const std::string& surface) const
+{
+    float largest = 0.0f;
+    for (const Surface& s : surfaces_) {
+        if (s.name == surface) return s.detailScale;
+        largest = std::max(largest, s.detailScale);
+    }
+    if (!surface.empty()) throw std::logic_error("skin: no surface named '" + surface + "' in the last frame");
+    return largest;
 }
 
 SkinPush SkinTechnique::surface_push(const FrameView& frame, const GpuObject& object, const SkinParams& params,
@@ -66,13 +78,13 @@ SkinPush SkinTechnique::surface_push(const FrameView& frame, const GpuObject& ob
 void SkinTechnique::declare(FrameGraph& graph, const FrameView& frame)
 {
     surfaces_.clear();
-    detailScale_ = choose_detail_scale(frame);
-    const uint32_t texels = detail_texels(detailScale_, size_);
     for (size_t i = 0; i < objects_.size(); ++i) {
         const GpuObject& object = *objects_[i];
         Surface s;
         s.name = object.object->name;
         s.object = &object;
+        s.detailScale = choose_detail_scale(frame, object);
+        const uint32_t texels = detail_texels(s.detailScale, size_);
         const FacialLight light = SkinShadowPass::facial_light(scene_.scene(), object.bounds);
         const SkinPush push = surface_push(frame, object, params_[i], light, texels);
         s.facial = shadow_->add(graph, frame, object, s.name, light, size_, texels);
@@ -101,10 +113,15 @@ VkDeviceSize SkinTechnique::texture_space_bytes(const FrameGraph& graph) const
 std::vector<ReportLine> SkinTechnique::report(const FrameGraph& graph) const
 {
     if (objects_.empty()) return {};
-    char scale[32], bytes[64];
-    std::snprintf(scale, sizeof scale, "%.3f", detailScale_);
+    std::string scales;
+    for (const Surface& s : surfaces_) {
+        char scale[32];
+        std::snprintf(scale, sizeof scale, "%.3f", s.detailScale);
+        scales += (scales.empty() ? "" : ", ") + (surfaces_.size() > 1 ? s.name + " " : "") + scale;
+    }
+    char bytes[64];
     std::snprintf(bytes, sizeof bytes, "%.1f MiB", double(texture_space_bytes(graph)) / (1 << 20));
-    return {{"skinDetailScale", scale},
+    return {{"skinDetailScale", scales},
             {"skin surfaces", std::to_string(objects_.size())},
             {"texture-space targets", bytes}};
 }

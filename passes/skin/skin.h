@@ -41,15 +41,16 @@ public:
     ~SkinTechnique() override;
 
     void declare(FrameGraph& graph, const FrameView& frame) override;
-    // skinDetailScale in use, the skin surfaces and the bytes of their texture-space targets.
+    // skinDetailScale of each surface, the skin surfaces and the bytes of their texture-space targets.
     std::vector<ReportLine> report(const FrameGraph& graph) const override;
 
-    // The frame's skinDetailScale: the detail-scale option's value, else automatic from the skin
-    // surfaces' projected bounding spheres (passes/skin/detail_scale.h).
-    float choose_detail_scale(const FrameView& frame) const;
+    // A surface's skinDetailScale this frame: the detail-scale option's value (for every surface),
+    // else automatic from that surface's own projected bounding sphere (passes/skin/detail_scale.h).
+    float choose_detail_scale(const FrameView& frame, const GpuObject& object) const;
     // Bytes of the pool images holding the last frame's texture-space targets.
     VkDeviceSize texture_space_bytes(const FrameGraph& graph) const;
-    float last_detail_scale() const { return detailScale_; }
+    // The last frame's scale of the surface named `surface`, or the largest over the surfaces.
+    float last_detail_scale(const std::string& surface = "") const;
 
     // Test and documentation switches.
     void set_texture_size(uint32_t size) { size_ = size; }  // side of every texture-space target
@@ -59,6 +60,7 @@ private:
     struct Surface {
         std::string name;
         const GpuObject* object = nullptr;
+        float detailScale = 1.0f;
         FacialMaps facial;
         ImageRef irradiance, stretch, temp;
         std::array<ImageRef, SKIN_GAUSSIANS> blurs;
@@ -79,7 +81,6 @@ private:
     std::unique_ptr<SkinCompositePass> composite_;
     uint32_t size_;
     KernelKind kernel_ = KernelKind::ExactGaussian;
-    float detailScale_ = 1.0f;
     std::vector<Surface> surfaces_;
 };
 

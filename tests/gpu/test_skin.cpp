@@ -687,3 +687,47 @@ TEST_CASE("skin: the demo's image viewer shows a texture-space image the skin te
     });
     EXPECT_NO_VALIDATION();
 }
+
+TEST_CASE("skin: each surface gets the skinDetailScale of its own projected sphere; an explicit value sets all")
+{
+    const Scene scene =
+        load_scene(std::filesystem::path(MEDUSA_SOURCE_DIR) / "scenes/medusa.json", scene_schema(technique_registry()));
+    GpuScene gpuScene(gpu(), scene);
+    FrameGraph graph(gpu());
+    Renderer renderer(gpu(), graph, gpuScene, VK_FORMAT_R8G8B8A8_SRGB, technique_registry());
+    const auto& skin = dynamic_cast<const SkinTechnique&>(*renderer.technique("skin"));
+    const Camera camera = Camera::from_shot(scene.shots[find_shot(scene, "wide")]);
+    auto declare = [&](const std::string& scale) {  // declared only: the choice is made there
+        graph.begin_frame();
+        OptionValues options(all_options(technique_registry()));
+        options.set(detail_scale_option(), scale);
+        ImageDesc desc;
+        desc.format = VK_FORMAT_R8G8B8A8_SRGB;
+        desc.width = 1280;
+        desc.height = 720;
+        renderer.build_frame(graph, FrameRequest{camera, 1280, 720, graph.create("output", desc), options, ""});
+    };
+    auto light_pass_texels = [&](const std::string& surface) {
+        for (const PassDecl& pass : graph.passes())
+            if (pass.name == "skin-light/" + surface) return pass.area.width;
+        return 0u;
+    };
+
+    declare("auto");
+    for (const GpuObject* object : gpuScene.objects_of("skin")) {
+        const std::string& name = object->object->name;
+        const float radiusPx =
+            projected_sphere_radius_px(object->bounds.radius, glm::distance(camera.position, object->bounds.center),
+                                       glm::radians(camera.fovYDegrees), 720);
+        const float expected = detail_scale_for_radius(radiusPx);
+        MESSAGE(name << ": " << 2.0f * radiusPx << " px across, skinDetailScale " << skin.last_detail_scale(name));
+        CHECK(skin.last_detail_scale(name) == doctest::Approx(expected));
+        CHECK(light_pass_texels(name) == detail_texels(expected, kSkinTextureSize));
+    }
+    CHECK(skin.last_detail_scale("skin-orb") < 0.5f * skin.last_detail_scale("bust"));
+
+    declare("0.5");
+    CHECK(skin.last_detail_scale("bust") == 0.5f);
+    CHECK(skin.last_detail_scale("skin-orb") == 0.5f);
+    CHECK(light_pass_texels("skin-orb") == 512u);
+}
