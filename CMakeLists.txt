@@ -23,6 +23,15 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 # only openimageio-tools installs, and an /usr/include/opencv4 that does not exist.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
+# ASan + UBSan for the CI's sanitizer run (.ci/run, docs/engine.md). vptr is off: Debian's glslang
+# is built without RTTI. Any UBSan finding aborts, so a test cannot pass over one.
+option(MEDUSA_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(MEDUSA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+endif()
+
 set(MEDUSA_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers)
 
 # engine/: Vulkan, memory, the frame graph, scenes, the technique interface. It knows no technique.

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app.h"
+#include "copy_reference.h"
 #include "passes/registry.h"
 
 namespace medusa::app {
@@ -82,25 +83,58 @@ std::string reports_text(const std::vector<TechniqueReport>& reports, const std:
     return text;
 }
 
-nlohmann::json print_passes(const RunStats& run)
+// A pass's median over its copy reference's, or 0 where it has none.
+double copies_of(const PassStats& p, const std::vector<CopyReference>& copies)
 {
-    std::printf("%-32s %-20s %12s %12s\n", "pass", "group", "median ms", "p95 ms");
+    const CopyReference* copy = copy_for(copies, p.pass.target);
+    return copy && copy->ms > 0.0 ? p.median() / copy->ms : 0.0;
+}
+
+nlohmann::json print_passes(const RunStats& run, const std::vector<CopyReference>& copies)
+{
+    std::printf("%-32s %-20s %12s %12s %8s  %s\n", "pass", "group", "median ms", "p95 ms", "copies", "target");
     nlohmann::json passes = nlohmann::json::array();
     double total = 0.0;
     for (const PassStats& p : run.passes) {
-        const double median = p.median(), p95 = percentile(p.ms, 0.95);
+        const double median = p.median(), p95 = percentile(p.ms, 0.95), ratio = copies_of(p, copies);
         total += median;
-        std::printf("%-32s %-20s %12.3f %12.3f\n", p.pass.name.c_str(), p.pass.group.c_str(), median, p95);
-        passes.push_back({{"name", p.pass.name},
-                          {"group", p.pass.group},
-                          {"technique", p.pass.technique},
-                          {"gpu_ms_median", median},
-                          {"gpu_ms_p95", p95}});
+        char ratioText[16] = "-";
+        if (ratio > 0.0) std::snprintf(ratioText, sizeof ratioText, "%.2f", ratio);
+        std::printf("%-32s %-20s %12.3f %12.3f %8s  %s\n", p.pass.name.c_str(), p.pass.group.c_str(), median, p95,
+                    ratioText, describe(p.pass.target).c_str());
+        nlohmann::json entry = {
+            {"name", p.pass.name},     {"group", p.pass.group}, {"technique", p.pass.technique},
+            {"gpu_ms_median", median}, {"gpu_ms_p95", p95},     {"target", describe(p.pass.target)}};
+        if (ratio > 0.0) entry["copies"] = ratio;
+        passes.push_back(entry);
     }
     std::printf("%-53s %12.3f\n", "sum of pass medians", total);
     std::printf("%-53s %12.3f %12.3f   (submit to fence)\n", "frame wall time", percentile(run.frameMs, 0.5),
                 percentile(run.frameMs, 0.95));
     return passes;
+}
+
+nlohmann::json print_copies(const std::vector<CopyReference>& copies)
+{
+    std::printf("\n%-32s %12s   (a full-screen copy pass of each target the frame uses)\n", "copy reference",
+                "median ms");
+    nlohmann::json out = nlohmann::json::array();
+    for (const CopyReference& copy : copies) {
+        std::printf("%-32s %12.3f\n", describe(copy.target).c_str(), copy.ms);
+        out.push_back({{"target", describe(copy.target)},
+                       {"width", copy.target.width},
+                       {"height", copy.target.height},
+                       {"samples", int(copy.target.samples)},
+                       {"gpu_ms_median", copy.ms}});
+    }
+    return out;
+}
+
+std::vector<PassTarget> targets_of(const RunStats& run)
+{
+    std::vector<PassTarget> targets;
+    for (const PassStats& p : run.passes) targets.push_back(p.pass.target);
+    return targets;
 }
 
 // The frame's own entry (its options and the MSAA resolve's group), then every technique.
@@ -189,6 +223,7 @@ int run_bench(const CommonOptions& common, uint32_t width, uint32_t height, int 
     Headless headless(common, width, height);
     const OptionValues base = headless.options;
     const RunStats main = measure(headless, frames, warmup);
+    const std::vector<CopyReference> copies = measure_copies(headless.context(), targets_of(main), frames);
 
     std::printf("\nmedusa bench: %s, %ux%u, %d frames after %d warm-up\n\n", headless.context().device_name().c_str(),
                 width, height, frames, warmup);
@@ -196,12 +231,13 @@ int run_bench(const CommonOptions& common, uint32_t width, uint32_t height, int 
                           {"width", width},
                           {"height", height},
                           {"frames", frames},
-                          {"passes", print_passes(main)},
+                          {"passes", print_passes(main, copies)},
                           {"frame_ms_median", percentile(main.frameMs, 0.5)},
                           {"frame_ms_p95", percentile(main.frameMs, 0.95)},
                           {"transient_bytes", headless.graph().transient_bytes()},
                           {"groups", print_groups(main)},
                           {"reports", reports_json(main.reports)}};
+    out["copy_reference"] = print_copies(copies);
 
     const int sweepFrames = std::max(3, frames / 3);
     nlohmann::json sweeps = nlohmann::json::array();

@@ -622,9 +622,22 @@ std::vector<PassTiming> FrameGraph::read_timings()
     for (uint32_t p = 0; p < recordedPasses_; ++p) {
         if (passes_[p].dump) continue;
         const double ms = double(stamps[2 * p + 1] - stamps[2 * p]) * period * 1e-6;
-        timings.push_back({passes_[p].name, passes_[p].group, passes_[p].technique, ms});
+        timings.push_back({passes_[p].name, passes_[p].group, passes_[p].technique, ms, target_of(passes_[p])});
     }
     return timings;
+}
+
+PassTarget FrameGraph::target_of(const PassDecl& pass) const
+{
+    for (Use kind : {Use::ColorAttachment, Use::DepthAttachment, Use::StorageWrite})
+        for (const ImageUse& use : pass.uses) {
+            if (use.use != kind) continue;
+            const ImageDesc& desc = images_[use.image.index].desc;
+            const bool area = pass.area.width > 0;
+            return {area ? pass.area.width : desc.width, area ? pass.area.height : desc.height, desc.format,
+                    desc.samples};
+        }
+    return {};
 }
 
 void FrameGraph::write_dumps(const std::filesystem::path& directory)

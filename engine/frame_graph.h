@@ -8,6 +8,7 @@
 //  - writes a timestamp pair around every pass.
 #pragma once
 
+#include <compare>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -117,11 +118,23 @@ private:
     size_t index_;
 };
 
+// The image a pass's cost scales with: its first colour attachment, else its depth attachment,
+// else its first storage image; the size is the pass's render area where it sets one. Passes
+// with none of these (copies, resolves) have an invalid target.
+struct PassTarget {
+    uint32_t width = 0, height = 0;
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    bool valid() const { return width > 0 && height > 0; }
+    auto operator<=>(const PassTarget&) const = default;
+};
+
 struct PassTiming {
     std::string name;
     std::string group;
     std::string technique;
     double gpuMs = 0.0;
+    PassTarget target;
 };
 
 struct ImportOptions {
@@ -219,6 +232,7 @@ private:
     ImageState& state_of(uint32_t logical);
     void record_barriers(VkCommandBuffer cmd, const PassDecl& pass, std::vector<bool>& seen);
     void record_pass(VkCommandBuffer cmd, const PassDecl& pass, uint32_t index);
+    PassTarget target_of(const PassDecl& pass) const;
     struct Attachment {
         VkFormat format;
         Use use;

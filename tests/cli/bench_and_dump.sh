@@ -18,6 +18,20 @@ assert len(msaa) == 1 and [v["value"] for v in msaa[0]["variants"]] == ["1", "4"
 assert any(g["id"] == "frame.msaa-resolve" for g in b["groups"]), b["groups"]
 for p in b["passes"]:
     assert p["gpu_ms_median"] >= 0 and p["gpu_ms_p95"] >= p["gpu_ms_median"] - 1e-9, p
+# The copy reference: one entry per target the passes draw into, and every such pass a ratio to
+# its own (the forward pass into the 4-sample HDR target, the tone map into the 8-bit output).
+copies = {c["target"]: c for c in b["copy_reference"]}
+assert all(c["gpu_ms_median"] > 0 for c in copies.values()), copies
+for p in b["passes"]:
+    if p["target"] == "-":
+        assert "copies" not in p, p
+        continue
+    assert p["target"] in copies, (p, list(copies))
+    assert abs(p["copies"] - p["gpu_ms_median"] / copies[p["target"]]["gpu_ms_median"]) < 1e-6, p
+by_name = {p["name"]: p for p in b["passes"]}
+assert by_name["forward"]["target"] == "160x90 RGBA16F x4", by_name["forward"]
+assert by_name["tonemap"]["target"] == "160x90 RGBA8-sRGB", by_name["tonemap"]
+assert by_name["msaa-resolve"]["target"] == "-", by_name["msaa-resolve"]
 PY
 "$MEDUSA" render --validation --width 96 --height 54 --out "$WORK/f.png" --dump-passes "$WORK/dump" || fail "dump exited $?"
 ls "$WORK/dump" | grep -qE '^[0-9]{2}-shadow-shadow-map\.exr$' || fail "no shadow map dump: $(ls "$WORK/dump")"
