@@ -2,7 +2,6 @@
 // Dear ImGui overlay (demo_overlay.h). Input, overlay and frame are separate steps of one loop.
 #include <cmath>
 #include <cstdio>
-#include <map>
 
 #include "app.h"
 #include "demo_overlay.h"
@@ -124,7 +123,7 @@ private:
         return true;
     }
 
-    // Orbit (left drag), pan (right drag), zoom (wheel), shots (keys 1-9, N, P), Esc quits.
+    // Orbit (left drag), pan (right drag), zoom (wheel), shots (keys 1-9, N, P), Esc or Q quits.
     void read_input()
     {
         glm::dvec2 cursor;
@@ -132,12 +131,18 @@ private:
         const glm::vec2 delta = glm::vec2(cursor - lastCursor_);
         lastCursor_ = cursor;
         if (!overlay_->wants_mouse()) move_camera(delta);
+        for (int key : window_.take_pressed_keys())
+            if (!overlay_->wants_keyboard()) apply_key(key);
+    }
+
+    void apply_key(int key)
+    {
         const size_t shots = scene_.shots.size();
-        for (size_t k = 0; k < 9 && k < shots; ++k)
-            if (pressed(GLFW_KEY_1 + int(k))) select_shot(k);
-        if (pressed(GLFW_KEY_N)) select_shot((shot_ + 1) % shots);
-        if (pressed(GLFW_KEY_P)) select_shot((shot_ + shots - 1) % shots);
-        if (pressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window_.get(), GLFW_TRUE);
+        if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9 && size_t(key - GLFW_KEY_1) < shots)
+            select_shot(size_t(key - GLFW_KEY_1));
+        if (key == GLFW_KEY_N) select_shot((shot_ + 1) % shots);
+        if (key == GLFW_KEY_P) select_shot((shot_ + shots - 1) % shots);
+        if (key == GLFW_KEY_ESCAPE || key == GLFW_KEY_Q) glfwSetWindowShouldClose(window_.get(), GLFW_TRUE);
     }
 
     void move_camera(glm::vec2 delta)
@@ -154,14 +159,6 @@ private:
             orbit_.target += (-right * delta.x + up * delta.y) * (orbit_.distance * kPanPerPixel);
         }
         orbit_.distance *= std::pow(kZoomPerStep, overlay_->mouse_wheel());
-    }
-
-    bool pressed(int key)
-    {
-        const bool down = glfwGetKey(window_.get(), key) == GLFW_PRESS;
-        const bool edge = down && !keyDown_[key];
-        keyDown_[key] = down;
-        return edge && !overlay_->wants_keyboard();
     }
 
     void select_shot(size_t shot)
@@ -304,7 +301,6 @@ private:
     Orbit orbit_;
     OverlayState overlayState_;
     glm::dvec2 lastCursor_{0.0};
-    std::map<int, bool> keyDown_;
     bool resize_ = false;
 };
 

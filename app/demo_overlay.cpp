@@ -120,7 +120,7 @@ void Overlay::build(OverlayState& state, const std::string& deviceName)
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::Begin("medusa", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
     ImGui::Text("%s", deviceName.c_str());
-    ImGui::Text("%s  (keys 1-9, N, P)", state.shotLabel.c_str());
+    ImGui::Text("%s  (keys 1-9, N, P; Esc or Q quits)", state.shotLabel.c_str());
     for (const TechniqueReport& report : state.reports)
         for (const ReportLine& line : report.lines) ImGui::Text("%s: %s", line.name.c_str(), line.value.c_str());
     option_widgets(*state.options);

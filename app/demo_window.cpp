@@ -1,6 +1,7 @@
 #include "demo_window.h"
 
 #include <algorithm>
+#include <utility>
 
 #include "engine/vk_check.h"
 
@@ -13,6 +14,19 @@ Window::Window()
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
     window_ = glfwCreateWindow(1280, 720, "medusa", nullptr, nullptr);
     if (!window_) throw DeviceError("demo: cannot create a window");
+    // Installed before the overlay's ImGui backend, which chains to the callback it finds.
+    glfwSetWindowUserPointer(window_, this);
+    glfwSetKeyCallback(window_, on_key);
+}
+
+void Window::on_key(GLFWwindow* window, int key, int, int action, int)
+{
+    if (action == GLFW_PRESS) static_cast<Window*>(glfwGetWindowUserPointer(window))->pressedKeys_.push_back(key);
+}
+
+std::vector<int> Window::take_pressed_keys()
+{
+    return std::exchange(pressedKeys_, {});
 }
 
 Window::~Window()

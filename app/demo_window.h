@@ -18,11 +18,16 @@ public:
     Window(const Window&) = delete;
     Window& operator=(const Window&) = delete;
     GLFWwindow* get() const { return window_; }
+    // The keys pressed since the last call, in order. They come from a key callback, so a tap
+    // whose press and release fall inside one frame still counts (polling would miss it).
+    std::vector<int> take_pressed_keys();
     // The instance extensions GLFW needs for a surface.
     static std::vector<std::string> required_extensions();
 
 private:
+    static void on_key(GLFWwindow* window, int key, int scancode, int action, int mods);
     GLFWwindow* window_ = nullptr;
+    std::vector<int> pressedKeys_;
 };
 
 // The window's surface; throws DeviceError when the context's queue cannot present to it.

@@ -116,7 +116,9 @@ int main(int argc, char** argv)
 
     int demoFrames = 0;
     std::string screenshot;
-    CLI::App* demo = cli.add_subcommand("demo", "open a window and render the scene interactively");
+    CLI::App* demo =
+        cli.add_subcommand("demo", "open a window and render the scene interactively (drag: orbit, right drag: pan, "
+                                   "wheel: zoom, keys 1-9: shots, N/P: next/previous shot, Esc or Q: quit)");
     add_common(*demo, demoOptions);
     demo->add_option("--frames", demoFrames, "exit after this many frames (0: run until closed)")
         ->check(CLI::Range(0, 1000000));
