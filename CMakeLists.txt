@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(medusa LANGUAGES CXX)
+project(medusa VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -57,6 +57,12 @@ file(GLOB APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
 add_executable(medusa ${APP_SOURCES})
 target_compile_options(medusa PRIVATE ${MEDUSA_WARNINGS})
 target_link_libraries(medusa PRIVATE medusa_passes CLI11::CLI11 glfw PkgConfig::IMGUI)
+add_custom_target(medusa_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUT=${CMAKE_BINARY_DIR}/generated/medusa_revision.h -P ${CMAKE_SOURCE_DIR}/app/revision.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/medusa_revision.h)
+add_dependencies(medusa medusa_revision)
+target_include_directories(medusa PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
 enable_testing()
 add_subdirectory(tests)

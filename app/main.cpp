@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app.h"
+#include "medusa_revision.h"
 #include "engine/shader.h"
 #include "engine/vk_check.h"
 #include "passes/registry.h"
@@ -90,6 +91,7 @@ int main(int argc, char** argv)
 {
     ensure_runtime_dir();
     CLI::App cli{"medusa: the techniques of NVIDIA's 2008 Medusa demo on Vulkan"};
+    cli.set_version_flag("--version", std::string("medusa ") + MEDUSA_VERSION + " (" + MEDUSA_REVISION + ")");
     cli.require_subcommand(1);
 
     CommonOptions renderOptions, benchOptions, demoOptions;
@@ -130,6 +132,8 @@ int main(int argc, char** argv)
     } catch (const CLI::CallForHelp& e) {
         return cli.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
+        return cli.exit(e);
+    } catch (const CLI::CallForVersion& e) {
         return cli.exit(e);
     } catch (const CLI::ParseError& e) {
         std::fprintf(stderr, "medusa: %s\n", e.what());

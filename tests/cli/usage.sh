@@ -4,6 +4,8 @@ expect_exit 0 "render" - -- "$MEDUSA" --help
 for command in render demo bench; do
     expect_exit 0 "--scene" - -- "$MEDUSA" "$command" --help
 done
+# --version: the version and the git revision the binary was built from.
+expect_exit 0 "^medusa [0-9]+\.[0-9]+\.[0-9]+ \(([0-9a-f]{7,}(-dirty)?|unknown.*)\)$" - -- "$MEDUSA" --version
 expect_exit 2 "frobnicate" - -- "$MEDUSA" render --frobnicate
 expect_exit 2 "width" - -- "$MEDUSA" render --width abc
 expect_exit 2 "width" - -- "$MEDUSA" render --width 3
