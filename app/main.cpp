@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app.h"
+#include "engine/image_io.h"
 #include "engine/shader.h"
 #include "engine/vk_check.h"
 #include "passes/registry.h"
@@ -47,23 +48,32 @@ void add_technique_options(CLI::App& command, CommonOptions& options)
     }
 }
 
+// A file name ending in one of `allowed` (lower case; the name's case does not matter: F.PNG).
 CLI::Validator extension_validator(std::vector<std::string> allowed)
 {
     std::string names;
     for (const std::string& e : allowed) names += (names.empty() ? "" : " or ") + e;
     return CLI::Validator(
         [allowed, names](std::string& value) -> std::string {
-            const std::string ext = std::filesystem::path(value).extension().string();
+            if (value.empty()) return "empty file name";
+            const std::string ext = lower_extension(value);
             for (const std::string& e : allowed)
                 if (ext == e) return {};
-            return "'" + value + "' must end in " + names;
+            return "'" + value.substr(0, 200) + "' must end in " + names;
         },
         names);
 }
 
+CLI::Validator non_empty_file_name()
+{
+    return CLI::Validator([](std::string& value) -> std::string { return value.empty() ? "empty file name" : ""; },
+                          "FILE");
+}
+
 void add_common(CLI::App& command, CommonOptions& options)
 {
-    command.add_option("--scene", options.scene, "scene file (.json) or a glTF file (.gltf/.glb)");
+    command.add_option("--scene", options.scene, "scene file (.json) or a glTF file (.gltf/.glb)")
+        ->check(non_empty_file_name());
     command.add_option("--shot", options.shot, "shot name or index");
     command.add_option("--device", options.device, "use the Vulkan device whose name contains this");
     add_technique_options(command, options);
@@ -100,7 +110,8 @@ int main(int argc, char** argv)
     render->add_option("--width", width, "image width")->check(CLI::Range(16u, 8192u));
     render->add_option("--height", height, "image height")->check(CLI::Range(16u, 8192u));
     render->add_option("--out", out, "output image (.png or .exr)")->check(extension_validator({".png", ".exr"}));
-    render->add_option("--dump-passes", dumpDir, "also write every image each pass wrote, as EXR, into this folder");
+    render->add_option("--dump-passes", dumpDir, "also write every image each pass wrote, as EXR, into this folder")
+        ->check(non_empty_file_name());
 
     uint32_t benchWidth = 1280, benchHeight = 720;
     int frames = 30, warmup = 3;

@@ -4,21 +4,70 @@
 #include "engine/image_io.h"
 
 namespace medusa::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The folder the output image goes into exists (write_image makes no folders).
+void check_output_folder(const fs::path& out)
+{
+    const fs::path folder = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec))
+        throw InputError(out.string() + ": --out folder '" + folder.string() + "' does not exist");
+}
+
+// The first folder of `path` (itself included) that does not exist yet; empty when all do.
+fs::path first_missing(const fs::path& path)
+{
+    std::error_code ec;
+    fs::path missing;
+    for (fs::path p = path; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+        missing = p;
+        if (p == p.parent_path()) break;
+    }
+    return missing;
+}
+
+// The dump folder can be made: it is a folder already, or it is missing below an existing folder.
+// Nothing is created here; the folder is made only when the frame's dumps are written.
+void check_dump_folder(const fs::path& dir)
+{
+    std::error_code ec;
+    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+        throw InputError(dir.string() + ": --dump-passes is not a folder");
+    const fs::path missing = first_missing(dir);
+    const fs::path above = missing.empty() ? dir : missing.parent_path();
+    if (!above.empty() && !fs::is_directory(above, ec))
+        throw InputError(dir.string() + ": --dump-passes folder cannot be made ('" + above.string() +
+                         "' is not a folder)");
+}
+
+// Writes the frame's dumps into `dir`, making it; on failure the folders made are removed again.
+void write_dumps(FrameGraph& graph, const fs::path& dir)
+{
+    const fs::path made = first_missing(dir);
+    try {
+        graph.write_dumps(dir);
+    } catch (...) {
+        std::error_code ec;
+        if (!made.empty()) fs::remove_all(made, ec);
+        throw;
+    }
+}
+
+}  // namespace
 
 int run_render(const CommonOptions& common, uint32_t width, uint32_t height, const std::string& out,
                const std::string& dumpDir)
 {
-    const std::string ext = std::filesystem::path(out).extension().string();
+    const std::string ext = lower_extension(out);
     if (ext != ".png" && ext != ".exr") throw InputError(out + ": --out must end in .png or .exr");
-    if (!dumpDir.empty()) {  // fail before rendering, not after the frame was written
-        std::error_code ec;
-        std::filesystem::create_directories(dumpDir, ec);
-        if (ec || !std::filesystem::is_directory(dumpDir))
-            throw InputError(dumpDir + ": --dump-passes folder cannot be created (" + ec.message() + ")");
-    }
+    check_output_folder(out);  // fail before rendering, not after the dumps were written
+    if (!dumpDir.empty()) check_dump_folder(dumpDir);
     Headless headless(common, width, height);
     const Headless::FrameResult frame = headless.render(!dumpDir.empty());
-    if (!dumpDir.empty()) headless.graph().write_dumps(dumpDir);
+    if (!dumpDir.empty()) write_dumps(headless.graph(), dumpDir);
     write_image(out, headless.pixels(ext == ".exr"));  // last: a failed dump leaves no frame behind
     std::printf("medusa: wrote %s (%ux%u, %zu passes, %.1f ms)\n", out.c_str(), width, height, frame.passes.size(),
                 frame.wallMs);

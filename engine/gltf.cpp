@@ -1,9 +1,12 @@
 // glTF 2.0 loading through tinygltf: every triangle primitive of the default scene becomes an
 // Object with its node's world transform and its material's colour, roughness and textures.
+#include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <utility>
 
 #include <glm/gtc/quaternion.hpp>
@@ -20,15 +23,141 @@ namespace {
 namespace fs = std::filesystem;
 using uchar = unsigned char;
 
-// Decodes embedded and external images with tinygltf's stb loader, but never fails the whole file:
-// an image left empty is loaded again by uri (load_image names the file) or reported.
-bool decode_or_defer(tinygltf::Image* image, const int index, std::string*, std::string* warn, int w, int h,
-                     const unsigned char* bytes, int size, void*)
+// Keeps every image's encoded bytes for decode_image(), which checks the size in the header
+// before decoding; tinygltf's own decoder would decode whatever size a file claims.
+bool keep_encoded(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes,
+                  int size, void*)
 {
-    std::string ignored;
-    if (!tinygltf::LoadImageData(image, index, &ignored, warn, w, h, bytes, size, nullptr)) image->image.clear();
+    image->image.assign(bytes, bytes + size);
+    image->as_is = true;  // image->image holds the file's bytes, not pixels
     return true;
 }
+
+// A uri as messages quote it: whole when short, its start otherwise.
+std::string quoted(const std::string& uri)
+{
+    return "'" + (uri.size() <= 120 ? uri : uri.substr(0, 120) + "...") + "'";
+}
+
+// Empty when `uri` (decoded) names a file inside `folder`, else why it is refused: a glTF reads
+// only files in its own folder (or below it), never an absolute path, `..` out of it or a link out.
+std::string confinement_problem(const fs::path& folder, const std::string& uri)
+{
+    const fs::path relative = fs::path(uri).lexically_normal();
+    if (relative.has_root_path())
+        return "uri " + quoted(uri) + " is an absolute path; references are confined to the glTF's folder";
+    if (!relative.empty() && *relative.begin() == "..")
+        return "uri " + quoted(uri) + " leaves the glTF's folder; references are confined to it";
+    std::error_code ec;
+    const fs::path root = fs::weakly_canonical(folder.empty() ? fs::path(".") : folder, ec);
+    const fs::path real = fs::weakly_canonical(root / relative, ec);
+    const fs::path inside = real.lexically_relative(root);
+    if (ec || inside.empty() || *inside.begin() == "..")
+        return "uri " + quoted(uri) +
+               " resolves outside the glTF's folder (through a link); references are confined to it";
+    return {};
+}
+
+// tinygltf's file access for one glTF: only files inside its folder are seen or read, and the
+// first refusal is kept for the error message. tinygltf looks a uri up as JoinPath(base, uri)
+// and then as "./uri" (the working folder); the second is never inside the folder's rule.
+class ConfinedFiles {
+public:
+    explicit ConfinedFiles(const fs::path& gltf) : folder_(gltf.parent_path())
+    {
+        const std::string name = gltf.string();
+        const size_t slash = name.find_last_of("/\\");
+        if (slash != std::string::npos) base_ = name.substr(0, slash);
+    }
+
+    tinygltf::FsCallbacks callbacks()
+    {
+        return tinygltf::FsCallbacks{&ConfinedFiles::exists, &ConfinedFiles::expand, &ConfinedFiles::read,
+                                     &tinygltf::WriteWholeFile, this};
+    }
+
+    const std::string& refusal() const { return refusal_; }
+
+private:
+    // The uri tinygltf joined into `path`, or nothing for its working-folder fallback.
+    std::optional<std::string> uri_of(const std::string& path) const
+    {
+        if (base_.empty()) return path.rfind("./", 0) == 0 ? path.substr(2) : path;
+        const std::string prefix = base_.back() == '/' ? base_ : base_ + "/";
+        if (path.rfind(prefix, 0) == 0) return path.substr(prefix.size());
+        return std::nullopt;
+    }
+
+    bool allowed(const std::string& path)
+    {
+        const std::optional<std::string> uri = uri_of(path);
+        if (!uri) return false;
+        const std::string problem = confinement_problem(folder_, *uri);
+        if (problem.empty()) return true;
+        if (refusal_.empty()) refusal_ = problem;
+        return false;
+    }
+
+    static bool exists(const std::string& path, void* self)
+    {
+        return static_cast<ConfinedFiles*>(self)->allowed(path) && tinygltf::FileExists(path, nullptr);
+    }
+
+    static std::string expand(const std::string& path, void*) { return path; }  // no ~ or $VAR expansion
+
+    static bool read(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* self)
+    {
+        if (!static_cast<ConfinedFiles*>(self)->allowed(path)) {
+            if (err) *err += "refused: outside the glTF's folder";
+            return false;
+        }
+        return tinygltf::ReadWholeFile(out, err, path, nullptr);
+    }
+
+    fs::path folder_;
+    std::string base_;
+    std::string refusal_;
+};
+
+// What the glTF 2.0 specification allows an attribute (or the indices) to be.
+struct AccessorRule {
+    int type;                         // TINYGLTF_TYPE_*
+    std::vector<int> componentTypes;  // allowed, the first is the one named as expected
+    std::string expected;             // the allowed component types in words
+};
+
+AccessorRule rule_for(const std::string& semantic)
+{
+    if (semantic == "TANGENT") return {TINYGLTF_TYPE_VEC4, {TINYGLTF_COMPONENT_TYPE_FLOAT}, "5126 FLOAT"};
+    if (semantic == "TEXCOORD_0")
+        return {TINYGLTF_TYPE_VEC2,
+                {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                 TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                "5126 FLOAT, 5121 UNSIGNED_BYTE normalized or 5123 UNSIGNED_SHORT normalized"};
+    if (semantic == "indices")
+        return {TINYGLTF_TYPE_SCALAR,
+                {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                 TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
+                "5121 UNSIGNED_BYTE, 5123 UNSIGNED_SHORT or 5125 UNSIGNED_INT"};
+    return {TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, "5126 FLOAT"};  // POSITION, NORMAL
+}
+
+std::string type_name(int type)
+{
+    switch (type) {
+    case TINYGLTF_TYPE_SCALAR: return "SCALAR";
+    case TINYGLTF_TYPE_VEC2: return "VEC2";
+    case TINYGLTF_TYPE_VEC3: return "VEC3";
+    case TINYGLTF_TYPE_VEC4: return "VEC4";
+    case TINYGLTF_TYPE_MAT2: return "MAT2";
+    case TINYGLTF_TYPE_MAT3: return "MAT3";
+    case TINYGLTF_TYPE_MAT4: return "MAT4";
+    default: return "type " + std::to_string(type);
+    }
+}
+
+// POSITION coordinates beyond this magnitude are refused (float precision is gone long before).
+constexpr double kMaxCoordinate = 1e6;
 
 std::string uri_decode(const std::string& uri)
 {
@@ -54,15 +183,23 @@ public:
         std::error_code ec;
         if (!fs::is_regular_file(file_, ec)) fail("file not found");
         tinygltf::TinyGLTF loader;
-        loader.SetImageLoader(decode_or_defer, nullptr);
+        loader.SetImageLoader(keep_encoded, nullptr);
+        ConfinedFiles files(file_);
+        tinygltf::FsCallbacks callbacks = files.callbacks();
+        loader.SetFsCallbacks(callbacks);
         std::string err, warn, ext = file_.extension().string();
         for (auto& ch : ext) ch = char(std::tolower(uchar(ch)));
         bool ok = ext == ".glb" ? loader.LoadBinaryFromFile(&model_, &err, &warn, file_.string())
                                 : loader.LoadASCIIFromFile(&model_, &err, &warn, file_.string());
+        if (!files.refusal().empty()) fail(files.refusal());
         if (!ok || !err.empty()) fail("cannot load glTF: " + trim(err.empty() ? warn : err));
         for (int root : root_nodes()) visit(root, glm::mat4(1.0f), 0);
         check_images();
         if (!warn.empty()) fail("glTF loader warning: " + trim(warn));
+        if (objects_.empty())
+            fail(skipped_ > 0 ? "every primitive is empty (" + std::to_string(skipped_) +
+                                    " skipped); the file has no triangles to draw"
+                              : "its scene has no mesh primitives; the file has no triangles to draw");
         return std::move(objects_);
     }
 
@@ -126,6 +263,12 @@ private:
             object.name = mesh.primitives.size() == 1 ? meshName : meshName + "/" + std::to_string(p);
             auto& cached = meshes_[{meshIndex, int(p)}];
             if (!cached) cached = read_primitive(mesh.primitives[p], object.name, where);
+            if (cached->indices.empty()) {
+                std::fprintf(stderr, "medusa: warning: %s: %s has no triangles (skipped)\n", file_.c_str(),
+                             where.c_str());
+                ++skipped_;
+                continue;
+            }
             object.mesh = cached;
             object.transform = world;
             if (mesh.primitives[p].material >= 0) object.material = material(mesh.primitives[p].material);
@@ -143,12 +286,13 @@ private:
             if (it == prim.attributes.end() && required) fail(where + " has no " + key + " attribute (required)");
             return it == prim.attributes.end() ? -1 : it->second;
         };
-        const auto positions = read(attribute("POSITION", true), where + " POSITION");
-        const auto normals = read(attribute("NORMAL", true), where + " NORMAL");
-        const auto uvs = read(attribute("TEXCOORD_0", true), where + " TEXCOORD_0");
+        const auto positions = read(attribute("POSITION", true), "POSITION", where);
+        const auto normals = read(attribute("NORMAL", true), "NORMAL", where);
+        const auto uvs = read(attribute("TEXCOORD_0", true), "TEXCOORD_0", where);
         const int tangentAccessor = attribute("TANGENT", false);
         const auto tangents =
-            tangentAccessor >= 0 ? read(tangentAccessor, where + " TANGENT") : std::vector<glm::dvec4>{};
+            tangentAccessor >= 0 ? read(tangentAccessor, "TANGENT", where) : std::vector<glm::dvec4>{};
+        check_coordinates(positions, where + " POSITION");
         if (normals.size() != positions.size() || uvs.size() != positions.size() ||
             (!tangents.empty() && tangents.size() != positions.size()))
             fail(where + ": attributes have different vertex counts");
@@ -165,46 +309,113 @@ private:
             if (!tangents.empty()) v.tangent = glm::vec4(tangents[i]);
         }
         if (prim.indices >= 0) {
-            for (const auto& value : read(prim.indices, where + " indices")) {
-                if (value.x < 0.0 || value.x >= double(positions.size())) fail(where + ": index out of range");
-                mesh->indices.push_back(uint32_t(value.x));
+            const auto indices = read(prim.indices, "indices", where);
+            for (size_t i = 0; i < indices.size(); ++i) {
+                if (indices[i].x >= double(positions.size()))
+                    fail(where + " indices: index " + std::to_string(uint64_t(indices[i].x)) + " at element " +
+                         std::to_string(i) + " is out of range (" + std::to_string(positions.size()) + " vertices)");
+                mesh->indices.push_back(uint32_t(indices[i].x));
             }
         } else {
             for (size_t i = 0; i < positions.size(); ++i) mesh->indices.push_back(uint32_t(i));
         }
+        if (mesh->indices.empty()) return mesh;  // an empty primitive, skipped by add_mesh
         if (mesh->indices.size() % 3 != 0) fail(where + ": index count is not a multiple of 3");
         if (tangents.empty()) compute_tangents(*mesh);
         compute_bounds(*mesh);
         return mesh;
     }
 
-    // Reads any accessor as up to four doubles per element (normalized integers mapped to [0,1] / [-1,1]).
-    std::vector<glm::dvec4> read(int index, const std::string& what) const
+    // Reads the accessor of `semantic` (POSITION, ..., "indices") as up to four doubles per element
+    // (normalized integers mapped to [0,1]), after checking its format and that every byte it
+    // claims lies inside its bufferView and buffer: nothing is allocated for a count not backed by data.
+    std::vector<glm::dvec4> read(int index, const std::string& semantic, const std::string& where) const
     {
+        const std::string what = where + " " + semantic;
         if (index < 0 || size_t(index) >= model_.accessors.size())
             fail(what + ": accessor " + std::to_string(index) + " does not exist");
         const tinygltf::Accessor& acc = model_.accessors[size_t(index)];
-        if (acc.sparse.isSparse) fail(what + ": sparse accessors are not supported");
-        const int components = tinygltf::GetNumComponentsInType(uint32_t(acc.type));
-        const int size = tinygltf::GetComponentSizeInBytes(uint32_t(acc.componentType));
-        if (components < 1 || components > 4 || size <= 0) fail(what + ": unsupported accessor type");
-        std::vector<glm::dvec4> out(acc.count, glm::dvec4(0.0));
-        if (acc.bufferView < 0 || acc.count == 0) return out;
-        if (size_t(acc.bufferView) >= model_.bufferViews.size()) fail(what + ": bufferView does not exist");
+        const std::string accessor = what + ": accessor " + std::to_string(index);
+        if (acc.sparse.isSparse) fail(accessor + " is sparse; sparse accessors are not supported");
+        check_format(acc, semantic, accessor);
+        if (acc.count == 0) return {};
+        const size_t start = checked_start(acc, accessor);
         const tinygltf::BufferView& view = model_.bufferViews[size_t(acc.bufferView)];
-        if (view.buffer < 0 || size_t(view.buffer) >= model_.buffers.size()) fail(what + ": buffer does not exist");
         const std::vector<unsigned char>& data = model_.buffers[size_t(view.buffer)].data;
-        const int stride = acc.ByteStride(view);
-        if (stride <= 0) fail(what + ": invalid byteStride");
-        const size_t start = view.byteOffset + acc.byteOffset;
-        const size_t end = start + (acc.count - 1) * size_t(stride) + size_t(components * size);
-        if (end > data.size() || end > view.byteOffset + view.byteLength)
-            fail(what + ": data runs past the end of its buffer");
+        const size_t stride = size_t(acc.ByteStride(view));
+        const int components = tinygltf::GetNumComponentsInType(uint32_t(acc.type));
+        const size_t size = size_t(tinygltf::GetComponentSizeInBytes(uint32_t(acc.componentType)));
+        std::vector<glm::dvec4> out(acc.count, glm::dvec4(0.0));
         for (size_t i = 0; i < acc.count; ++i)
-            for (int c = 0; c < components; ++c)
-                out[i][c] = component(&data[start + i * size_t(stride) + size_t(c * size)], acc.componentType,
-                                      acc.normalized, what);
+            for (int c = 0; c < components; ++c) {
+                out[i][c] =
+                    component(&data[start + i * stride + size_t(c) * size], acc.componentType, acc.normalized, what);
+                if (!std::isfinite(out[i][c]))
+                    fail(what + ": element " + std::to_string(i) + " is not finite (" + std::to_string(out[i][c]) +
+                         ")");
+            }
         return out;
+    }
+
+    // The accessor's type and componentType are ones the specification allows for `semantic`.
+    void check_format(const tinygltf::Accessor& acc, const std::string& semantic, const std::string& accessor) const
+    {
+        const AccessorRule rule = rule_for(semantic);
+        if (acc.type != rule.type)
+            fail(accessor + ": type " + type_name(acc.type) + " is not allowed for " + semantic + " (expected " +
+                 type_name(rule.type) + ")");
+        const auto& allowed = rule.componentTypes;
+        if (std::find(allowed.begin(), allowed.end(), acc.componentType) == allowed.end())
+            fail(accessor + ": componentType " + std::to_string(acc.componentType) + " is not allowed for " + semantic +
+                 " (expected " + rule.expected + ")");
+        if (semantic == "TEXCOORD_0" && acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !acc.normalized)
+            fail(accessor + ": integer TEXCOORD_0 must be normalized");
+    }
+
+    // The byte offset of the accessor's first element in its buffer, once every element is known
+    // to lie inside the bufferView and the bufferView inside the buffer (no overflow anywhere).
+    size_t checked_start(const tinygltf::Accessor& acc, const std::string& accessor) const
+    {
+        if (acc.bufferView < 0) fail(accessor + " has no bufferView (all-zero accessors are not supported)");
+        if (size_t(acc.bufferView) >= model_.bufferViews.size())
+            fail(accessor + ": bufferView " + std::to_string(acc.bufferView) + " does not exist");
+        const tinygltf::BufferView& view = model_.bufferViews[size_t(acc.bufferView)];
+        const std::string viewName = "bufferView " + std::to_string(acc.bufferView);
+        if (view.buffer < 0 || size_t(view.buffer) >= model_.buffers.size())
+            fail(accessor + ": " + viewName + ": buffer " + std::to_string(view.buffer) + " does not exist");
+        const size_t bufferBytes = model_.buffers[size_t(view.buffer)].data.size();
+        size_t viewEnd = 0;
+        if (__builtin_add_overflow(view.byteOffset, view.byteLength, &viewEnd) || viewEnd > bufferBytes)
+            fail(accessor + ": " + viewName + " (byteOffset " + std::to_string(view.byteOffset) + ", byteLength " +
+                 std::to_string(view.byteLength) + ") runs past the end of buffer " + std::to_string(view.buffer) +
+                 " (" + std::to_string(bufferBytes) + " bytes)");
+        const size_t element = size_t(tinygltf::GetNumComponentsInType(uint32_t(acc.type))) *
+                               size_t(tinygltf::GetComponentSizeInBytes(uint32_t(acc.componentType)));
+        const int stride = acc.ByteStride(view);
+        if (stride <= 0 || size_t(stride) < element || view.byteStride > 252)
+            fail(accessor + ": " + viewName + " byteStride " + std::to_string(view.byteStride) +
+                 " is invalid (at least the element size " + std::to_string(element) +
+                 ", a multiple of its component size, at most 252)");
+        size_t claimed = 0;  // bytes from the view's start to the end of the last element
+        const bool overflow = __builtin_mul_overflow(acc.count - 1, size_t(stride), &claimed) ||
+                              __builtin_add_overflow(claimed, element, &claimed) ||
+                              __builtin_add_overflow(claimed, acc.byteOffset, &claimed);
+        if (overflow || claimed > view.byteLength)
+            fail(accessor + " claims " + std::to_string(acc.count) + " elements of " + std::to_string(element) +
+                 " bytes (stride " + std::to_string(stride) + ", byteOffset " + std::to_string(acc.byteOffset) +
+                 "): " + (overflow ? std::string("more than 2^64") : std::to_string(claimed)) + " bytes, but " +
+                 viewName + " holds " + std::to_string(view.byteLength) + "; the data runs past its end");
+        return view.byteOffset + acc.byteOffset;
+    }
+
+    // POSITION coordinates are bounded (kMaxCoordinate): the GPU works in float.
+    void check_coordinates(const std::vector<glm::dvec4>& positions, const std::string& what) const
+    {
+        for (size_t i = 0; i < positions.size(); ++i)
+            for (int c = 0; c < 3; ++c)
+                if (std::abs(positions[i][c]) > kMaxCoordinate)
+                    fail(what + ": element " + std::to_string(i) + " has coordinate " +
+                         std::to_string(positions[i][c]) + ", beyond the limit of 1e6 in magnitude");
     }
 
     double component(const unsigned char* p, int type, bool normalized, const std::string& what) const
@@ -273,36 +484,39 @@ private:
     std::shared_ptr<ImageData> image(size_t index, bool srgb) const
     {
         const tinygltf::Image& img = model_.images[index];
+        const bool embedded = img.uri.empty() || img.uri.rfind("data:", 0) == 0;
         if (img.image.empty()) {
-            if (img.uri.empty() || img.uri.rfind("data:", 0) == 0)
+            if (embedded)
                 fail("image[" + std::to_string(index) + "] '" + img.name +
                      "' is embedded but is not a decodable image");
-            return load_image(file_.parent_path() / uri_decode(img.uri), srgb);
+            return load_image(confined_path(img.uri), srgb);
         }
-        const int bytes = img.bits == 16 ? 2 : 1;
-        if (img.width <= 0 || img.height <= 0 || img.component < 1 || img.component > 4 ||
-            img.image.size() < size_t(img.width) * size_t(img.height) * size_t(img.component) * size_t(bytes))
-            fail("image[" + std::to_string(index) + "] '" + img.name + "' has inconsistent size");
-        auto out = std::make_shared<ImageData>();
-        out->name = img.uri.empty() || img.uri.rfind("data:", 0) == 0
-                        ? file_.string() + ": image[" + std::to_string(index) + "]"
-                        : (file_.parent_path() / uri_decode(img.uri)).string();
-        out->width = img.width;
-        out->height = img.height;
-        out->channels = img.component;
-        out->srgb = srgb;
-        out->pixels.resize(size_t(img.width) * size_t(img.height) * size_t(img.component));
-        for (size_t i = 0; i < out->pixels.size(); ++i) {
-            uint16_t raw = 0;
-            if (bytes == 2)
-                std::memcpy(&raw, &img.image[2 * i], 2);
-            else
-                raw = img.image[i];
-            float v = float(raw) / (bytes == 2 ? 65535.0f : 255.0f);
-            bool colour = srgb && int(i % size_t(img.component)) < 3;
-            out->pixels[i] = colour ? (v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f)) : v;
+        const std::string name =
+            embedded ? file_.string() + ": image[" + std::to_string(index) + "]" : confined_path(img.uri).string();
+        return decode_image(name, image_format(img), img.image, srgb);
+    }
+
+    // The OpenImageIO format (by extension) of an image: from its mimeType, else its uri.
+    static std::string image_format(const tinygltf::Image& img)
+    {
+        if (img.mimeType == "image/jpeg") return "jpg";
+        if (img.mimeType == "image/png") return "png";
+        if (img.uri.rfind("data:image/jpeg", 0) == 0) return "jpg";
+        if (img.uri.rfind("data:", 0) != 0) {
+            std::string ext = fs::path(img.uri).extension().string();
+            for (auto& ch : ext) ch = char(std::tolower(uchar(ch)));
+            if (ext.size() > 1) return ext.substr(1);
         }
-        return out;
+        return "png";
+    }
+
+    // The file an external uri names, once it is known to stay inside the glTF's folder.
+    fs::path confined_path(const std::string& uri) const
+    {
+        const std::string decoded = uri_decode(uri);
+        const std::string problem = confinement_problem(file_.parent_path(), decoded);
+        if (!problem.empty()) fail(problem);
+        return file_.parent_path() / decoded;
     }
 
     // tinygltf only warns about a missing external image; name the file instead.
@@ -310,7 +524,7 @@ private:
     {
         for (const auto& img : model_.images) {
             if (!img.image.empty() || img.uri.empty() || img.uri.rfind("data:", 0) == 0) continue;
-            const fs::path path = file_.parent_path() / uri_decode(img.uri);
+            const fs::path path = confined_path(img.uri);
             std::error_code ec;
             if (!fs::is_regular_file(path, ec))
                 throw InputError(path.string() + ": image file not found (referenced by " + file_.string() + ")");
@@ -322,6 +536,7 @@ private:
     std::vector<Object> objects_;
     std::map<std::pair<int, int>, std::shared_ptr<MeshData>> meshes_;
     std::map<std::pair<int, bool>, std::shared_ptr<ImageData>> images_;
+    int skipped_ = 0;  // empty primitives left out
 };
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <glm/gtc/matrix_inverse.hpp>
 
@@ -127,6 +128,8 @@ GpuScene::GpuScene(Context& context, const Scene& scene) : context_(context), sc
         if (found == meshOf_.end()) {
             auto mesh = std::make_unique<GpuMesh>();
             const MeshData& data = *object.mesh;
+            if (data.vertices.empty() || data.indices.empty())  // loaders leave empty primitives out
+                throw std::logic_error("GpuScene: object '" + object.name + "' has an empty mesh");
             mesh->vertices =
                 Buffer(context, data.vertices.size() * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, true);
             mesh->vertices.write(data.vertices.data(), data.vertices.size() * sizeof(Vertex));

@@ -2,6 +2,7 @@
 #include "image_io.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -9,6 +10,7 @@
 
 #include <unistd.h>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 namespace medusa {
@@ -21,13 +23,6 @@ float srgb_to_linear(float c)
     return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
 }
 
-std::string lower_extension(const fs::path& file)
-{
-    std::string ext = file.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
-    return ext;
-}
-
 // Removes `tmp` (if it was created) and throws.
 [[noreturn]] void fail_write(const fs::path& file, const fs::path& tmp, const std::string& why)
 {
@@ -38,33 +33,44 @@ std::string lower_extension(const fs::path& file)
 
 }  // namespace
 
-std::shared_ptr<ImageData> load_image(const fs::path& file, bool srgb)
+std::string lower_extension(const fs::path& file)
 {
-    std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) {
-        throw InputError(file.string() + ": image file not found");
-    }
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);  // keep straight alpha as stored, no premultiplying
-    auto in = OIIO::ImageInput::open(file.string(), &config);
-    if (!in) {
-        throw InputError(file.string() + ": not a readable image (" + OIIO::geterror() + ")");
-    }
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
-        throw InputError(file.string() + ": image has no pixels");
-    }
+    std::string ext = file.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
+    return ext;
+}
+
+void check_image_size(const std::string& name, long long width, long long height)
+{
+    if (width <= 0 || height <= 0) throw InputError(name + ": image has no pixels");
+    if (width > kMaxImageSide || height > kMaxImageSide || width * height > kMaxImagePixels)
+        throw InputError(name + ": image is " + std::to_string(width) + "x" + std::to_string(height) +
+                         ", larger than the limit of " + std::to_string(kMaxImageSide) + " a side and " +
+                         std::to_string(kMaxImagePixels) + " pixels");
+}
+
+namespace {
+
+// Reads the pixels of an opened image as floats, after checking its header's size; `name` is
+// the file named in errors. OpenImageIO reports a decoder's complaints through has_error() even
+// when read_image() returns true (a truncated JPEG, for one), so both are checked.
+std::shared_ptr<ImageData> read_opened_image(OIIO::ImageInput& in, const std::string& name, bool srgb)
+{
+    const OIIO::ImageSpec spec = in.spec();
+    check_image_size(name, spec.width, spec.height);
+    if (spec.nchannels <= 0 || spec.depth > 1) throw InputError(name + ": image has no pixels or is a volume");
     auto image = std::make_shared<ImageData>();
-    image->name = file.string();
+    image->name = name;
     image->width = spec.width;
     image->height = spec.height;
     image->channels = std::min(spec.nchannels, 4);
     image->pixels.resize(size_t(spec.width) * size_t(spec.height) * size_t(image->channels));
-    if (!in->read_image(0, 0, 0, image->channels, OIIO::TypeDesc::FLOAT, image->pixels.data())) {
-        std::string why = in->geterror();
-        throw InputError(file.string() + ": cannot read image pixels (" + why + ")");
+    const bool read = in.read_image(0, 0, 0, image->channels, OIIO::TypeDesc::FLOAT, image->pixels.data());
+    if (!read || in.has_error()) {
+        std::string why = in.geterror();
+        throw InputError(name + ": cannot read image pixels (" + (why.empty() ? "decoder failed" : why) + ")");
     }
-    in->close();
+    in.close();
 
     // Only integer files carry sRGB-encoded values; float files (EXR, HDR) are linear already.
     const bool integer =
@@ -79,6 +85,41 @@ std::shared_ptr<ImageData> load_image(const fs::path& file, bool srgb)
         image->srgb = true;
     }
     return image;
+}
+
+OIIO::ImageSpec read_config()
+{
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);  // keep straight alpha as stored, no premultiplying
+    return config;
+}
+
+}  // namespace
+
+std::shared_ptr<ImageData> load_image(const fs::path& file, bool srgb)
+{
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) {
+        throw InputError(file.string() + ": image file not found");
+    }
+    const OIIO::ImageSpec config = read_config();
+    auto in = OIIO::ImageInput::open(file.string(), &config);
+    if (!in) {
+        throw InputError(file.string() + ": not a readable image (" + OIIO::geterror() + ")");
+    }
+    return read_opened_image(*in, file.string(), srgb);
+}
+
+std::shared_ptr<ImageData> decode_image(const std::string& name, const std::string& format,
+                                        const std::vector<unsigned char>& bytes, bool srgb)
+{
+    OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
+    const OIIO::ImageSpec config = read_config();
+    auto in = OIIO::ImageInput::open("embedded." + format, &config, &memory);
+    if (!in) {
+        throw InputError(name + ": not a readable image (" + OIIO::geterror() + ")");
+    }
+    return read_opened_image(*in, name, srgb);
 }
 
 void write_image(const fs::path& file, const ImageData& image)
@@ -106,6 +147,7 @@ void write_image(const fs::path& file, const ImageData& image)
     if (!out) fail_write(file, tmp, OIIO::geterror());
     OIIO::ImageSpec spec(image.width, image.height, image.channels, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF);
     spec.attribute("oiio:UnassociatedAlpha", 1);  // our alpha is straight, not premultiplied
+    spec.erase_attribute("DateTime");             // the same frame gives the same bytes (EXR writes the time)
     if (!out->open(tmp.string(), spec)) fail_write(file, tmp, out->geterror());
 
     bool ok = false;

@@ -14,6 +14,7 @@ namespace medusa {
 Buffer::Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible)
     : allocator_(&context.allocator()), size_(size)
 {
+    if (size == 0) throw std::logic_error("Buffer: size 0 (VkBufferCreateInfo::size must be greater than 0)");
     VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
     info.size = size;
     info.usage = usage;
@@ -58,6 +59,7 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept
 void Buffer::write(const void* data, VkDeviceSize bytes, VkDeviceSize offset)
 {
     if (!allocation_.mapped || offset + bytes > size_) throw std::logic_error("Buffer::write out of range or unmapped");
+    if (bytes == 0) return;  // memcpy from a possibly null pointer is undefined even for 0 bytes
     std::memcpy(static_cast<char*>(allocation_.mapped) + offset, data, bytes);
 }
 
