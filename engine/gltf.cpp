@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <optional>
 #include <utility>
@@ -77,6 +78,8 @@ public:
     }
 
     const std::string& refusal() const { return refusal_; }
+    // The folder part of the glTF's name as tinygltf joins uris to it.
+    const std::string& base() const { return base_; }
 
 private:
     // The uri tinygltf joined into `path`, or nothing for its working-folder fallback.
@@ -118,6 +121,39 @@ private:
     std::string base_;
     std::string refusal_;
 };
+
+uint32_t read_u32(const std::vector<unsigned char>& bytes, size_t at)
+{
+    uint32_t value = 0;
+    std::memcpy(&value, &bytes[at], 4);
+    return value;  // GLB is little-endian, as is every target here
+}
+
+// Empty when the GLB container's header and chunk lengths fit the file (glTF 2.0, section 4.4),
+// else what does not: tinygltf says only "Invalid glTF binary".
+std::string glb_problem(const std::vector<unsigned char>& bytes)
+{
+    const std::string fileSize = std::to_string(bytes.size()) + " bytes";
+    if (bytes.size() < 20) return "GLB: the file is " + fileSize + ", shorter than a header and one chunk (20 bytes)";
+    if (read_u32(bytes, 0) != 0x46546C67u) return "GLB: the magic is not 'glTF'";
+    if (read_u32(bytes, 4) != 2) return "GLB: version " + std::to_string(read_u32(bytes, 4)) + " (expected 2)";
+    const size_t total = read_u32(bytes, 8);
+    if (total > bytes.size())
+        return "GLB: the header's length " + std::to_string(total) + " runs past the end of the file (" + fileSize +
+               ")";
+    size_t at = 12;
+    for (int chunk = 0; at < total; ++chunk) {
+        const std::string name = "chunk " + std::to_string(chunk);
+        if (total - at < 8) return "GLB: " + name + "'s header runs past the end of the file";
+        const size_t length = read_u32(bytes, at);
+        if (length > total - at - 8)
+            return "GLB: " + name + "'s length " + std::to_string(length) + " runs past the end of the file (" +
+                   std::to_string(total - at - 8) + " bytes left)";
+        if (chunk == 0 && read_u32(bytes, at + 4) != 0x4E4F534Au) return "GLB: chunk 0 is not the JSON chunk";
+        at += 8 + length;
+    }
+    return {};
+}
 
 // What the glTF 2.0 specification allows an attribute (or the indices) to be.
 struct AccessorRule {
@@ -189,7 +225,7 @@ public:
         loader.SetFsCallbacks(callbacks);
         std::string err, warn, ext = file_.extension().string();
         for (auto& ch : ext) ch = char(std::tolower(uchar(ch)));
-        bool ok = ext == ".glb" ? loader.LoadBinaryFromFile(&model_, &err, &warn, file_.string())
+        bool ok = ext == ".glb" ? load_binary(loader, files.base(), err, warn)
                                 : loader.LoadASCIIFromFile(&model_, &err, &warn, file_.string());
         if (!files.refusal().empty()) fail(files.refusal());
         if (!ok || !err.empty()) fail("cannot load glTF: " + trim(err.empty() ? warn : err));
@@ -205,6 +241,17 @@ public:
 
 private:
     [[noreturn]] void fail(const std::string& why) const { throw InputError(file_.string() + ": " + why); }
+
+    // Loads a .glb after checking its container (tinygltf's checks give no detail).
+    bool load_binary(tinygltf::TinyGLTF& loader, const std::string& base, std::string& err, std::string& warn)
+    {
+        std::vector<unsigned char> bytes;
+        std::string why;
+        if (!tinygltf::ReadWholeFile(&bytes, &why, file_.string(), nullptr)) fail("cannot read: " + trim(why));
+        if (bytes.size() > std::numeric_limits<unsigned int>::max()) fail("GLB files over 4 GiB are not supported");
+        if (const std::string problem = glb_problem(bytes); !problem.empty()) fail(problem);
+        return loader.LoadBinaryFromMemory(&model_, &err, &warn, bytes.data(), unsigned(bytes.size()), base);
+    }
 
     static std::string trim(std::string s)
     {

@@ -51,6 +51,14 @@ void check_image_size(const std::string& name, long long width, long long height
 
 namespace {
 
+// A decoder's messages (one a line) joined into one line.
+std::string one_line(std::string text)
+{
+    while (!text.empty() && text.back() == '\n') text.pop_back();
+    for (size_t at = text.find('\n'); at != std::string::npos; at = text.find('\n', at)) text.replace(at, 1, "; ");
+    return text;
+}
+
 // Reads the pixels of an opened image as floats, after checking its header's size; `name` is
 // the file named in errors. OpenImageIO reports a decoder's complaints through has_error() even
 // when read_image() returns true (a truncated JPEG, for one), so both are checked.
@@ -67,7 +75,7 @@ std::shared_ptr<ImageData> read_opened_image(OIIO::ImageInput& in, const std::st
     image->pixels.resize(size_t(spec.width) * size_t(spec.height) * size_t(image->channels));
     const bool read = in.read_image(0, 0, 0, image->channels, OIIO::TypeDesc::FLOAT, image->pixels.data());
     if (!read || in.has_error()) {
-        std::string why = in.geterror();
+        const std::string why = one_line(in.geterror());
         throw InputError(name + ": cannot read image pixels (" + (why.empty() ? "decoder failed" : why) + ")");
     }
     in.close();
@@ -105,7 +113,7 @@ std::shared_ptr<ImageData> load_image(const fs::path& file, bool srgb)
     const OIIO::ImageSpec config = read_config();
     auto in = OIIO::ImageInput::open(file.string(), &config);
     if (!in) {
-        throw InputError(file.string() + ": not a readable image (" + OIIO::geterror() + ")");
+        throw InputError(file.string() + ": not a readable image (" + one_line(OIIO::geterror()) + ")");
     }
     return read_opened_image(*in, file.string(), srgb);
 }
@@ -114,10 +122,12 @@ std::shared_ptr<ImageData> decode_image(const std::string& name, const std::stri
                                         const std::vector<unsigned char>& bytes, bool srgb)
 {
     OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
-    const OIIO::ImageSpec config = read_config();
+    OIIO::ImageSpec config = read_config();
+    void* proxy = &memory;  // OpenImageIO 2.4 reads through the proxy only when the config names it
+    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
     auto in = OIIO::ImageInput::open("embedded." + format, &config, &memory);
     if (!in) {
-        throw InputError(name + ": not a readable image (" + OIIO::geterror() + ")");
+        throw InputError(name + ": not a readable image (" + one_line(OIIO::geterror()) + ")");
     }
     return read_opened_image(*in, name, srgb);
 }

@@ -25,6 +25,23 @@ def small_png(size=4):
     return png_header(size, size) + png_chunk(b"IDAT", zlib.compress(row * size)) + png_chunk(b"IEND", b"")
 
 
+def jpeg_segment(marker, payload):
+    return b"\xff" + bytes([marker]) + struct.pack(">H", len(payload) + 2) + payload
+
+
+def grey_jpeg(width, height, truncate=False):
+    """A baseline greyscale JPEG of flat blocks: each 8x8 block is two one-bit Huffman codes (DC
+    difference 0, end of block). `truncate` keeps half the scan and drops the end marker."""
+    one_code = bytes([1] + [0] * 15) + b"\x00"  # one code of length 1, for symbol 0
+    header = (b"\xff\xd8" + jpeg_segment(0xDB, b"\x00" + b"\x01" * 64) +
+              jpeg_segment(0xC0, struct.pack(">BHHB", 8, height, width, 1) + b"\x01\x11\x00") +
+              jpeg_segment(0xC4, b"\x00" + one_code) + jpeg_segment(0xC4, b"\x10" + one_code) +
+              jpeg_segment(0xDA, b"\x01\x01\x00\x00\x3f\x00"))
+    blocks = ((width + 7) // 8) * ((height + 7) // 8)
+    scan = b"\x00" * (2 * blocks // 8) + (b"\x3f" if blocks % 4 else b"")
+    return header + (scan[:len(scan) // 2] if truncate else scan + b"\xff\xd9")
+
+
 def textured(image):
     return scene([sphere(material={"type": "standard", "baseColorTexture": image})])
 
@@ -96,11 +113,17 @@ def cases():
     json_length = struct.unpack_from("<I", good, 12)[0]
     return [
         # Containers.
-        glb_case("glb-truncated", r"tri\.glb", triangle_glb[:40]),
-        glb_case("glb-bad-magic", r"tri\.glb.*(magic|glTF|binary)", b"glTX" + good[4:]),
-        glb_case("glb-chunk-past-end", r"tri\.glb",
+        glb_case("glb-truncated", r"tri\.glb: GLB: the header's length \d+ runs past the end of the file \(40 bytes\)",
+                 triangle_glb[:40]),
+        glb_case("glb-tiny", r"tri\.glb: GLB: the file is 8 bytes", triangle_glb[:8]),
+        glb_case("glb-bad-magic", r"tri\.glb: GLB: the magic is not 'glTF'", b"glTX" + good[4:]),
+        glb_case("glb-bad-version", r"tri\.glb: GLB: version 1 \(expected 2\)", good[:4] + struct.pack("<I", 1) + good[8:]),
+        glb_case("glb-chunk-past-end", r"tri\.glb: GLB: chunk 0's length \d+ runs past the end of the file",
                  good[:12] + struct.pack("<I", json_length + 100000) + good[16:]),
-        glb_case("glb-length-past-end", r"tri\.glb", good[:8] + struct.pack("<I", len(good) + 4096) + good[12:]),
+        glb_case("glb-bin-chunk-past-end", r"tri\.glb: GLB: chunk 1's length 4096 runs past",
+                 good[:20 + json_length] + struct.pack("<I", 4096) + good[24 + json_length:]),
+        glb_case("glb-length-past-end", r"tri\.glb: GLB: the header's length \d+ runs past the end",
+                 good[:8] + struct.pack("<I", len(good) + 4096) + good[12:]),
         # Accessors and bufferViews checked before anything is allocated.
         glb_case("accessor-count-huge", r"tri\.glb.*mesh 'tri' primitive 0 POSITION.*200000000.*past", huge_count),
         glb_case("accessor-count-1e12", r"tri\.glb.*POSITION.*1000000000000.*past", huge_count_12),
@@ -176,6 +199,8 @@ def cases():
         Case("corrupt-jpeg", 1, r"bad\.jpg", {
             "scene.json": textured("bad.jpg"),
             "bad.jpg": bytes.fromhex("ffd8ffe000104a46494600010100000100010000ffdb004300") + b"\x08" * 64 + b"\xff\xd9"}),
+        Case("jpeg-truncated", 1, r"cut\.jpg: cannot read image pixels \(JPEG error: Premature end",
+             {"scene.json": textured("cut.jpg"), "cut.jpg": grey_jpeg(64, 64, truncate=True)}),
         Case("corrupt-exr", 1, r"bad\.exr", {
             "scene.json": scene([sphere()], environment={"type": "equirect", "image": "bad.exr"}),
             "bad.exr": b"\x76\x2f\x31\x01\x02\x00\x00\x00" + b"channels\0chlist\0" + b"\xff" * 40}),
