@@ -157,7 +157,9 @@ void write_image(const fs::path& file, const ImageData& image)
     if (!out) fail_write(file, tmp, OIIO::geterror());
     OIIO::ImageSpec spec(image.width, image.height, image.channels, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF);
     spec.attribute("oiio:UnassociatedAlpha", 1);  // our alpha is straight, not premultiplied
-    spec.erase_attribute("DateTime");             // the same frame gives the same bytes (EXR writes the time)
+    // OpenImageIO stamps an EXR with the time it was written (capDate) unless DateTime is given:
+    // an empty one keeps the same frame the same bytes.
+    spec.attribute("DateTime", "");
     if (!out->open(tmp.string(), spec)) fail_write(file, tmp, out->geterror());
 
     bool ok = false;

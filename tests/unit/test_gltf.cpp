@@ -337,3 +337,54 @@ TEST_CASE("LeePerrySmith.glb loads")
     CHECK(vertices == 9279);
     CHECK(triangles == 17684);
 }
+
+TEST_CASE("an empty primitive is skipped and the others load; a file of empty primitives fails")
+{
+    TempDir dir("empty-primitive");
+    GltfBuilder b = triangle();
+    json empty = b.doc["meshes"][0]["primitives"][0];
+    const int none = b.accessor(0, kFloat, 0, "VEC3");
+    empty["attributes"] = {{"POSITION", none}, {"NORMAL", none}, {"TEXCOORD_0", b.accessor(2, kFloat, 0, "VEC2")}};
+    empty.erase("indices");
+    b.doc["meshes"][0]["primitives"].push_back(empty);
+    const auto objects = load_gltf(write_text(dir.path / "mixed.gltf", b.gltf()));
+    REQUIRE(objects.size() == 1);
+    CHECK(objects[0].mesh->indices.size() == 3);
+
+    b.doc["meshes"][0]["primitives"].erase(0);
+    const fs::path onlyEmpty = write_text(dir.path / "empty.gltf", b.gltf());
+    const std::string msg = message_of([&] { load_gltf(onlyEmpty); });
+    CHECK(contains(msg, onlyEmpty.string()));
+    CHECK(contains(msg, "every primitive is empty (1 skipped)"));
+}
+
+TEST_CASE("an accessor claiming more elements than its bufferView holds fails before allocating")
+{
+    TempDir dir("huge-count");
+    GltfBuilder b = triangle();
+    b.doc["accessors"][0]["count"] = 1000000000000LL;  // 12 TB: would be std::bad_alloc if allocated first
+    const fs::path file = write_text(dir.path / "huge.gltf", b.gltf());
+    const std::string msg = message_of([&] { load_gltf(file); });
+    CHECK(contains(msg, file.string()));
+    CHECK(contains(msg, "mesh 'tri' primitive 0 POSITION: accessor 0 claims 1000000000000 elements of 12 bytes"));
+    CHECK(contains(msg, "bufferView 0 holds 36"));
+}
+
+TEST_CASE("a buffer uri leaving the glTF's folder is refused although the file exists")
+{
+    TempDir dir("confined");
+    GltfBuilder b = triangle();
+    fs::create_directories(dir.path / "sub");
+    std::ofstream(dir.path / "data.bin", std::ios::binary)
+        .write(reinterpret_cast<const char*>(b.bin.data()), long(b.bin.size()));
+    json d = json::parse(b.gltf());
+    d["buffers"][0]["uri"] = "../data.bin";
+    const fs::path file = write_text(dir.path / "sub" / "tri.gltf", d.dump());
+    std::string msg = message_of([&] { load_gltf(file); });
+    CHECK(contains(msg, file.string() + ": uri '../data.bin' leaves the glTF's folder; references are confined to it"));
+
+    // The same buffer beside the glTF loads.
+    fs::copy_file(dir.path / "data.bin", dir.path / "sub" / "data.bin");
+    d["buffers"][0]["uri"] = "data.bin";
+    CHECK(load_gltf(write_text(dir.path / "sub" / "tri.gltf", d.dump())).size() == 1);
+}

@@ -125,3 +125,27 @@ TEST_CASE("reading a text file or a missing file names the file")
     CHECK(msg.find(missing.string()) != std::string::npos);
     CHECK(msg.find("not found") != std::string::npos);
 }
+
+TEST_CASE("EXR output is the same bytes each time (no timestamp)")
+{
+    TempDir dir("exr-determinism");
+    write_image(dir.path / "a.exr", gradient(4, 4, 4));
+    ::sleep(1);  // OpenImageIO's default timestamp has whole seconds
+    write_image(dir.path / "b.exr", gradient(4, 4, 4));
+    std::ifstream a(dir.path / "a.exr", std::ios::binary), b(dir.path / "b.exr", std::ios::binary);
+    const std::string bytesA{std::istreambuf_iterator<char>(a), {}}, bytesB{std::istreambuf_iterator<char>(b), {}};
+    CHECK(!bytesA.empty());
+    CHECK(bytesA == bytesB);
+}
+
+TEST_CASE("an image over the size limit is refused from its header, naming the file and the size")
+{
+    TempDir dir("size-limit");
+    const fs::path wide = dir.path / "wide.exr";
+    write_image(wide, gradient(int(kMaxImageSide) + 1, 1, 1));
+    const std::string msg = message_of([&] { load_image(wide, false); });
+    CHECK(contains(msg, wide.string() + ": image is 16385x1, larger than the limit of 16384 a side"));
+    CHECK(message_of([] { check_image_size("x", 16384, 16384); }) == "(no InputError thrown)");
+    CHECK(contains(message_of([] { check_image_size("x", 16384, 16385); }), "x: image is 16384x16385"));
+    CHECK(contains(message_of([] { check_image_size("x", 0, 4); }), "x: image has no pixels"));
+}
