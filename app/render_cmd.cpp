@@ -8,13 +8,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The folder the output image goes into exists (write_image makes no folders).
+// The folder the output image goes into exists (write_image makes no folders) and the name is
+// not a folder itself.
 void check_output_folder(const fs::path& out)
 {
     const fs::path folder = out.parent_path().empty() ? fs::path(".") : out.parent_path();
     std::error_code ec;
     if (!fs::is_directory(folder, ec))
         throw InputError(out.string() + ": --out folder '" + folder.string() + "' does not exist");
+    if (fs::is_directory(out, ec)) throw InputError(out.string() + ": --out names a folder, not an image file");
 }
 
 // The first folder of `path` (itself included) that does not exist yet; empty when all do.
@@ -43,17 +45,11 @@ void check_dump_folder(const fs::path& dir)
                          "' is not a folder)");
 }
 
-// Writes the frame's dumps into `dir`, making it; on failure the folders made are removed again.
-void write_dumps(FrameGraph& graph, const fs::path& dir)
+// Removes `made` (the first folder this run created) after a failed write; nothing when empty.
+void remove_made(const fs::path& made)
 {
-    const fs::path made = first_missing(dir);
-    try {
-        graph.write_dumps(dir);
-    } catch (...) {
-        std::error_code ec;
-        if (!made.empty()) fs::remove_all(made, ec);
-        throw;
-    }
+    std::error_code ec;
+    if (!made.empty()) fs::remove_all(made, ec);
 }
 
 }  // namespace
@@ -67,8 +63,14 @@ int run_render(const CommonOptions& common, uint32_t width, uint32_t height, con
     if (!dumpDir.empty()) check_dump_folder(dumpDir);
     Headless headless(common, width, height);
     const Headless::FrameResult frame = headless.render(!dumpDir.empty());
-    if (!dumpDir.empty()) write_dumps(headless.graph(), dumpDir);
-    write_image(out, headless.pixels(ext == ".exr"));  // last: a failed dump leaves no frame behind
+    const fs::path madeDumps = dumpDir.empty() ? fs::path() : first_missing(dumpDir);
+    try {
+        if (!dumpDir.empty()) headless.graph().write_dumps(dumpDir);
+        write_image(out, headless.pixels(ext == ".exr"));  // last: a failed dump leaves no frame behind
+    } catch (...) {
+        remove_made(madeDumps);  // a failed run leaves no dump folder it made
+        throw;
+    }
     std::printf("medusa: wrote %s (%ux%u, %zu passes, %.1f ms)\n", out.c_str(), width, height, frame.passes.size(),
                 frame.wallMs);
     return kOk;

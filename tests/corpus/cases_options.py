@@ -33,6 +33,8 @@ def cases():
         Case("out-upper-case-exr", 1, r"scene\.json", broken, render(("--out", "out/F.EXR"))),
         Case("out-folder-missing", 1, r"missing/f\.png: --out folder 'missing' does not exist", ok,
              render(("--out", "missing/f.png"))),
+        Case("out-is-folder", 1, r"out/x\.png: --out names a folder", dict(ok, **{"out/x.png/keep": ""}),
+             render(("--out", "out/x.png")) + ["--dump-passes", "dumps"]),
         Case("scene-empty-name", 2, r"--scene: empty file name", {}, ["render", "--scene", "", "--out", "out/f.png"]),
         Case("scene-missing", 1, r"nothere\.json", {}, render(("--scene", "nothere.json"))),
         Case("dump-passes-new-dir", 1, r"scene\.json", broken, RENDER + ["--dump-passes", "newdir"]),
