@@ -388,3 +388,18 @@ TEST_CASE("a buffer uri leaving the glTF's folder is refused although the file e
     d["buffers"][0]["uri"] = "data.bin";
     CHECK(load_gltf(write_text(dir.path / "sub" / "tri.gltf", d.dump())).size() == 1);
 }
+
+TEST_CASE("a buffer uri through a link out of the glTF's folder is refused")
+{
+    TempDir dir("confined-link");
+    GltfBuilder b = triangle();
+    fs::create_directories(dir.path / "sub");
+    std::ofstream(dir.path / "data.bin", std::ios::binary)
+        .write(reinterpret_cast<const char*>(b.bin.data()), long(b.bin.size()));
+    fs::create_symlink(dir.path / "data.bin", dir.path / "sub" / "link.bin");
+    json d = json::parse(b.gltf());
+    d["buffers"][0]["uri"] = "link.bin";
+    const fs::path file = write_text(dir.path / "sub" / "tri.gltf", d.dump());
+    const std::string msg = message_of([&] { load_gltf(file); });
+    CHECK(contains(msg, file.string() + ": uri 'link.bin' resolves outside the glTF's folder (through a link)"));
+}
