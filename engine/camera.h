@@ -24,7 +24,17 @@ struct Camera {
         c.fovYDegrees = shot.fovYDegrees;
         return c;
     }
-    glm::mat4 view() const { return glm::lookAt(position, target, up); }
+
+    // `up` (+Y), unless the view direction is (nearly) parallel to it: then the up vector of a
+    // camera facing -Z pitched to look straight along that direction: looking down, the top of the
+    // image is -Z; looking up, it is +Z (scenes/README.md, "Shots").
+    glm::vec3 up_for(const glm::vec3& direction) const
+    {
+        const glm::vec3 d = glm::normalize(direction);
+        if (glm::length(glm::cross(d, glm::normalize(up))) > 1e-3f) return up;
+        return glm::vec3(0.0f, 0.0f, d.y > 0.0f ? 1.0f : -1.0f);
+    }
+    glm::mat4 view() const { return glm::lookAt(position, target, up_for(target - position)); }
     glm::mat4 projection(float aspect) const
     {
         glm::mat4 p = glm::perspective(glm::radians(fovYDegrees), aspect, nearPlane, farPlane);

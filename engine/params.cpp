@@ -17,7 +17,7 @@ std::string format_number(double value)
 
 bool Range::contains(double value) const
 {
-    if (!std::isfinite(value)) return false;
+    if (!std::isfinite(value) || std::abs(value) > kMaxParameterMagnitude) return false;
     const bool aboveLo = openLo ? value > lo : value >= lo;
     const bool belowHi = openHi ? value < hi : value <= hi;
     return aboveLo && belowHi;
@@ -28,11 +28,64 @@ std::string Range::describe() const
     return std::string(openLo ? "(" : "[") + format_number(lo) + ", " + format_number(hi) + (openHi ? ")" : "]");
 }
 
+namespace {
+
+constexpr int kMaxShownDepth = 4;  // deeper arrays and objects are shown as [...] and {...}
+
+void append_abbreviated(const nlohmann::json& value, size_t limit, int depth, std::string& out);
+
+// The elements of an array or the members of an object, until `out` reaches `limit` characters.
+void append_elements(const nlohmann::json& value, size_t limit, int depth, std::string& out)
+{
+    size_t shown = 0;
+    for (auto it = value.begin(); it != value.end(); ++it, ++shown) {
+        if (out.size() >= limit) {
+            out += ", ... (" + std::to_string(value.size() - shown) + " more)";
+            return;
+        }
+        if (shown > 0) out += ", ";
+        if (value.is_object()) {
+            append_abbreviated(it.key(), limit, depth + 1, out);
+            out += ": ";
+        }
+        append_abbreviated(*it, limit, depth + 1, out);
+    }
+}
+
+// Appends at most about `limit` characters of `value`'s JSON text, in work bounded by the limit
+// (never the whole dump of a long value).
+void append_abbreviated(const nlohmann::json& value, size_t limit, int depth, std::string& out)
+{
+    using json = nlohmann::json;
+    if (value.is_string()) {
+        const std::string& s = value.get_ref<const std::string&>();
+        const size_t room = limit > out.size() ? std::max<size_t>(limit - out.size(), 8) : 8;
+        if (s.size() <= room) {
+            out += json(s).dump(-1, ' ', false, json::error_handler_t::replace);
+        } else {
+            const std::string cut = json(s.substr(0, room)).dump(-1, ' ', false, json::error_handler_t::replace);
+            out += cut.substr(0, cut.size() - 1) + "... (" + std::to_string(s.size()) + " characters)\"";
+        }
+    } else if (value.is_array() || value.is_object()) {
+        const char* brackets = value.is_array() ? "[]" : "{}";
+        out += brackets[0];
+        if (depth >= kMaxShownDepth && !value.empty())
+            out += "...";
+        else
+            append_elements(value, limit, depth, out);
+        out += brackets[1];
+    } else {
+        out += value.dump();
+    }
+}
+
+}  // namespace
+
 std::string abbreviated(const nlohmann::json& value, size_t limit)
 {
-    const std::string text = value.dump();
-    if (text.size() <= limit) return text;
-    return text.substr(0, limit) + "... (" + std::to_string(text.size() - limit) + " more characters)";
+    std::string out;
+    append_abbreviated(value, limit, 0, out);
+    return out;
 }
 
 ParamReader::ParamReader(const std::string& file, const Object& object) : file_(file), object_(object) {}
@@ -76,9 +129,11 @@ int ParamReader::whole(const std::string& key, int fallback, int lo, int hi) con
 {
     const nlohmann::json* value = find(key);
     if (!value) return fallback;
-    const float n = checked(key, *value, Range{double(lo), double(hi)}, "a whole number");
-    if (n != std::floor(n)) fail(key, "expected a whole number, got " + abbreviated(*value));
-    return int(n);
+    const Range range{double(lo), double(hi)};
+    if (!value->is_number() || !range.contains(value->get<double>()) ||
+        value->get<double>() != std::floor(value->get<double>()))
+        fail(key, "expected a whole number in " + range.describe() + ", got " + abbreviated(*value));
+    return int(value->get<double>());
 }
 
 glm::vec3 ParamReader::rgb(const std::string& key, glm::vec3 fallback, Range range) const
@@ -112,8 +167,9 @@ void ParamReader::reject_unknown() const
     for (const std::string& key : read_) known += (known.empty() ? "" : ", ") + key;
     for (const auto& [key, value] : object_.material.params.items()) {
         if (read_.count(key) || object_.material.gltfParams.count(key)) continue;
-        fail(key, "unknown key for a " + object_.material.type + " material (it reads " +
-                      (known.empty() ? "no parameters" : known) + ")");
+        fail(key.size() > 40 ? key.substr(0, 40) + "..." : key, "unknown key for a " + object_.material.type +
+                                                                    " material (it reads " +
+                                                                    (known.empty() ? "no parameters" : known) + ")");
     }
 }
 

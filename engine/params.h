@@ -19,9 +19,12 @@
 
 namespace medusa {
 
-// An interval of allowed numbers; open ends exclude the bound.
+// No number read through a Range (material parameters, scene numbers) exceeds this magnitude.
+constexpr double kMaxParameterMagnitude = 1e9;
+
+// An interval of finite numbers of at most kMaxParameterMagnitude; open ends exclude the bound.
 struct Range {
-    double lo = -1e30, hi = 1e30;
+    double lo = -kMaxParameterMagnitude, hi = kMaxParameterMagnitude;
     bool openLo = false, openHi = false;
     bool contains(double value) const;
     std::string describe() const;  // "[0, 1]", "(0, 1e+09]"
@@ -54,7 +57,8 @@ private:
     mutable std::set<std::string> read_;
 };
 
-// The JSON text of `value`, cut to about `limit` characters ("[1, 2, 3, ... (4000 more)]").
+// The JSON text of `value`, cut to about `limit` characters ("[1, 2, 3, ... (4000 more)]"), in
+// work bounded by `limit`: no whole dump of a long array or string is made first.
 std::string abbreviated(const nlohmann::json& value, size_t limit = 40);
 
 }  // namespace medusa

@@ -15,6 +15,8 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "params.h"
+
 namespace medusa {
 namespace {
 
@@ -37,16 +39,16 @@ public:
     {
         const json* v = find(key);
         if (!v) return fallback;
-        if (!v->is_number()) fail(key, "expected a number");
-        return in_range(key, v->get<double>(), lo, hi);
+        return in_range(key, *v, lo, hi, "a number");
     }
 
     int integer(const char* key, int fallback, int lo, int hi)
     {
         const json* v = find(key);
         if (!v) return fallback;
-        if (!v->is_number_integer() && !v->is_number_unsigned()) fail(key, "expected an integer");
-        return int(in_range(key, double(v->get<int64_t>()), lo, hi));
+        if (!v->is_number_integer())
+            fail(key, "expected a whole number in " + describe(lo, hi) + ", got " + abbreviated(*v));
+        return int(in_range(key, *v, lo, hi, "a whole number"));
     }
 
     // A number (both components) or a two-element array.
@@ -55,7 +57,7 @@ public:
         const json* v = find(key);
         if (!v) return fallback;
         if (v->is_number()) {
-            double x = in_range(key, v->get<double>(), lo, hi);
+            double x = in_range(key, *v, lo, hi, "a number");
             return {x, x};
         }
         return glm::dvec2(vec<2>(key, *v, lo, hi));
@@ -72,12 +74,12 @@ public:
     {
         const json* v = find(key);
         if (!v) return fallback;
-        if (!v->is_string()) fail(key, "expected a string");
+        if (!v->is_string()) fail(key, "expected a string, got " + abbreviated(*v));
         std::string s = v->get<std::string>();
         if (std::find(allowed.begin(), allowed.end(), s) == allowed.end()) {
             std::string list;
             for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-            fail(key, "unknown value '" + s + "' (expected " + list + ")");
+            fail(key, "unknown value '" + (s.size() > 40 ? s.substr(0, 40) + "..." : s) + "' (expected " + list + ")");
         }
         return s;
     }
@@ -90,7 +92,7 @@ public:
             if (!used_.count(key)) {
                 std::string list;
                 for (const auto& u : asked_) list += (list.empty() ? "" : ", ") + u;
-                fail(key.c_str(), "unknown parameter (expected " + (list.empty() ? "none" : list) + ")");
+                fail(abbreviated(key).c_str(), "unknown parameter (expected " + (list.empty() ? "none" : list) + ")");
             }
         }
     }
@@ -110,23 +112,23 @@ private:
         return it == params_.end() ? nullptr : &*it;
     }
 
-    double in_range(const char* key, double x, double lo, double hi) const
+    static std::string describe(double lo, double hi) { return Range{lo, hi}.describe(); }
+
+    // The number `v` (an integer as written, never through int64), finite and in [lo, hi].
+    double in_range(const char* key, const json& v, double lo, double hi, const std::string& what) const
     {
-        if (!(x >= lo && x <= hi)) {
-            fail(key, "value " + json(x).dump() + " out of range [" + json(lo).dump() + ", " + json(hi).dump() + "]");
-        }
-        return x;
+        if (!v.is_number() || !Range{lo, hi}.contains(v.get<double>()))
+            fail(key, "expected " + what + " in " + describe(lo, hi) + ", got " + abbreviated(v));
+        return v.get<double>();
     }
 
     template <int N>
     glm::vec<N, double> vec(const char* key, const json& v, double lo, double hi) const
     {
-        if (!v.is_array() || v.size() != N) fail(key, "expected an array of " + std::to_string(N) + " numbers");
+        const std::string what = "an array of " + std::to_string(N) + " numbers";
+        if (!v.is_array() || v.size() != N) fail(key, "expected " + what + ", got " + abbreviated(v));
         glm::vec<N, double> r;
-        for (int i = 0; i < N; ++i) {
-            if (!v[size_t(i)].is_number()) fail(key, "expected an array of " + std::to_string(N) + " numbers");
-            r[i] = in_range(key, v[size_t(i)].get<double>(), lo, hi);
-        }
+        for (int i = 0; i < N; ++i) r[i] = in_range(key, v[size_t(i)], lo, hi, what);
         return r;
     }
 
@@ -662,7 +664,7 @@ std::shared_ptr<MeshData> generate_mesh(const std::string& generator, const json
     if (generator == "bust") return make_bust(p);
     if (generator == "snake") return make_snake(p);
     if (generator == "crystal") return make_crystal(p);
-    throw InputError(where + ": unknown mesh generator '" + generator +
+    throw InputError(where + ": unknown mesh generator '" + generator.substr(0, 40) +
                      "' (expected bust, snake, crystal, floor, sphere, plane)");
 }
 
@@ -674,7 +676,7 @@ std::shared_ptr<ImageData> generate_texture(const std::string& generator, const 
     if (generator == "scar") return make_scar(p);
     if (generator == "scales") return make_scales(p);
     if (generator == "checker") return make_checker(p);
-    throw InputError(where + ": unknown texture generator '" + generator +
+    throw InputError(where + ": unknown texture generator '" + generator.substr(0, 40) +
                      "' (expected skin-albedo, pores, scar, scales, checker)");
 }
 

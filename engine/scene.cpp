@@ -13,6 +13,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "image_io.h"
+#include "json_limits.h"
 #include "options.h"
 #include "params.h"
 #include "procedural.h"
@@ -23,6 +24,16 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
+// The magnitude limits of the numbers a scene gives the GPU (scenes/README.md, "Numbers").
+constexpr double kMaxCoordinate = 1e6;  // positions, targets, translations, direction components
+constexpr double kMaxDegrees = 1e6;     // rotation angles
+constexpr double kMaxScale = 1e6;       // |scale| per axis
+constexpr double kMinScale = 1e-6;
+constexpr double kMaxRadiance = 1e6;  // colours and intensities
+const Range kCoordinates{-kMaxCoordinate, kMaxCoordinate};
+const Range kColors{0.0, kMaxRadiance};
+const Range kIntensities{0.0, kMaxRadiance};
+
 std::string join(const std::string& path, const std::string& key)
 {
     return path.empty() ? key : path + "." + key;
@@ -32,11 +43,58 @@ std::string at(const std::string& path, size_t i)
     return path + "[" + std::to_string(i) + "]";
 }
 
+// A name or key from the file, cut to 40 characters for a message.
+std::string cut(const std::string& text)
+{
+    return text.size() > 40 ? text.substr(0, 40) + "..." : text;
+}
+
+std::string in_quotes(const std::string& text)
+{
+    return "'" + cut(text) + "'";
+}
+
 std::string list(const std::vector<std::string>& items)
 {
     std::string out;
     for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
     return out;
+}
+
+// The mesh as a mirroring transform (negative determinant) must see it: every triangle wound the
+// other way, so that its front face stays counter-clockwise on screen, and every tangent's
+// bitangent sign negated, since cross(M^-T n, M t) points opposite to M b for such an M.
+std::shared_ptr<MeshData> mirrored(const MeshData& mesh)
+{
+    auto out = std::make_shared<MeshData>(mesh);
+    for (size_t i = 0; i + 2 < out->indices.size(); i += 3) std::swap(out->indices[i + 1], out->indices[i + 2]);
+    for (Vertex& v : out->vertices) v.tangent.w = -v.tangent.w;
+    return out;
+}
+
+bool mirrors(const glm::mat4& transform)
+{
+    return glm::determinant(glm::mat3(transform)) < 0.0f;
+}
+
+// Gives every object whose final transform mirrors a mirrored copy of its mesh (one per mesh).
+void unmirror_front_faces(std::vector<Object>& objects)
+{
+    std::map<const MeshData*, std::shared_ptr<MeshData>> copies;
+    for (Object& o : objects) {
+        if (!o.mesh || !mirrors(o.transform)) continue;
+        auto& copy = copies[o.mesh.get()];
+        if (!copy) copy = mirrored(*o.mesh);
+        o.mesh = copy;
+    }
+}
+
+bool is_finite(const glm::mat4& m)
+{
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(m[c][r])) return false;
+    return true;
 }
 
 bool is_gltf_file(const fs::path& file)
@@ -65,21 +123,22 @@ public:
         for (size_t i = 0; i < shots.size(); ++i) {
             scene.shots.push_back(shot(shots[i], at("shots", i)));
             if (!names.insert(scene.shots.back().name).second)
-                fail(at("shots", i) + ".name", "duplicate shot name '" + scene.shots.back().name + "'");
+                fail(at("shots", i) + ".name", "duplicate shot name " + in_quotes(scene.shots.back().name));
         }
         const json& lights = array(root, "lights", "", false);
         for (size_t i = 0; i < lights.size(); ++i) scene.lights.push_back(light(lights[i], at("lights", i)));
         if (root.contains("environment")) scene.environment = environment(root["environment"], "environment");
-        scene.exposure = float(number(root, "exposure", "", 1.0, 1e-4, 1e4));
+        scene.exposure = float(number(root, "exposure", "", 1.0, Range{1e-4, 1e4}));
         const json& objects = array(root, "objects", "", false);
         names.clear();
         for (size_t i = 0; i < objects.size(); ++i) {
             const std::string path = at("objects", i);
             std::vector<Object> made = object(objects[i], path);
             if (!made.empty() && !names.insert(objects[i]["name"].get<std::string>()).second)
-                fail(path + ".name", "duplicate object name '" + objects[i]["name"].get<std::string>() + "'");
+                fail(path + ".name", "duplicate object name " + in_quotes(objects[i]["name"].get<std::string>()));
             for (auto& o : made) scene.objects.push_back(std::move(o));
         }
+        unmirror_front_faces(scene.objects);
         return scene;
     }
 
@@ -93,8 +152,11 @@ private:
 
     json parse_json(const std::string& text) const
     {
+        check_json_limits(text, file_.string());
         try {
             return json::parse(text, nullptr, true, /*ignore_comments=*/true);
+        } catch (const json::out_of_range& e) {
+            throw InputError(file_.string() + ": " + out_of_range_detail(text, e.what()));
         } catch (const json::parse_error& e) {
             // nlohmann reports a 1-based byte offset of the last character read.
             const size_t offset = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
@@ -106,7 +168,22 @@ private:
             throw InputError(file_.string() + ":" + std::to_string(line) + ":" + std::to_string(column) +
                              ": JSON syntax error at line " + std::to_string(line) + ", column " +
                              std::to_string(column) + ": " + detail);
+        } catch (const json::exception& e) {
+            throw InputError(file_.string() + ": cannot parse the JSON: " + e.what());
         }
+    }
+
+    // "<line>:<column>: number out of range: 1e400" from nlohmann's "number overflow parsing
+    // '1e400'" (which has no position: the literal's first occurrence gives it).
+    static std::string out_of_range_detail(const std::string& text, const std::string& what)
+    {
+        const size_t open = what.find('\''), close = what.rfind('\'');
+        if (open == std::string::npos || close <= open) return what;
+        const std::string literal = what.substr(open + 1, close - open - 1);
+        const size_t offset = text.find(literal);
+        const std::string shown = literal.size() > 40 ? literal.substr(0, 40) + "..." : literal;
+        return (offset == std::string::npos ? "" : line_and_column(text, offset) + ": ") +
+               "number out of range: " + shown;
     }
 
     // Checks that `j` is an object holding only `allowed` keys.
@@ -115,7 +192,7 @@ private:
         if (!j.is_object()) fail(path, std::string("expected an object, got ") + j.type_name());
         for (const auto& [key, value] : j.items())
             if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-                fail(join(path, key), "unknown key (expected one of: " + list(allowed) + ")");
+                fail(join(path, cut(key)), "unknown key (expected one of: " + list(allowed) + ")");
     }
 
     const json* find(const json& j, const std::string& key, const std::string& path, bool required) const
@@ -137,36 +214,34 @@ private:
         return *v;
     }
 
+    // A finite number in `range` (checked as written, before it becomes a float).
     double number(const json& j, const std::string& key, const std::string& path, std::optional<double> fallback,
-                  double lo = -1e30, double hi = 1e30) const
+                  Range range) const
     {
         const json* v = find(j, key, path, !fallback);
         if (!v) return *fallback;
         if (!v->is_number()) fail(join(path, key), std::string("expected a number, got ") + v->type_name());
-        double x = v->get<double>();
-        if (!(x >= lo && x <= hi))
-            fail(join(path, key),
-                 "value " + v->dump() + " out of range [" + json(lo).dump() + ", " + json(hi).dump() + "]");
-        return x;
+        if (!range.contains(v->get<double>()))
+            fail(join(path, key), "expected a number in " + range.describe() + ", got " + abbreviated(*v));
+        return v->get<double>();
     }
 
+    // An array of 3 finite numbers, each in `range`.
     glm::vec3 vec3(const json& j, const std::string& key, const std::string& path, std::optional<glm::vec3> fallback,
-                   float lo = -1e30f) const
+                   Range range) const
     {
         const json* v = find(j, key, path, !fallback);
         if (!v) return *fallback;
-        if (!v->is_array() || v->size() != 3 ||
-            !std::all_of(v->begin(), v->end(), [](const json& e) { return e.is_number(); }))
-            fail(join(path, key), "expected an array of 3 numbers, got " + v->dump());
-        glm::vec3 r((*v)[0].get<float>(), (*v)[1].get<float>(), (*v)[2].get<float>());
-        if (r.x < lo || r.y < lo || r.z < lo) fail(join(path, key), "components must be >= " + json(lo).dump());
-        return r;
+        const auto inRange = [&](const json& e) { return e.is_number() && range.contains(e.get<double>()); };
+        if (!v->is_array() || v->size() != 3 || !std::all_of(v->begin(), v->end(), inRange))
+            fail(join(path, key), "expected an array of 3 numbers in " + range.describe() + ", got " + abbreviated(*v));
+        return glm::vec3((*v)[0].get<float>(), (*v)[1].get<float>(), (*v)[2].get<float>());
     }
 
     glm::vec3 direction(const json& j, const std::string& key, const std::string& path,
                         std::optional<glm::vec3> fallback) const
     {
-        glm::vec3 d = vec3(j, key, path, fallback);
+        glm::vec3 d = vec3(j, key, path, fallback, kCoordinates);
         if (glm::length(d) < 1e-8f) fail(join(path, key), "direction must not be zero");
         return glm::normalize(d);
     }
@@ -192,7 +267,7 @@ private:
     {
         std::string s = string(j, key, path);
         if (std::find(allowed.begin(), allowed.end(), s) == allowed.end())
-            fail(join(path, key), "unknown " + what + " '" + s + "' (expected " + list(allowed) + ")");
+            fail(join(path, key), "unknown " + what + " " + in_quotes(s) + " (expected " + list(allowed) + ")");
         return s;
     }
 
@@ -214,10 +289,10 @@ private:
         keys(j, path, allowed);
         Shot s;
         s.name = string(j, "name", path);
-        s.position = vec3(j, "position", path, std::nullopt);
-        s.target = vec3(j, "target", path, std::nullopt);
+        s.position = vec3(j, "position", path, std::nullopt, kCoordinates);
+        s.target = vec3(j, "target", path, std::nullopt, kCoordinates);
         if (glm::length(s.target - s.position) < 1e-6f) fail(join(path, "target"), "must differ from position");
-        s.fovYDegrees = float(number(j, "fov", path, 40.0, 1e-3, 179.0));
+        s.fovYDegrees = float(number(j, "fov", path, 40.0, Range{1e-3, 179.0}));
         for (const Option* option : schema_.shotOptions) {
             if (!j.contains(option->shotKey)) continue;
             const std::string key = join(path, option->shotKey);
@@ -241,12 +316,12 @@ private:
         } else {
             keys(j, path, {"type", "position", "direction", "cone", "color", "intensity", "shadow"});
             l.type = LightType::Spot;
-            l.position = vec3(j, "position", path, std::nullopt);
-            l.coneDegrees = float(number(j, "cone", path, 30.0, 0.01, 89.9));
+            l.position = vec3(j, "position", path, std::nullopt, kCoordinates);
+            l.coneDegrees = float(number(j, "cone", path, 30.0, Range{0.01, 89.9}));
         }
         l.direction = direction(j, "direction", path, std::nullopt);
-        l.color = vec3(j, "color", path, glm::vec3(1.0f), 0.0f);
-        l.intensity = float(number(j, "intensity", path, 3.0, 0.0));
+        l.color = vec3(j, "color", path, glm::vec3(1.0f), kColors);
+        l.intensity = float(number(j, "intensity", path, 3.0, kIntensities));
         l.castsShadow = boolean(j, "shadow", path, false);
         return l;
     }
@@ -258,11 +333,11 @@ private:
         const std::string type = choice(j, "type", path, "environment type", {"sky", "cube", "equirect"});
         if (type == "sky") {
             keys(j, path, {"type", "zenith", "horizon", "ground", "sunDirection", "sunIntensity", "intensity"});
-            e.zenithColor = vec3(j, "zenith", path, e.zenithColor, 0.0f);
-            e.horizonColor = vec3(j, "horizon", path, e.horizonColor, 0.0f);
-            e.groundColor = vec3(j, "ground", path, e.groundColor, 0.0f);
+            e.zenithColor = vec3(j, "zenith", path, e.zenithColor, kColors);
+            e.horizonColor = vec3(j, "horizon", path, e.horizonColor, kColors);
+            e.groundColor = vec3(j, "ground", path, e.groundColor, kColors);
             e.sunDirection = direction(j, "sunDirection", path, e.sunDirection);
-            e.sunIntensity = float(number(j, "sunIntensity", path, e.sunIntensity, 0.0));
+            e.sunIntensity = float(number(j, "sunIntensity", path, e.sunIntensity, kIntensities));
         } else if (type == "cube") {
             keys(j, path, {"type", "faces", "intensity"});
             e.kind = EnvironmentKind::CubeFaces;
@@ -276,7 +351,7 @@ private:
             e.kind = EnvironmentKind::Equirect;
             e.equirect = image_file(*find(j, "image", path, true), join(path, "image"), true);
         }
-        e.intensity = float(number(j, "intensity", path, 1.0, 0.0));
+        e.intensity = float(number(j, "intensity", path, 1.0, kIntensities));
         return e;
     }
 
@@ -315,6 +390,8 @@ private:
             objects.push_back(std::move(o));
         }
         for (Object& o : objects) {
+            if (!is_finite(o.transform))
+                fail(join(path, "transform"), "times the glTF node's transform of '" + o.name + "' is not finite");
             o.keyPath = path;
             o.castsShadow = castsShadow;
             if (j.contains("material"))
@@ -336,19 +413,26 @@ private:
     glm::mat4 parse_transform(const json& j, const std::string& path) const
     {
         keys(j, path, {"translation", "rotation", "scale"});
-        const glm::vec3 t = vec3(j, "translation", path, glm::vec3(0.0f));
-        const glm::vec3 r = glm::radians(vec3(j, "rotation", path, glm::vec3(0.0f)));
-        glm::vec3 s(1.0f);
-        if (j.contains("scale")) {
-            s = j["scale"].is_number() ? glm::vec3(float(number(j, "scale", path, std::nullopt)))
-                                       : vec3(j, "scale", path, std::nullopt);
-            if (std::abs(s.x * s.y * s.z) < 1e-12f) fail(join(path, "scale"), "must not be zero");
-        }
+        const glm::vec3 t = vec3(j, "translation", path, glm::vec3(0.0f), kCoordinates);
+        const glm::vec3 r = glm::radians(vec3(j, "rotation", path, glm::vec3(0.0f), Range{-kMaxDegrees, kMaxDegrees}));
+        const glm::vec3 s = j.contains("scale") ? scale(j, path) : glm::vec3(1.0f);
         glm::mat4 m = glm::translate(glm::mat4(1.0f), t);
         m = glm::rotate(m, r.z, glm::vec3(0, 0, 1));
         m = glm::rotate(m, r.y, glm::vec3(0, 1, 0));
         m = glm::rotate(m, r.x, glm::vec3(1, 0, 0));
         return glm::scale(m, s);
+    }
+
+    // A number or [sx, sy, sz], each with a magnitude in [kMinScale, kMaxScale] (negative mirrors).
+    glm::vec3 scale(const json& j, const std::string& path) const
+    {
+        const Range range{-kMaxScale, kMaxScale};
+        const glm::vec3 s = j["scale"].is_number() ? glm::vec3(float(number(j, "scale", path, std::nullopt, range)))
+                                                   : vec3(j, "scale", path, std::nullopt, range);
+        if (glm::any(glm::lessThan(glm::abs(s), glm::vec3(float(kMinScale)))))
+            fail(join(path, "scale"),
+                 "expected magnitudes in [1e-06, 1e+06] (not zero), got " + abbreviated(j["scale"]));
+        return s;
     }
 
     // `base` is the glTF's material (`fromGltf`) or the default; the scene's keys override it. A
@@ -364,9 +448,9 @@ private:
         for (const MaterialSchema& material : schema_.materials) types.push_back(material.type);
         m.type = choice(j, "type", path, "material type", types);
         if (fromGltf && j.contains("baseColorTexture")) m.baseColor = glm::vec3(1.0f);
-        m.baseColor = vec3(j, "baseColor", path, m.baseColor, 0.0f);
-        m.roughness = float(number(j, "roughness", path, m.roughness, 0.0, 1.0));
-        m.specular = float(number(j, "specular", path, m.specular, 0.0, 1.0));
+        m.baseColor = vec3(j, "baseColor", path, m.baseColor, kColors);
+        m.roughness = float(number(j, "roughness", path, m.roughness, Range{0.0, 1.0}));
+        m.specular = float(number(j, "specular", path, m.specular, Range{0.0, 1.0}));
         if (j.contains("baseColorTexture"))
             m.baseColorTexture = texture(j["baseColorTexture"], join(path, "baseColorTexture"), TextureUse::Color);
         if (j.contains("normalTexture"))
@@ -474,6 +558,7 @@ Scene scene_from_gltf(const fs::path& file)
     Scene scene;
     scene.file = file;
     scene.objects = load_gltf(file);
+    unmirror_front_faces(scene.objects);
     glm::vec3 lo(1e30f), hi(-1e30f);
     for (const Object& o : scene.objects) {
         Sphere s = world_bounding_sphere(o);

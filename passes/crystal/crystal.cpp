@@ -89,7 +89,7 @@ glm::vec3 volume_absorption(const ParamReader& reader)
 {
     const glm::vec3 c = reader.rgb("attenuationColor", glm::vec3(1.0f), Range{1e-6, 1.0});
     const float distance =
-        reader.has("attenuationDistance") ? reader.number("attenuationDistance", 1.0f, Range{1e-6, 1e30}) : INFINITY;
+        reader.has("attenuationDistance") ? reader.number("attenuationDistance", 1.0f, Range{1e-6, 1e9}) : INFINITY;
     return -glm::log(c) / distance;
 }
 
