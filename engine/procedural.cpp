@@ -92,7 +92,8 @@ public:
             if (!used_.count(key)) {
                 std::string list;
                 for (const auto& u : asked_) list += (list.empty() ? "" : ", ") + u;
-                fail(abbreviated(key).c_str(), "unknown parameter (expected " + (list.empty() ? "none" : list) + ")");
+                fail((key.size() > 40 ? key.substr(0, 40) + "..." : key).c_str(),
+                     "unknown parameter (expected " + (list.empty() ? "none" : list) + ")");
             }
         }
     }

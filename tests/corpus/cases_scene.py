@@ -133,7 +133,7 @@ def number_cases():
              {"scene.json": scene([sphere(mesh={"generator": "sphere", "params": {"radius": 1e300}})])}),
         Case("overflow-position", 1, r"scene\.json:1:\d+: shots\[0\]\.position\[2\]: number out of range: -1e999",
              {"scene.json": '{"shots": [{"name": "a", "position": [0, 0, -1e999], "target": [0,0,0]}]}'}),
-        Case("overflow-line-3", 1, r"scene\.json:3:\d+: lights\[0\]\.intensity: number out of range: 2E+500",
+        Case("overflow-line-3", 1, r"scene\.json:3:\d+: lights\[0\]\.intensity: number out of range: 2E\+500",
              {"scene.json": '{"shots": [{"name": "a", "position": [0,0,3], "target": [0,0,0]}],\n'
                             '"lights": [{"type": "directional", "direction": [0,-1,0],\n "intensity": 2E+500}]}'}),
         Case("nan-literal", 1, r"scene\.json:1:\d+: JSON syntax error",

@@ -208,7 +208,7 @@ TEST_CASE("mesh generator errors name the generator and the parameter")
     CHECK(msg.find("objects[0].mesh.params.radus") != std::string::npos);
     msg = message_of([] { generate_mesh("sphere", {{"segments", "many"}}, "w"); });
     CHECK(msg.find("segments") != std::string::npos);
-    CHECK(msg.find("integer") != std::string::npos);
+    CHECK(msg.find("expected a whole number in [3, ") != std::string::npos);
     CHECK_THROWS_AS(generate_mesh("sphere", {{"radius", -1.0}}, "w"), InputError);
     CHECK_THROWS_AS(generate_mesh("sphere", json::array(), "w"), InputError);
 }

@@ -99,7 +99,7 @@ TEST_CASE("params: one message format names the file, the key path, the object a
     for (int i = 0; i < 1000; ++i) many += (i ? ", " : "") + std::to_string(i);
     const std::string longValue =
         message_of([&] { parse(scene_with("", R"({"type": "skin", "mixRatio": )" + many + "]}")); });
-    CHECK(contains(longValue, "more characters"));
+    CHECK(contains(longValue, "more)]"));
     CHECK(longValue.size() < 300);
     // A valid material parses.
     CHECK_NOTHROW(parse(scene_with("", R"({"type": "skin", "mmPerUnit": 1000, "bumpHeight": 0.001})")));
