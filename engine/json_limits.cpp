@@ -119,7 +119,14 @@ private:
         for (const Container& c : stack_) {
             if (c.isObject && c.key.empty()) break;  // before the object's first key
             if (++parts > kMaxPathParts) return out + "...";
-            out += c.isObject ? (out.empty() ? "" : ".") + c.key : "[" + std::to_string(c.index) + "]";
+            if (!c.isObject) {
+                out += '[';
+                out += std::to_string(c.index);
+                out += ']';
+                continue;
+            }
+            if (!out.empty()) out += '.';
+            out += c.key;
         }
         return out;
     }

@@ -81,6 +81,11 @@ void append_abbreviated(const nlohmann::json& value, size_t limit, int depth, st
 
 }  // namespace
 
+std::string shortened(const std::string& text, size_t limit)
+{
+    return text.size() > limit ? text.substr(0, limit) + "..." : text;
+}
+
 std::string abbreviated(const nlohmann::json& value, size_t limit)
 {
     std::string out;
@@ -92,9 +97,10 @@ ParamReader::ParamReader(const std::string& file, const Object& object) : file_(
 
 void ParamReader::fail(const std::string& key, const std::string& what) const
 {
+    const std::string name = shortened(object_.name), shownKey = shortened(key);
     if (object_.keyPath.empty())
-        throw InputError(file_ + ": object '" + object_.name + "': material." + key + ": " + what);
-    throw InputError(file_ + ": " + object_.keyPath + ".material." + key + ": " + what + " (object '" + object_.name +
+        throw InputError(file_ + ": object '" + name + "': material." + shownKey + ": " + what);
+    throw InputError(file_ + ": " + object_.keyPath + ".material." + shownKey + ": " + what + " (object '" + name +
                      "')");
 }
 
@@ -167,9 +173,8 @@ void ParamReader::reject_unknown() const
     for (const std::string& key : read_) known += (known.empty() ? "" : ", ") + key;
     for (const auto& [key, value] : object_.material.params.items()) {
         if (read_.count(key) || object_.material.gltfParams.count(key)) continue;
-        fail(key.size() > 40 ? key.substr(0, 40) + "..." : key, "unknown key for a " + object_.material.type +
-                                                                    " material (it reads " +
-                                                                    (known.empty() ? "no parameters" : known) + ")");
+        fail(key, "unknown key for a " + object_.material.type + " material (it reads " +
+                      (known.empty() ? "no parameters" : known) + ")");
     }
 }
 

@@ -61,4 +61,7 @@ private:
 // work bounded by `limit`: no whole dump of a long array or string is made first.
 std::string abbreviated(const nlohmann::json& value, size_t limit = 40);
 
+// `text` (a name or key from a file) cut to `limit` characters, "..." marking the cut.
+std::string shortened(const std::string& text, size_t limit = 40);
+
 }  // namespace medusa

@@ -79,7 +79,7 @@ public:
         if (std::find(allowed.begin(), allowed.end(), s) == allowed.end()) {
             std::string list;
             for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-            fail(key, "unknown value '" + (s.size() > 40 ? s.substr(0, 40) + "..." : s) + "' (expected " + list + ")");
+            fail(key, "unknown value '" + shortened(s) + "' (expected " + list + ")");
         }
         return s;
     }
@@ -92,8 +92,7 @@ public:
             if (!used_.count(key)) {
                 std::string list;
                 for (const auto& u : asked_) list += (list.empty() ? "" : ", ") + u;
-                fail((key.size() > 40 ? key.substr(0, 40) + "..." : key).c_str(),
-                     "unknown parameter (expected " + (list.empty() ? "none" : list) + ")");
+                fail(shortened(key).c_str(), "unknown parameter (expected " + (list.empty() ? "none" : list) + ")");
             }
         }
     }
@@ -665,7 +664,7 @@ std::shared_ptr<MeshData> generate_mesh(const std::string& generator, const json
     if (generator == "bust") return make_bust(p);
     if (generator == "snake") return make_snake(p);
     if (generator == "crystal") return make_crystal(p);
-    throw InputError(where + ": unknown mesh generator '" + generator.substr(0, 40) +
+    throw InputError(where + ": unknown mesh generator '" + shortened(generator) +
                      "' (expected bust, snake, crystal, floor, sphere, plane)");
 }
 
@@ -677,7 +676,7 @@ std::shared_ptr<ImageData> generate_texture(const std::string& generator, const 
     if (generator == "scar") return make_scar(p);
     if (generator == "scales") return make_scales(p);
     if (generator == "checker") return make_checker(p);
-    throw InputError(where + ": unknown texture generator '" + generator.substr(0, 40) +
+    throw InputError(where + ": unknown texture generator '" + shortened(generator) +
                      "' (expected skin-albedo, pores, scar, scales, checker)");
 }
 

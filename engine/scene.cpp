@@ -24,7 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-// The magnitude limits of the numbers a scene gives the GPU (scenes/README.md, "Numbers").
+// The magnitude limits of the numbers a scene gives the GPU (scenes/README.md, "Limits").
 constexpr double kMaxCoordinate = 1e6;  // positions, targets, translations, direction components
 constexpr double kMaxDegrees = 1e6;     // rotation angles
 constexpr double kMaxScale = 1e6;       // |scale| per axis
@@ -43,15 +43,13 @@ std::string at(const std::string& path, size_t i)
     return path + "[" + std::to_string(i) + "]";
 }
 
-// A name or key from the file, cut to 40 characters for a message.
-std::string cut(const std::string& text)
-{
-    return text.size() > 40 ? text.substr(0, 40) + "..." : text;
-}
-
+// A name from the file in quotes, cut short for a message.
 std::string in_quotes(const std::string& text)
 {
-    return "'" + cut(text) + "'";
+    std::string out = "'";  // (not "'" + ...: GCC 12 warns of a memcpy overlap there)
+    out += shortened(text);
+    out += '\'';
+    return out;
 }
 
 std::string list(const std::vector<std::string>& items)
@@ -61,9 +59,9 @@ std::string list(const std::vector<std::string>& items)
     return out;
 }
 
-// The mesh as a mirroring transform (negative determinant) must see it: every triangle wound the
-// other way, so that its front face stays counter-clockwise on screen, and every tangent's
-// bitangent sign negated, since cross(M^-T n, M t) points opposite to M b for such an M.
+// A copy of `mesh` for an object whose transform M mirrors (negative determinant): every triangle
+// wound the other way, so that its front face stays counter-clockwise on screen after M, and every
+// tangent's bitangent sign negated, since cross(M^-T n, M t) points opposite to M b for such an M.
 std::shared_ptr<MeshData> mirrored(const MeshData& mesh)
 {
     auto out = std::make_shared<MeshData>(mesh);
@@ -181,9 +179,8 @@ private:
         if (open == std::string::npos || close <= open) return what;
         const std::string literal = what.substr(open + 1, close - open - 1);
         const size_t offset = text.find(literal);
-        const std::string shown = literal.size() > 40 ? literal.substr(0, 40) + "..." : literal;
         return (offset == std::string::npos ? "" : line_and_column(text, offset) + ": ") +
-               "number out of range: " + shown;
+               "number out of range: " + shortened(literal);
     }
 
     // Checks that `j` is an object holding only `allowed` keys.
@@ -192,7 +189,7 @@ private:
         if (!j.is_object()) fail(path, std::string("expected an object, got ") + j.type_name());
         for (const auto& [key, value] : j.items())
             if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-                fail(join(path, cut(key)), "unknown key (expected one of: " + list(allowed) + ")");
+                fail(join(path, shortened(key)), "unknown key (expected one of: " + list(allowed) + ")");
     }
 
     const json* find(const json& j, const std::string& key, const std::string& path, bool required) const
@@ -391,7 +388,8 @@ private:
         }
         for (Object& o : objects) {
             if (!is_finite(o.transform))
-                fail(join(path, "transform"), "times the glTF node's transform of '" + o.name + "' is not finite");
+                fail(join(path, "transform"),
+                     "times the glTF node's transform of " + in_quotes(o.name) + " is not finite");
             o.keyPath = path;
             o.castsShadow = castsShadow;
             if (j.contains("material"))
