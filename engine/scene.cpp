@@ -1,6 +1,8 @@
 // Scene files (JSON, format in scenes/README.md) and glTF files turned into a Scene.
 // The parser is strict: unknown keys, missing required keys and wrong types are errors that name
-// the file and the key path (e.g. "objects[2].material.type").
+// the file and the key path (e.g. "objects[2].material.type"). Before nlohmann parses the text,
+// check_json_limits() rejects nesting deeper than 64 levels and numbers no double holds; every
+// number is then checked finite and in its range before it becomes a float (scenes/README.md).
 #include "scene.h"
 
 #include <algorithm>
