@@ -18,8 +18,9 @@ constexpr size_t kMaxNumberShown = 40;  // characters of a number literal shown
 // One open array or object, and where in it the scan is.
 struct Container {
     bool isObject = false;
-    std::string key;   // object: the last key read (cut to kMaxKeyShown)
-    size_t index = 0;  // array: the index of the current element
+    bool hasKey = false;  // object: a key has been read
+    std::string key;      // object: the last key read (cut to kMaxKeyShown)
+    size_t index = 0;     // array: the index of the current element
 };
 
 class LimitScanner {
@@ -57,7 +58,7 @@ private:
     {
         if (int(stack_.size()) >= kMaxJsonDepth)
             fail(pos_, "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
-        stack_.push_back({isObject, {}, 0});
+        stack_.push_back({isObject, false, {}, 0});
         expectKey_ = isObject;
         ++pos_;
     }
@@ -69,6 +70,7 @@ private:
         while (end < text_.size() && text_[end] != '"') end += text_[end] == '\\' ? 2 : 1;
         if (end >= text_.size()) return false;
         if (expectKey_ && !stack_.empty()) {
+            stack_.back().hasKey = true;
             stack_.back().key = text_.substr(pos_ + 1, std::min(end - pos_ - 1, kMaxKeyShown));
             if (end - pos_ - 1 > kMaxKeyShown) stack_.back().key += "...";
             expectKey_ = false;
@@ -117,7 +119,7 @@ private:
         std::string out;
         size_t parts = 0;
         for (const Container& c : stack_) {
-            if (c.isObject && c.key.empty()) break;  // before the object's first key
+            if (c.isObject && !c.hasKey) break;  // before the object's first key
             if (++parts > kMaxPathParts) return out + "...";
             if (!c.isObject) {
                 out += '[';

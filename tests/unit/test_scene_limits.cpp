@@ -46,6 +46,8 @@ TEST_CASE("JSON nested deeper than 64 levels is rejected with the line, column a
     CHECK(contains(deep, "scenes/x.json:1:"));
     CHECK(contains(deep, ": shots[0].position[0][0]"));
     CHECK(contains(deep, "nested deeper than 64 levels"));
+    CHECK(contains(message_of([] { check_json_limits("{\"\": " + nested(kMaxJsonDepth), "x.json"); }),
+                   "x.json:1:69: [0][0][0][0][0][0][0][0][0]...: nested"));
     // Brackets in strings and comments do not count.
     CHECK_NOTHROW(check_json_limits("{\"a\": \"" + std::string(100, '[') + "\" /* [[[[ */}", "x.json"));
 }
