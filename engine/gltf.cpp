@@ -15,6 +15,7 @@
 #include <tiny_gltf.h>
 
 #include "image_io.h"
+#include "json_limits.h"
 #include "procedural.h"
 #include "scene.h"
 
@@ -225,8 +226,8 @@ public:
         loader.SetFsCallbacks(callbacks);
         std::string err, warn, ext = file_.extension().string();
         for (auto& ch : ext) ch = char(std::tolower(uchar(ch)));
-        bool ok = ext == ".glb" ? load_binary(loader, files.base(), err, warn)
-                                : loader.LoadASCIIFromFile(&model_, &err, &warn, file_.string());
+        bool ok =
+            ext == ".glb" ? load_binary(loader, files.base(), err, warn) : load_text(loader, files.base(), err, warn);
         if (!files.refusal().empty()) fail(files.refusal());
         if (!ok || !err.empty()) fail("cannot load glTF: " + trim(err.empty() ? warn : err));
         for (int root : root_nodes()) visit(root, glm::mat4(1.0f), 0);
@@ -250,7 +251,22 @@ private:
         if (!tinygltf::ReadWholeFile(&bytes, &why, file_.string(), nullptr)) fail("cannot read: " + trim(why));
         if (bytes.size() > std::numeric_limits<unsigned int>::max()) fail("GLB files over 4 GiB are not supported");
         if (const std::string problem = glb_problem(bytes); !problem.empty()) fail(problem);
+        uint32_t jsonBytes = 0;  // the JSON chunk's length; glb_problem checked that it is there
+        std::memcpy(&jsonBytes, bytes.data() + 12, 4);
+        check_json_limits(std::string(reinterpret_cast<const char*>(bytes.data()) + 20, jsonBytes), file_.string());
         return loader.LoadBinaryFromMemory(&model_, &err, &warn, bytes.data(), unsigned(bytes.size()), base);
+    }
+
+    // Loads a .gltf after checking its JSON's nesting and numbers (tinygltf's own parser would
+    // recurse as deep as the file nests).
+    bool load_text(tinygltf::TinyGLTF& loader, const std::string& base, std::string& err, std::string& warn)
+    {
+        std::vector<unsigned char> bytes;
+        std::string why;
+        if (!tinygltf::ReadWholeFile(&bytes, &why, file_.string(), nullptr)) fail("cannot read: " + trim(why));
+        const std::string text(bytes.begin(), bytes.end());
+        check_json_limits(text, file_.string());
+        return loader.LoadASCIIFromString(&model_, &err, &warn, text.data(), unsigned(text.size()), base);
     }
 
     static std::string trim(std::string s)

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <stdexcept>
 
+#include "params.h"
 #include "scene.h"
 
 namespace medusa {
@@ -152,7 +153,7 @@ std::string option_value_from_json(const Option& option, const nlohmann::json& v
         throw InputError(where + ": must be " + option.describe() + ", got a " + value.type_name());
     std::string why;
     const std::optional<std::string> normalized = option.normalize(text, why);
-    if (!normalized) throw InputError(where + ": must be " + option.describe() + ", got " + text);
+    if (!normalized) throw InputError(where + ": must be " + option.describe() + ", got " + abbreviated(value));
     return *normalized;
 }
 

@@ -46,3 +46,10 @@ foreach(script ${CLI_TESTS})
   add_test(NAME cli_${name} COMMAND bash ${script})
   set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT "${CLI_TEST_ENV}" SKIP_RETURN_CODE 77)
 endforeach()
+
+# The bad-input corpus (tests/corpus): inputs made by code, each asserting its exit code, its
+# message and that nothing was left behind.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME bad_input_corpus
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.py $<TARGET_FILE:medusa>)
+set_tests_properties(bad_input_corpus PROPERTIES ENVIRONMENT "${CLI_TEST_ENV}")

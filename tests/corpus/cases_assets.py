@@ -208,6 +208,13 @@ def cases():
         Case("equirect-missing", 1, r"sky\.exr", {
             "scene.json": scene([sphere()], environment={"type": "equirect", "image": "sky.exr"})}),
         Case("cube-five-faces", 1, r"scene\.json.*faces.*expected 6 images", cube_faces([4] * 5)),
+        # glTF JSON nested deeply: rejected before tinygltf's recursive parser sees it.
+        Case("gltf-deep-nesting", 1, r"tri\.gltf:1:[0-9]+: .*nested deeper than 64 levels", {
+            "scene.json": scene([gltf_object("tri.gltf")]),
+            "tri.gltf": '{"asset": {"version": "2.0"}, "extras": ' + "[" * 100000 + "]" * 100000 + "}"}),
+        Case("glb-deep-nesting", 1, r"tri\.glb:1:[0-9]+: .*nested deeper than 64 levels", {
+            "scene.json": scene([gltf_object("tri.glb")]),
+            "tri.glb": glb({"asset": {"version": "2.0"}, "extras": json.loads("[" * 100 + "]" * 100)}, b"")}),
         Case("cube-mismatched-faces", 1, r"f3\.png.*cube map faces must be square and of one size",
              cube_faces([4, 4, 4, 8, 4, 4])),
     ]

@@ -182,6 +182,8 @@ def echo_cases():
              {"scene.json": scene([sphere(material={"type": "c" * 1000000})])}, max_output=600),
         Case("long-duplicate-name", 1, r"objects\[1\]\.name: duplicate object name 'd{40}\.\.\.'",
              {"scene.json": scene([sphere(name="d" * 1000000), sphere(name="d" * 1000000)])}, max_output=600),
+        Case("long-shot-option-echo", 1, r"shots\[0\]\.skinDetailScale: must be .*got \"e{30}",
+             {"scene.json": scene(shots=shot(skinDetailScale="e" * 1000000))}, max_output=600),
     ]
 
 
