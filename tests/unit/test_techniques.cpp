@@ -129,7 +129,7 @@ TEST_CASE("schema: the registry's material types and shot options reach the pars
     CHECK(contains(message_of([] { parse(scene_with("", R"({"type": "velvet"})")); }),
                    "objects[0].material.type: unknown material type 'velvet' (expected standard, skin, boa, crystal)"));
     CHECK(contains(message_of([] { parse(scene_with(R"(, "skinDetailScale": "fine")", R"({"type": "skin"})")); }),
-                   "shots[0].skinDetailScale: must be in (0, 1] or auto, got fine"));
+                   "shots[0].skinDetailScale: must be in (0, 1] or auto, got \"fine\""));
     const Scene scene = parse(scene_with(R"(, "skinDetailScale": "auto")", R"({"type": "skin"})"));
     CHECK(scene.shots[0].options["skinDetailScale"] == "auto");
 }
