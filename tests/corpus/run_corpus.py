@@ -24,6 +24,15 @@ def all_cases():
     return cases
 
 
+def child_env():
+    """The environment medusa runs in: ours, plus LD_PRELOAD from MEDUSA_PRELOAD (the sanitizer
+    run preloads libraries into medusa alone; see tests/sanitizers/run.sh)."""
+    env = dict(os.environ)
+    if env.get("MEDUSA_PRELOAD"):
+        env["LD_PRELOAD"] = env["MEDUSA_PRELOAD"]
+    return env
+
+
 def snapshot(folder):
     return sorted(str(p.relative_to(folder)) for p in folder.rglob("*"))
 
@@ -37,7 +46,7 @@ def run_case(medusa, root, case):
         path.write_bytes(content if isinstance(content, bytes) else content.encode())
     before = snapshot(folder)
     try:
-        done = subprocess.run([medusa] + case.args, cwd=folder, capture_output=True, timeout=120)
+        done = subprocess.run([medusa] + case.args, cwd=folder, capture_output=True, timeout=120, env=child_env())
         output = (done.stdout + done.stderr).decode(errors="replace")
         code = done.returncode
     except subprocess.TimeoutExpired:
