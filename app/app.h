@@ -47,6 +47,8 @@ public:
     ImageData pixels(bool linear) const;
     // What the techniques report of the last frame.
     std::vector<TechniqueReport> report() const { return renderer_->report(*graph_); }
+    // Recompiles every shader from disk (see reload_shaders); keeps the old pipelines on an error.
+    ReloadResult reload_shaders() { return medusa::reload_shaders(*context_, *graph_, *gpuScene_, renderer_); }
 
     Context& context() { return *context_; }
     FrameGraph& graph() { return *graph_; }

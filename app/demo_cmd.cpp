@@ -1,5 +1,7 @@
 // medusa demo: a GLFW window with a swapchain, mouse orbit/zoom/pan, keys for shots, and the
 // Dear ImGui overlay (demo_overlay.h). Input, overlay and frame are separate steps of one loop.
+// R (or the overlay's button) reloads every shader from disk: see reload_shaders().
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -97,6 +99,7 @@ public:
             overlay_->begin_frame();
             read_input();
             build_overlay();
+            if (overlayState_.reloadRequested) reload_shaders();
             if (render(frames > 0 && frame == frames - 1)) ++frame;
         }
         VK_CHECK(vkDeviceWaitIdle(context_.device()));
@@ -123,7 +126,8 @@ private:
         return true;
     }
 
-    // Orbit (left drag), pan (right drag), zoom (wheel), shots (keys 1-9, N, P), Esc or Q quits.
+    // Orbit (left drag), pan (right drag), zoom (wheel), shots (keys 1-9, N, P), R reloads the
+    // shaders, Esc or Q quits.
     void read_input()
     {
         glm::dvec2 cursor;
@@ -142,6 +146,7 @@ private:
             select_shot(size_t(key - GLFW_KEY_1));
         if (key == GLFW_KEY_N) select_shot((shot_ + 1) % shots);
         if (key == GLFW_KEY_P) select_shot((shot_ + shots - 1) % shots);
+        if (key == GLFW_KEY_R) reload_shaders();
         if (key == GLFW_KEY_ESCAPE || key == GLFW_KEY_Q) glfwSetWindowShouldClose(window_.get(), GLFW_TRUE);
     }
 
@@ -168,6 +173,20 @@ private:
         options_.set_from_shot(scene_.shots[shot].options);
     }
 
+    // A new renderer compiles every shader from disk; on a compile error the old one stays and the
+    // overlay shows the message until a reload succeeds.
+    void reload_shaders()
+    {
+        overlayState_.reloadRequested = false;
+        const ReloadResult result = medusa::reload_shaders(context_, *graph_, *gpuScene_, renderer_);
+        overlayState_.reloadError = result.message;
+        if (result.ok)
+            std::printf("medusa: shaders reloaded\n");
+        else
+            std::fprintf(stderr, "medusa: shader reload failed, the previous shaders stay:\n%s\n",
+                         result.message.c_str());
+    }
+
     void build_overlay()
     {
         overlayState_.shotLabel = "shot " + std::to_string(shot_) + ": " + scene_.shots[shot_].name;
@@ -187,9 +206,13 @@ private:
             return false;
         }
         if (acquire != VK_SUBOPTIMAL_KHR) VK_CHECK(acquire);
+        const auto start = std::chrono::steady_clock::now();
         declare_frame(imageIndex, lastFrame && !screenshotFile_.empty());
+        graph_->execute(commands_->begin());
+        commands_->end();
+        const std::chrono::duration<double, std::milli> cpu = std::chrono::steady_clock::now() - start;
         submit_and_present(imageIndex);
-        overlayState_.timings = graph_->read_timings();
+        overlayState_.stats.add(graph_->read_timings(), cpu.count());
         overlayState_.reports = renderer_->report(*graph_);
         return true;
     }
@@ -242,10 +265,9 @@ private:
         return shown > 0 && shown <= int(overlayState_.imageNames.size()) ? overlayState_.imageNames[shown - 1] : "";
     }
 
+    // Submits the recorded frame and presents it.
     void submit_and_present(uint32_t imageIndex)
     {
-        graph_->execute(commands_->begin());
-        commands_->end();
         const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
         const VkSemaphore waitSem = acquired_, signalSem = swapchain_.rendered[imageIndex];
         VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};

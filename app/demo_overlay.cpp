@@ -1,5 +1,8 @@
 #include "demo_overlay.h"
 
+#include <algorithm>
+#include <cfloat>
+
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_vulkan.h>
@@ -50,6 +53,13 @@ void scale_widget(const Option& option, OptionValues& values)
     if (ImGui::SliderFloat(option.name.c_str(), &value, lowest, option.max)) values.set(option, std::to_string(value));
 }
 
+// The panel's place and largest width; widgets are this wide, their labels beside them.
+constexpr float kMargin = 10.0f;
+constexpr float kWidth = 440.0f;
+constexpr float kItemWidth = 180.0f;
+constexpr const char* kHelp = "drag: orbit, right-drag: pan, wheel: zoom, 1-9: shots, N/P: next/previous shot, "
+                              "R: reload shaders, Esc/Q: quit";
+
 void option_widgets(OptionValues& values)
 {
     for (const Option* option : values.options()) {
@@ -58,6 +68,33 @@ void option_widgets(OptionValues& values)
         case OptionKind::Toggle: toggle_widget(*option, values); break;
         case OptionKind::Scale: scale_widget(*option, values); break;
         }
+    }
+}
+
+// The reload button, and the last reload's compile error (red, until a reload succeeds).
+void reload_widgets(OverlayState& state)
+{
+    if (ImGui::Button("reload shaders (R)")) state.reloadRequested = true;
+    if (state.reloadError.empty()) return;
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
+    ImGui::TextWrapped("shader reload failed, the previous shaders stay:\n%s", state.reloadError.c_str());
+    ImGui::PopStyleColor();
+}
+
+// The frame's medians, a plot of the last frames' GPU time and each bench group as a tree
+// (collapsed) of its passes.
+void timing_widgets(const FrameStats& stats)
+{
+    ImGui::Text("frame: GPU %.2f ms, CPU record %.2f ms (median of %zu)", stats.gpu_ms(), stats.cpu_ms(),
+                FrameStats::kMedianFrames);
+    const std::vector<float>& history = stats.gpu_history();
+    const std::string caption = "GPU ms, last " + std::to_string(history.size()) + " frames";
+    ImGui::PlotLines("##gpu", history.data(), int(history.size()), 0, caption.c_str(), 0.0f, FLT_MAX,
+                     ImVec2(kWidth - 2 * kMargin - 16.0f, 50.0f));
+    for (const FrameStats::Group& group : stats.groups()) {
+        if (!ImGui::TreeNode(group.label.c_str(), "%-30s %8.2f ms", group.label.c_str(), group.ms)) continue;
+        for (const FrameStats::Pass& pass : group.passes) ImGui::Text("%-28s %8.2f ms", pass.name.c_str(), pass.ms);
+        ImGui::TreePop();
     }
 }
 
@@ -117,23 +154,23 @@ void Overlay::begin_frame()
 
 void Overlay::build(OverlayState& state, const std::string& deviceName)
 {
-    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    const ImVec2 screen = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(kMargin, kMargin), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(kWidth, std::max(screen.y - 2 * kMargin, 100.0f)));
     ImGui::Begin("medusa", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    ImGui::PushItemWidth(kItemWidth);
     ImGui::Text("%s", deviceName.c_str());
-    ImGui::Text("%s  (keys 1-9, N, P; Esc or Q quits)", state.shotLabel.c_str());
+    ImGui::Text("%s", state.shotLabel.c_str());
+    ImGui::TextWrapped("%s", kHelp);
+    reload_widgets(state);
     for (const TechniqueReport& report : state.reports)
         for (const ReportLine& line : report.lines) ImGui::Text("%s: %s", line.name.c_str(), line.value.c_str());
-    option_widgets(*state.options);
+    if (ImGui::CollapsingHeader("options", ImGuiTreeNodeFlags_DefaultOpen)) option_widgets(*state.options);
     std::vector<std::string> images = {"final frame"};
     images.insert(images.end(), state.imageNames.begin(), state.imageNames.end());
     ImGui::Combo("show", &state.shownImage, combo_items(images).c_str());
-    ImGui::Separator();
-    double total = 0.0;
-    for (const PassTiming& t : state.timings) {
-        ImGui::Text("%-28s %8.2f ms", t.name.c_str(), t.gpuMs);
-        total += t.gpuMs;
-    }
-    ImGui::Text("%-28s %8.2f ms", "GPU total", total);
+    if (ImGui::CollapsingHeader("timings", ImGuiTreeNodeFlags_DefaultOpen)) timing_widgets(state.stats);
+    ImGui::PopItemWidth();
     ImGui::End();
     ImGui::Render();
 }

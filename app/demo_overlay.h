@@ -1,11 +1,13 @@
 // The demo's Dear ImGui overlay: the device, the shot, what the techniques report, a widget per
-// technique option (generated from the options' declarations), the image viewer and the pass times.
+// technique option (generated from the options' declarations), the image viewer, shader reload
+// and the frame's times (a plot of the last frames, each bench group a tree of its passes).
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "demo_window.h"
+#include "frame_stats.h"
 #include "engine/frame_graph.h"
 #include "engine/renderer.h"
 
@@ -17,8 +19,10 @@ struct OverlayState {
     OptionValues* options = nullptr;       // edited: a changed widget sets its option explicitly
     std::vector<std::string> imageNames;   // images of the last frame the viewer can show
     int shownImage = 0;                    // 0 = the final frame, else imageNames[shownImage - 1]
-    std::vector<PassTiming> timings;       // of the last frame
+    FrameStats stats;                      // the timings of the last frames
     std::vector<TechniqueReport> reports;  // of the last frame
+    bool reloadRequested = false;          // set by the overlay's reload button
+    std::string reloadError;               // the last reload's compile error, until one succeeds
 };
 
 class Overlay {

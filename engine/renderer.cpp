@@ -4,12 +4,13 @@
 
 #include "frame_uniforms.h"
 #include "msaa.h"
+#include "vk_check.h"
 
 namespace medusa {
 
 Renderer::Renderer(Context& context, FrameGraph& graph, GpuScene& scene, VkFormat outputFormat,
                    const TechniqueList& techniques)
-    : context_(context), scene_(scene), list_(techniques)
+    : context_(context), scene_(scene), outputFormat_(outputFormat), list_(techniques)
 {
     const TechniqueSetup setup{context, graph, scene, outputFormat};
     for (const TechniqueInfo* info : techniques)
@@ -100,6 +101,17 @@ std::vector<TechniqueReport> Renderer::report(const FrameGraph& graph) const
         if (!lines.empty()) reports.push_back({entry.info->name, std::move(lines)});
     }
     return reports;
+}
+
+ReloadResult reload_shaders(Context& context, FrameGraph& graph, GpuScene& scene, std::unique_ptr<Renderer>& renderer)
+{
+    VK_CHECK(vkDeviceWaitIdle(context.device()));
+    try {
+        renderer = std::make_unique<Renderer>(context, graph, scene, renderer->output_format(), renderer->techniques());
+    } catch (const InputError& e) {  // ShaderError: a source that does not compile or cannot be read
+        return {false, e.what()};
+    }
+    return {};
 }
 
 }  // namespace medusa

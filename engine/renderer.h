@@ -44,6 +44,7 @@ public:
     // The renderer's object of the technique named `name` (nullptr when it has none): for tests
     // and tools that need a technique's own switches.
     Technique* technique(const std::string& name) const;
+    VkFormat output_format() const { return outputFormat_; }
 
 private:
     struct Entry {
@@ -55,8 +56,20 @@ private:
 
     Context& context_;
     GpuScene& scene_;
+    VkFormat outputFormat_;
     TechniqueList list_;
     std::vector<Entry> entries_;
 };
+
+// The outcome of reload_shaders(): `message` is the compile error ("file:line: ...") when it failed.
+struct ReloadResult {
+    bool ok = true;
+    std::string message;
+};
+
+// Shader hot reload: waits for the device, then creates a new renderer like `renderer` (its
+// techniques compile every shader from disk and build their pipelines in their constructors) and
+// replaces `renderer` with it. On a compile error `renderer` is kept, pipelines and all.
+ReloadResult reload_shaders(Context& context, FrameGraph& graph, GpuScene& scene, std::unique_ptr<Renderer>& renderer);
 
 }  // namespace medusa
