@@ -180,9 +180,10 @@ private:
         overlayState_.reloadRequested = false;
         const ReloadResult result = medusa::reload_shaders(context_, *graph_, *gpuScene_, renderer_);
         overlayState_.reloadError = result.message;
-        if (result.ok)
+        if (result.ok) {
             std::printf("medusa: shaders reloaded\n");
-        else
+            std::fflush(stdout);  // seen at once by whoever watches the log (tests/cli/demo_reload.sh)
+        } else
             std::fprintf(stderr, "medusa: shader reload failed, the previous shaders stay:\n%s\n",
                          result.message.c_str());
     }
