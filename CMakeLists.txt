@@ -42,6 +42,7 @@ target_compile_options(medusa_engine PRIVATE ${MEDUSA_WARNINGS})
 target_compile_definitions(medusa_engine PUBLIC
   MEDUSA_GLSL_DIR="${CMAKE_SOURCE_DIR}/glsl"
   MEDUSA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  MEDUSA_BINARY_DIR="${CMAKE_BINARY_DIR}"
   GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(medusa_engine PUBLIC
   Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
@@ -63,6 +64,13 @@ add_custom_target(medusa_revision
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/medusa_revision.h)
 add_dependencies(medusa medusa_revision)
 target_include_directories(medusa PRIVATE ${CMAKE_BINARY_DIR}/generated)
+
+# Run-time data: the build tree sees the shaders as glsl/ next to the executable (a link, so that
+# edits show at once); an install puts them in share/medusa/ (docs/engine.md, "Install and shader
+# lookup").
+file(CREATE_LINK ${CMAKE_SOURCE_DIR}/glsl ${CMAKE_BINARY_DIR}/glsl SYMBOLIC)
+install(TARGETS medusa RUNTIME DESTINATION bin)
+install(DIRECTORY glsl scenes DESTINATION share/medusa)
 
 enable_testing()
 add_subdirectory(tests)

@@ -9,6 +9,7 @@ PACKAGES=(
   glslang-dev glslang-tools spirv-tools
   libglm-dev libglfw3-dev libtinygltf-dev libopenimageio-dev libimgui-dev
   libcli11-dev nlohmann-json3-dev doctest-dev
+  openimageio-tools curl ca-certificates
   xvfb xauth xdotool
 )
 

@@ -12,6 +12,7 @@
 #include "engine/frame_commands.h"
 #include "engine/frame_graph.h"
 #include "engine/gpu_scene.h"
+#include "engine/install_paths.h"
 #include "engine/renderer.h"
 
 namespace medusa::app {
@@ -19,7 +20,7 @@ namespace medusa::app {
 enum ExitCode { kOk = 0, kError = 1, kUsage = 2, kValidation = 3 };
 
 struct CommonOptions {
-    std::string scene = std::string(MEDUSA_SOURCE_DIR) + "/scenes/medusa.json";
+    std::string scene = default_scene_file();  // scenes/medusa.json (install_paths.h)
     std::string shot = "0";
     std::string device;
     bool validation = false;

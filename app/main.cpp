@@ -10,6 +10,7 @@
 
 #include "app.h"
 #include "engine/image_io.h"
+#include "engine/install_paths.h"
 #include "medusa_revision.h"
 #include "engine/shader.h"
 #include "engine/vk_check.h"
@@ -77,6 +78,12 @@ void add_common(CLI::App& command, CommonOptions& options)
         ->check(non_empty_file_name());
     command.add_option("--shot", options.shot, "shot name or index");
     command.add_option("--device", options.device, "use the Vulkan device whose name contains this");
+    command
+        .add_option_function<std::string>(
+            "--shader-dir", [](const std::string& dir) { set_shader_directory_override(dir); },
+            "read the GLSL shaders from this folder (before MEDUSA_GLSL_DIR, glsl/ next to the executable, "
+            "../share/medusa/glsl)")
+        ->check(non_empty_file_name());
     add_technique_options(command, options);
     command.add_flag("--validation", options.validation,
                      "Khronos validation with synchronization validation; any message makes the exit code 3");

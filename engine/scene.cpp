@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <set>
@@ -95,6 +96,18 @@ bool is_finite(const glm::mat4& m)
         for (int r = 0; r < 4; ++r)
             if (!std::isfinite(m[c][r])) return false;
     return true;
+}
+
+// The folders a scene path "$ASSETS/..." is looked up in, in order: MEDUSA_ASSETS, then, from
+// the scene's folder, ../assets (the repository's or the install's share/medusa/assets, where
+// scenes/fetch-lee-perry-smith.sh puts the head) and ../../shared/assets (a shared checkout's).
+std::vector<fs::path> asset_folders(const fs::path& sceneDir)
+{
+    std::vector<fs::path> folders;
+    if (const char* env = std::getenv("MEDUSA_ASSETS"); env && *env) folders.push_back(env);
+    folders.push_back((sceneDir / ".." / "assets").lexically_normal());
+    folders.push_back((sceneDir / ".." / ".." / "shared" / "assets").lexically_normal());
+    return folders;
 }
 
 bool is_gltf_file(const fs::path& file)
@@ -273,10 +286,28 @@ private:
     // A path relative to the scene file's directory that must name an existing file.
     fs::path existing_file(const json& j, const std::string& key, const std::string& path) const
     {
-        fs::path p = dir_ / string(j, key, path);
+        return resolve_file(string(j, key, path), join(path, key));
+    }
+
+    // `name` relative to the scene's folder, or "$ASSETS/rest": the first asset folder's rest
+    // that exists (asset_folders); fails naming every place looked at.
+    fs::path resolve_file(const std::string& name, const std::string& path) const
+    {
+        const std::string prefix = "$ASSETS/";
         std::error_code ec;
-        if (!fs::is_regular_file(p, ec)) fail(join(path, key), "file not found: " + p.string());
-        return p;
+        if (name.rfind(prefix, 0) != 0) {
+            const fs::path p = dir_ / name;
+            if (!fs::is_regular_file(p, ec)) fail(path, "file not found: " + p.string());
+            return p;
+        }
+        std::string looked;
+        for (const fs::path& folder : asset_folders(dir_)) {
+            const fs::path p = folder / name.substr(prefix.size());
+            if (fs::is_regular_file(p, ec)) return p;
+            looked += (looked.empty() ? "" : ", ") + p.string();
+        }
+        fail(path, "file not found: " + name + " (looked at " + looked +
+                       "; MEDUSA_ASSETS names another asset folder, scenes/README.md says how to get the files)");
     }
 
     // --- sections ----------------------------------------------------------------------------
@@ -525,9 +556,7 @@ private:
     std::shared_ptr<ImageData> image_file(const json& j, const std::string& path, bool srgb)
     {
         if (!j.is_string()) fail(path, std::string("expected a file name, got ") + j.type_name());
-        const fs::path file = dir_ / j.get<std::string>();
-        std::error_code ec;
-        if (!fs::is_regular_file(file, ec)) fail(path, "file not found: " + file.string());
+        const fs::path file = resolve_file(j.get<std::string>(), path);
         auto& cached = images_[{file.string(), srgb}];
         if (!cached) cached = nested(path, [&] { return load_image(file, srgb); });
         return cached;

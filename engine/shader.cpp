@@ -1,4 +1,5 @@
 #include "shader.h"
+#include "install_paths.h"
 
 #include <cstdlib>
 #include <fstream>
@@ -191,10 +192,32 @@ std::vector<uint32_t> compile_source(const std::filesystem::path& file, const st
 
 }  // namespace
 
+namespace {
+
+// A folder named by the user (--shader-dir, MEDUSA_GLSL_DIR): used as given, once it exists.
+std::filesystem::path named_shader_directory(const std::filesystem::path& dir, const std::string& origin)
+{
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec))
+        throw ShaderError("shader folder " + dir.string() + " (from " + origin + ") does not exist");
+    return dir;
+}
+
+}  // namespace
+
 std::filesystem::path shader_directory()
 {
-    if (const char* dir = std::getenv("MEDUSA_GLSL_DIR")) return dir;
-    return MEDUSA_GLSL_DIR;
+    if (!shader_directory_override().empty()) return named_shader_directory(shader_directory_override(), "--shader-dir");
+    const char* env = std::getenv("MEDUSA_GLSL_DIR");
+    if (env && *env) return named_shader_directory(env, "MEDUSA_GLSL_DIR");
+    std::string looked;
+    std::error_code ec;
+    for (const DataDirCandidate& c : data_dir_candidates("glsl")) {
+        if (std::filesystem::is_regular_file(c.dir / "shared_types.h", ec)) return c.dir;
+        looked += "\n  " + c.dir.string() + " (" + c.origin + ")";
+    }
+    throw ShaderError("no shader folder found (a glsl/ folder holding shared_types.h); looked in:" + looked +
+                      "\npass --shader-dir DIR or set MEDUSA_GLSL_DIR");
 }
 
 std::vector<uint32_t> compile_glsl(const std::string& name, const std::vector<std::string>& defines)

@@ -18,8 +18,9 @@ struct ShaderError : InputError {
     using InputError::InputError;
 };
 
-// The directory shaders are read from: MEDUSA_GLSL_DIR from the environment when set, else the
-// repository's glsl/ (compiled in).
+// The directory shaders are read from: --shader-dir (set_shader_directory_override), else
+// MEDUSA_GLSL_DIR from the environment, else the first of data_dir_candidates("glsl") that holds
+// shared_types.h (install_paths.h). Throws ShaderError naming every place looked at.
 std::filesystem::path shader_directory();
 
 // Compiles `name` (a path under the shader directory; the stage comes from .vert/.frag/.comp).

@@ -31,12 +31,11 @@ add_test(NAME validation_catches_missing_barrier COMMAND validation_catch)
 set_tests_properties(validation_catches_missing_barrier PROPERTIES ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg")
 
 # Whole-program tests: the entry points, golden frames and bad input, driven by tests/cli/*.sh.
-add_executable(imgdiff ${CMAKE_CURRENT_SOURCE_DIR}/imgdiff.cpp)
-target_link_libraries(imgdiff PRIVATE medusa_passes)
+# Images are compared with OpenImageIO's idiff and oiiotool (openimageio-tools; tests/cli/lib.bash).
 set(CLI_TEST_ENV
   "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg"
   "MEDUSA=$<TARGET_FILE:medusa>"
-  "IMGDIFF=$<TARGET_FILE:imgdiff>"
+  "MEDUSA_BUILD=${CMAKE_BINARY_DIR}"
   "MEDUSA_SOURCE=${CMAKE_SOURCE_DIR}"
   "MEDUSA_SHARED=${CMAKE_SOURCE_DIR}/../shared"
   "MEDUSA_SHADER_CACHE=${CMAKE_BINARY_DIR}/spirv-cache")

@@ -3,7 +3,7 @@
 command -v xvfb-run >/dev/null || { echo "xvfb-run is not installed"; exit 1; }
 xvfb-run -a -s "-screen 0 800x450x24" "$MEDUSA" demo --validation --frames 3 --screenshot "$WORK/demo.png" \
     || fail "demo exited $?"
-"$IMGDIFF" --not-blank "$WORK/demo.png" || fail "the demo screenshot is blank"
+not_blank "$WORK/demo.png" || fail "the demo screenshot is blank"
 # An --msaa the device lacks stops the demo before its first frame, with the render's message.
 if ! xvfb-run -a -s "-screen 0 800x450x24" "$MEDUSA" demo --msaa 8 --frames 1 > "$WORK/msaa8.txt" 2>&1; then
     grep -qE -- "--msaa 8: .*supports" "$WORK/msaa8.txt" || fail "demo --msaa 8 message: $(cat "$WORK/msaa8.txt")"

@@ -17,5 +17,5 @@ SH
 xvfb-run -a -s "-screen 0 1280x720x24" bash "$WORK/run.sh" || fail "demo exited $?"
 size=$(python3 -c "import struct,sys; d=open(sys.argv[1],'rb').read(24); print('%dx%d' % struct.unpack('>II', d[16:24]))" "$WORK/resized.png" 2>/dev/null)
 [ "$size" = "512x288" ] || fail "screenshot is '$size', expected the resized 512x288"
-"$IMGDIFF" --not-blank "$WORK/resized.png" || fail "the screenshot after the resize is blank"
+not_blank "$WORK/resized.png" || fail "the screenshot after the resize is blank"
 finish

@@ -9,13 +9,13 @@ check_frame() {
     local name=$1
     shift
     "$MEDUSA" render --validation "$@" --out "$WORK/$name.png" || fail "render of $name exited $?"
-    "$IMGDIFF" --not-blank "$WORK/$name.png" || fail "$name is blank"
+    not_blank "$WORK/$name.png" || fail "$name is blank"
     if [ -n "${MEDUSA_UPDATE_GOLDEN:-}" ]; then cp "$WORK/$name.png" "$golden/$name.png"; fi
-    "$IMGDIFF" "$WORK/$name.png" "$golden/$name.png" || fail "$name differs from $golden/$name.png"
+    image_matches "$WORK/$name.png" "$golden/$name.png" || fail "$name differs from $golden/$name.png"
 }
 
 check_frame medusa-wide-480x270 --width 480 --height 270
 "$MEDUSA" render --width 480 --height 270 --out "$WORK/again.png" > /dev/null || fail "second render exited $?"
-"$IMGDIFF" "$WORK/medusa-wide-480x270.png" "$WORK/again.png" --threshold 0 --fraction 0 || fail "two runs differ"
+image_matches "$WORK/medusa-wide-480x270.png" "$WORK/again.png" 0 0 || fail "two runs differ"
 check_frame skin-bust-320 --scene "$MEDUSA_SOURCE/scenes/skin-demo.json" --width 320 --height 320
 finish

@@ -7,11 +7,11 @@ if [ ! -f "$glb" ]; then
     exit 77
 fi
 "$MEDUSA" render --validation --scene "$glb" --width 256 --height 256 --out "$WORK/glb.png" || fail "render of the .glb exited $?"
-"$IMGDIFF" --not-blank "$WORK/glb.png" || fail "the .glb frame is blank"
+not_blank "$WORK/glb.png" || fail "the .glb frame is blank"
 
 golden="$MEDUSA_SOURCE/tests/golden/skin-head-320.png"
 "$MEDUSA" render --validation --scene "$MEDUSA_SOURCE/scenes/lee-perry-smith.json" --shot three-quarter \
     --width 320 --height 320 --out "$WORK/head.png" || fail "render of the head scene exited $?"
 if [ -n "${MEDUSA_UPDATE_GOLDEN:-}" ]; then cp "$WORK/head.png" "$golden"; fi
-"$IMGDIFF" "$WORK/head.png" "$golden" || fail "the head differs from $golden"
+image_matches "$WORK/head.png" "$golden" || fail "the head differs from $golden"
 finish

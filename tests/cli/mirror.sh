@@ -18,8 +18,8 @@ for name in plain mirror; do
     "$MEDUSA" render --validation --msaa 1 --scene "$WORK/$name.json" --width 160 --height 90 \
         --out "$WORK/$name.png" || fail "render of the $name sphere exited $?"
 done
-"$IMGDIFF" "$WORK/plain.png" "$WORK/mirror.png" --threshold 2 || fail "the mirrored sphere differs from the plain one"
+image_matches "$WORK/plain.png" "$WORK/mirror.png" 2 || fail "the mirrored sphere differs from the plain one"
 "$MEDUSA" render --validation --msaa 1 --scene "$WORK/plain.json" --shot down --width 160 --height 90 \
     --out "$WORK/down.png" || fail "render of the straight-down shot exited $?"
-"$IMGDIFF" --not-blank "$WORK/down.png" || fail "the straight-down frame is blank"
+not_blank "$WORK/down.png" || fail "the straight-down frame is blank"
 finish

@@ -18,6 +18,7 @@
 #include "passes/skin/skin.h"
 #include "passes/skin/skin_blur_pass.h"
 #include "passes/skin/skin_profile.h"
+#include "../head_asset.h"
 
 using namespace medusa;
 using namespace medusa::test;
@@ -394,10 +395,8 @@ TEST_CASE("skin: the skin demo bust renders skin-coloured, and scales 0.5 and 1 
 
 TEST_CASE("skin: the Lee Perry-Smith head renders skin-coloured")
 {
-    const std::filesystem::path asset =
-        std::filesystem::path(MEDUSA_SHARED_DIR) / "assets/lee-perry-smith/LeePerrySmith.glb";
-    if (!std::filesystem::exists(asset)) {
-        MESSAGE("skipped: " << asset.string() << " is absent");
+    if (lee_perry_smith_glb().empty()) {
+        MESSAGE(lee_perry_smith_absent());
         return;
     }
     SkinFrame f(load_scene(std::filesystem::path(MEDUSA_SOURCE_DIR) / "scenes/lee-perry-smith.json",

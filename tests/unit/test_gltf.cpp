@@ -13,6 +13,7 @@
 
 #include "image_io.h"
 #include "scene.h"
+#include "../head_asset.h"
 
 namespace fs = std::filesystem;
 using namespace medusa;
@@ -319,9 +320,9 @@ TEST_CASE("non-triangle primitives are rejected")
 
 TEST_CASE("LeePerrySmith.glb loads")
 {
-    const fs::path file = fs::path(MEDUSA_SHARED_DIR) / "assets/lee-perry-smith/LeePerrySmith.glb";
-    if (!fs::exists(file)) {
-        MESSAGE("skipped: " << file.string() << " is not present on this machine");
+    const fs::path file = lee_perry_smith_glb();
+    if (file.empty()) {
+        MESSAGE(lee_perry_smith_absent());
         return;
     }
     auto objects = load_gltf(file);

@@ -11,6 +11,7 @@
 #include "engine/scene.h"
 #include "passes/bump/bump_sets.h"
 #include "passes/registry.h"
+#include "../head_asset.h"
 
 using namespace medusa;
 
@@ -121,10 +122,8 @@ float front_at(const std::vector<Vertex>& vertices, float y, float slab, float h
 TEST_CASE("flipY: the scanned head's lips land between its nose tip and its chin")
 {
     const std::filesystem::path scene = std::filesystem::path(MEDUSA_SOURCE_DIR) / "scenes/lee-perry-smith.json";
-    const std::filesystem::path asset =
-        std::filesystem::path(MEDUSA_SHARED_DIR) / "assets/lee-perry-smith/LeePerrySmith.glb";
-    if (!std::filesystem::exists(asset)) {
-        MESSAGE("skipped: " << asset.string() << " is absent");
+    if (lee_perry_smith_glb().empty()) {
+        MESSAGE(lee_perry_smith_absent());
         return;
     }
     const Scene s = load_scene(scene, scene_schema(technique_registry()));
