@@ -70,7 +70,7 @@ target_include_directories(medusa PRIVATE ${CMAKE_BINARY_DIR}/generated)
 # lookup").
 file(CREATE_LINK ${CMAKE_SOURCE_DIR}/glsl ${CMAKE_BINARY_DIR}/glsl SYMBOLIC)
 install(TARGETS medusa RUNTIME DESTINATION bin)
-install(DIRECTORY glsl scenes DESTINATION share/medusa)
+install(DIRECTORY glsl scenes DESTINATION share/medusa USE_SOURCE_PERMISSIONS)
 
 enable_testing()
 add_subdirectory(tests)

@@ -35,17 +35,25 @@ std::vector<DataDirCandidate> data_dir_candidates(const std::string& name)
 {
     std::vector<DataDirCandidate> candidates;
     const fs::path exe = executable_path();
-    if (exe.empty()) return {{fs::path(MEDUSA_SOURCE_DIR) / name, "the source tree (the executable's path is unknown)"}};
+    if (exe.empty())
+        return {{fs::path(MEDUSA_SOURCE_DIR) / name, "the source tree (the executable's path is unknown)"}};
     const fs::path bin = exe.parent_path();
     candidates.push_back({bin / name, "next to the executable"});
     candidates.push_back({(bin / ".." / "share" / "medusa" / name).lexically_normal(), "the installed layout"});
-    if (is_inside(exe, MEDUSA_BINARY_DIR)) candidates.push_back({fs::path(MEDUSA_SOURCE_DIR) / name, "the source tree"});
+    if (is_inside(exe, MEDUSA_BINARY_DIR))
+        candidates.push_back({fs::path(MEDUSA_SOURCE_DIR) / name, "the source tree"});
     return candidates;
 }
 
-void set_shader_directory_override(const fs::path& dir) { override_dir() = dir; }
+void set_shader_directory_override(const fs::path& dir)
+{
+    override_dir() = dir;
+}
 
-const fs::path& shader_directory_override() { return override_dir(); }
+const fs::path& shader_directory_override()
+{
+    return override_dir();
+}
 
 std::string default_scene_file()
 {

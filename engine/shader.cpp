@@ -207,7 +207,8 @@ std::filesystem::path named_shader_directory(const std::filesystem::path& dir, c
 
 std::filesystem::path shader_directory()
 {
-    if (!shader_directory_override().empty()) return named_shader_directory(shader_directory_override(), "--shader-dir");
+    if (!shader_directory_override().empty())
+        return named_shader_directory(shader_directory_override(), "--shader-dir");
     const char* env = std::getenv("MEDUSA_GLSL_DIR");
     if (env && *env) return named_shader_directory(env, "MEDUSA_GLSL_DIR");
     std::string looked;

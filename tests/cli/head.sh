@@ -1,9 +1,15 @@
 # The Lee Perry-Smith head scan: the .glb loads and renders directly, and as skin (its scene adds
-# the albedo and normal maps) it matches the stored image. Skipped when ../shared/assets is absent.
+# the albedo and normal maps) it matches the stored image. The head is looked for where the scene's
+# "$ASSETS/" paths look: assets/lee-perry-smith/ (scenes/fetch-lee-perry-smith.sh puts it there),
+# then ../shared/assets/lee-perry-smith/. Skipped when neither has it.
 . "$(dirname "$0")/lib.bash"
-glb="$MEDUSA_SHARED/assets/lee-perry-smith/LeePerrySmith.glb"
-if [ ! -f "$glb" ]; then
-    echo "skipped: $glb is absent (the shared assets are not part of the repository)"
+glb=""
+for dir in ${MEDUSA_ASSETS:+"$MEDUSA_ASSETS"} "$MEDUSA_SOURCE/assets" "$MEDUSA_SHARED/assets"; do
+    if [ -z "$glb" ] && [ -f "$dir/lee-perry-smith/LeePerrySmith.glb" ]; then glb="$dir/lee-perry-smith/LeePerrySmith.glb"; fi
+done
+if [ -z "$glb" ]; then
+    echo "skipped: LeePerrySmith.glb is in neither $MEDUSA_SOURCE/assets/lee-perry-smith/ nor" \
+        "$MEDUSA_SHARED/assets/lee-perry-smith/ (scenes/fetch-lee-perry-smith.sh downloads it)"
     exit 77
 fi
 "$MEDUSA" render --validation --scene "$glb" --width 256 --height 256 --out "$WORK/glb.png" || fail "render of the .glb exited $?"

@@ -1,0 +1,31 @@
+# `cmake --install` into a scratch prefix gives a program that runs from any folder without the
+# source tree's help: bin/medusa finds share/medusa/glsl and share/medusa/scenes itself. With the
+# share folder gone the error names every place looked at; --shader-dir and MEDUSA_GLSL_DIR
+# point elsewhere.
+. "$(dirname "$0")/lib.bash"
+build=${MEDUSA_BUILD:-$(dirname "$MEDUSA")}
+prefix="$WORK/prefix"
+unset MEDUSA_GLSL_DIR
+cmake --install "$build" --prefix "$prefix" > "$WORK/install.txt" 2>&1 || fail "cmake --install exited $?: $(cat "$WORK/install.txt")"
+for f in bin/medusa share/medusa/glsl/shared_types.h share/medusa/glsl/base/standard.frag \
+    share/medusa/scenes/medusa.json share/medusa/scenes/lee-perry-smith.json; do
+    [ -f "$prefix/$f" ] || fail "the install lacks $f"
+done
+[ -x "$prefix/bin/medusa" ] || fail "$prefix/bin/medusa is not executable"
+
+mkdir "$WORK/elsewhere" && cd "$WORK/elsewhere" || exit 1
+"$prefix/bin/medusa" render --out x.png --width 64 --height 64 --msaa 1 || fail "the installed medusa exited $?"
+not_blank x.png || fail "the installed medusa's frame is blank"
+
+# Without share/: the message lists the places looked at; --shader-dir and MEDUSA_GLSL_DIR still work.
+mv "$prefix/share" "$WORK/away"
+expect_exit 1 "looked in:.*$prefix/bin/glsl.*$prefix/share/medusa/glsl" "$WORK/elsewhere/y.png" -- \
+    "$prefix/bin/medusa" render --scene "$WORK/away/medusa/scenes/medusa.json" --out y.png --width 64 --height 64 --msaa 1
+grep -q "source tree" "$WORK/log.txt" && fail "an installed program looked in the source tree"
+"$prefix/bin/medusa" render --shader-dir "$WORK/away/medusa/glsl" --scene "$WORK/away/medusa/scenes/medusa.json" \
+    --out z.png --width 64 --height 64 --msaa 1 || fail "--shader-dir: exited $?"
+MEDUSA_GLSL_DIR="$WORK/away/medusa/glsl" "$prefix/bin/medusa" render --scene "$WORK/away/medusa/scenes/medusa.json" \
+    --out w.png --width 64 --height 64 --msaa 1 || fail "MEDUSA_GLSL_DIR: exited $?"
+expect_exit 1 "$WORK/nowhere.*--shader-dir.*does not exist" "$WORK/elsewhere/v.png" -- \
+    "$prefix/bin/medusa" render --shader-dir "$WORK/nowhere" --out v.png --width 64 --height 64 --msaa 1
+finish
