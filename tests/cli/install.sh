@@ -17,10 +17,20 @@ mkdir "$WORK/elsewhere" && cd "$WORK/elsewhere" || exit 1
 "$prefix/bin/medusa" render --out x.png --width 64 --height 64 --msaa 1 || fail "the installed medusa exited $?"
 not_blank x.png || fail "the installed medusa's frame is blank"
 
+# The default scene is the installed one: broken there, the message names it.
+cp "$prefix/share/medusa/scenes/medusa.json" "$WORK/medusa.json"
+echo "{" > "$prefix/share/medusa/scenes/medusa.json"
+expect_exit 1 "$prefix/share/medusa/scenes/medusa.json" "$WORK/elsewhere/u.png" -- \
+    "$prefix/bin/medusa" render --out u.png --width 64 --height 64 --msaa 1
+cp "$WORK/medusa.json" "$prefix/share/medusa/scenes/medusa.json"
+
 # Without share/: the message lists the places looked at; --shader-dir and MEDUSA_GLSL_DIR still work.
 mv "$prefix/share" "$WORK/away"
-expect_exit 1 "looked in:.*$prefix/bin/glsl.*$prefix/share/medusa/glsl" "$WORK/elsewhere/y.png" -- \
+expect_exit 1 "no shader folder found.*looked in:" "$WORK/elsewhere/y.png" -- \
     "$prefix/bin/medusa" render --scene "$WORK/away/medusa/scenes/medusa.json" --out y.png --width 64 --height 64 --msaa 1
+for place in "$prefix/bin/glsl (next to the executable)" "$prefix/share/medusa/glsl (the installed layout)"; do
+    grep -qF "$place" "$WORK/log.txt" || fail "the message does not name $place: $(cat "$WORK/log.txt")"
+done
 grep -q "source tree" "$WORK/log.txt" && fail "an installed program looked in the source tree"
 "$prefix/bin/medusa" render --shader-dir "$WORK/away/medusa/glsl" --scene "$WORK/away/medusa/scenes/medusa.json" \
     --out z.png --width 64 --height 64 --msaa 1 || fail "--shader-dir: exited $?"

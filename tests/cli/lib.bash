@@ -34,8 +34,9 @@ image_matches() {
 }
 
 # not_blank IMAGE: IMAGE is not one flat colour (tests/cli/not_blank.py says what that means).
+CLI_TESTS_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 not_blank() {
-    python3 "$(dirname "${BASH_SOURCE[0]}")/not_blank.py" "$1"
+    python3 "$CLI_TESTS_DIR/not_blank.py" "$1"
 }
 
 finish() {

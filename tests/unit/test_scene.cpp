@@ -427,3 +427,26 @@ TEST_CASE("parse_scene of kMinimal has defaults")
     CHECK(scene.objects.empty());
     CHECK(scene.environment.kind == EnvironmentKind::Sky);
 }
+
+TEST_CASE("$ASSETS/ paths: MEDUSA_ASSETS, then ../assets, then ../../shared/assets from the scene")
+{
+    TempDir dir("assets");
+    const fs::path scene = dir.path / "repo" / "scenes" / "s.json";
+    const std::string text = with_objects(R"({"name": "t", "mesh": {"gltf": "$ASSETS/t/triangle.gltf"}})");
+    unsetenv("MEDUSA_ASSETS");
+    std::string msg = error_of(text, scene);
+    CHECK(contains(msg, "objects[0].mesh.gltf"));
+    CHECK(contains(msg, (dir.path / "repo" / "assets" / "t" / "triangle.gltf").string()));
+    CHECK(contains(msg, (dir.path / "shared" / "assets" / "t" / "triangle.gltf").string()));
+
+    const fs::path source = fs::path(MEDUSA_TEST_DATA_DIR) / "triangle.gltf";
+    for (const fs::path& folder : {dir.path / "shared" / "assets" / "t", dir.path / "repo" / "assets" / "t"}) {
+        fs::create_directories(folder);
+        fs::copy_file(source, folder / "triangle.gltf");
+        CHECK(parse_scene(text, scene).objects.size() == 1);
+    }
+    setenv("MEDUSA_ASSETS", (dir.path / "elsewhere").c_str(), 1);
+    msg = error_of(text, scene);
+    unsetenv("MEDUSA_ASSETS");
+    CHECK(msg == "(no InputError thrown)");  // MEDUSA_ASSETS lacks it: ../assets still has it
+}
