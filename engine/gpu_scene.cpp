@@ -155,7 +155,8 @@ GpuScene::GpuScene(Context& context, const Scene& scene) : context_(context), sc
         gpu.object = &object;
         gpu.mesh = found->second;
         gpu.uniformOffset = offset;
-        gpu.materialSet = create_material_set(object, offset);
+        gpu.materialSet = create_material_set(object, offset, sampler(SamplerKind::TrilinearAnisoRepeat));
+        gpu.isotropicMaterialSet = create_material_set(object, offset, sampler(SamplerKind::LinearRepeat));
         gpu.bounds = world_bounding_sphere(object);
         objects_.push_back(gpu);
         lo = glm::min(lo, gpu.bounds.center - glm::vec3(gpu.bounds.radius));
@@ -178,7 +179,7 @@ void GpuScene::create_layouts()
                    sampler_binding(MATERIAL_BINDING_DISPLACEMENT0_TRILINEAR, all),
                    sampler_binding(MATERIAL_BINDING_DISPLACEMENT1_TRILINEAR, all)});
     constexpr uint32_t kMaterialSamplers = 6;
-    const uint32_t sets = static_cast<uint32_t>(std::max<size_t>(1, scene_.objects.size()));
+    const uint32_t sets = 2 * static_cast<uint32_t>(std::max<size_t>(1, scene_.objects.size()));  // both footprints
     materialPool_ = create_descriptor_pool(context_, sets,
                                            {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets},
                                             {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets * kMaterialSamplers}});
@@ -226,7 +227,7 @@ const Image& GpuScene::texture_for(const ImageData* data, VkFormat format, const
     return *textures_.back();
 }
 
-VkDescriptorSet GpuScene::create_material_set(const Object& object, uint32_t uniformOffset)
+VkDescriptorSet GpuScene::create_material_set(const Object& object, uint32_t uniformOffset, VkSampler filtered)
 {
     const Material& m = object.material;
     const Image& base = texture_for(m.baseColorTexture.get(), VK_FORMAT_R8G8B8A8_SRGB, white_);
@@ -237,14 +238,13 @@ VkDescriptorSet GpuScene::create_material_set(const Object& object, uint32_t uni
     const Image& disp1 = texture_for(d1, VK_FORMAT_R16_UNORM, flatHeight_);
 
     const VkDescriptorSet set = allocate_descriptor_set(context_.device(), materialPool_, materialLayout_);
-    const VkSampler aniso = sampler(SamplerKind::TrilinearAnisoRepeat);
     const VkSampler trilinear = sampler(SamplerKind::LinearRepeat);
     DescriptorWriter(set)
         .buffer(MATERIAL_BINDING_UNIFORMS, objectBuffer_.get(), uniformOffset, sizeof(ObjectUniforms))
-        .image(MATERIAL_BINDING_BASE_COLOR, base.view(), aniso)
-        .image(MATERIAL_BINDING_NORMAL, normal.view(), aniso)
-        .image(MATERIAL_BINDING_DISPLACEMENT0, disp0.view(), aniso)
-        .image(MATERIAL_BINDING_DISPLACEMENT1, disp1.view(), aniso)
+        .image(MATERIAL_BINDING_BASE_COLOR, base.view(), filtered)
+        .image(MATERIAL_BINDING_NORMAL, normal.view(), filtered)
+        .image(MATERIAL_BINDING_DISPLACEMENT0, disp0.view(), filtered)
+        .image(MATERIAL_BINDING_DISPLACEMENT1, disp1.view(), filtered)
         .image(MATERIAL_BINDING_DISPLACEMENT0_TRILINEAR, disp0.view(), trilinear)
         .image(MATERIAL_BINDING_DISPLACEMENT1_TRILINEAR, disp1.view(), trilinear)
         .update(context_.device());
@@ -315,14 +315,15 @@ void GpuScene::create_dummy_depth()
     });
 }
 
-void GpuScene::draw(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayout layout) const
+void GpuScene::draw(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayout layout,
+                    TextureFootprint footprint) const
 {
+    const VkDescriptorSet materialSet = object.material_set(footprint);
     const VkDeviceSize offset = 0;
     const VkBuffer vertices = object.mesh->vertices.get();
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
     vkCmdBindIndexBuffer(cmd, object.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, MATERIAL_SET, 1, &object.materialSet, 0,
-                            nullptr);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, MATERIAL_SET, 1, &materialSet, 0, nullptr);
     vkCmdDrawIndexed(cmd, object.mesh->indexCount, 1, 0, 0, 0);
 }
 

@@ -24,11 +24,23 @@ struct GpuMesh {
     uint32_t indexCount = 0;
 };
 
+// How a pass's pixels map onto an object's textures. Screen: anything (perspective, grazing
+// angles), so the textures are read with anisotropic filtering. Isotropic: a texture-space pass,
+// where one pixel is one step along u and one along v, so the footprint is round and anisotropic
+// filtering has nothing to add; lavapipe pays for it all the same (it made the skin lighting
+// pass 1.5x as costly, measured), so those passes use trilinear samplers.
+enum class TextureFootprint { Screen, Isotropic };
+
 struct GpuObject {
     const Object* object = nullptr;
     GpuMesh* mesh = nullptr;
     uint32_t uniformOffset = 0;
-    VkDescriptorSet materialSet = VK_NULL_HANDLE;
+    VkDescriptorSet materialSet = VK_NULL_HANDLE;           // TextureFootprint::Screen
+    VkDescriptorSet isotropicMaterialSet = VK_NULL_HANDLE;  // TextureFootprint::Isotropic
+    VkDescriptorSet material_set(TextureFootprint footprint) const
+    {
+        return footprint == TextureFootprint::Isotropic ? isotropicMaterialSet : materialSet;
+    }
     Sphere bounds;
 };
 
@@ -65,13 +77,14 @@ public:
     VkDescriptorSet frame_set_without_shadow(const PassContext& ctx) const;
 
     // Binds the object's buffers and material set and draws it.
-    void draw(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayout layout) const;
+    void draw(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayout layout,
+              TextureFootprint footprint = TextureFootprint::Screen) const;
 
 private:
     void create_layouts();
     void upload_environment();
     void create_dummy_depth();
-    VkDescriptorSet create_material_set(const Object& object, uint32_t uniformOffset);
+    VkDescriptorSet create_material_set(const Object& object, uint32_t uniformOffset, VkSampler filtered);
     const Image& texture_for(const ImageData* data, VkFormat format, const Image& fallback);
 
     Context& context_;

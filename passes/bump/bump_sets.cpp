@@ -111,19 +111,22 @@ BumpSets::BumpSets(Context& context, const GpuScene& scene, const std::vector<co
     layout_ = create_set_layout(context, {uniform_binding(BUMP_BINDING_UNIFORMS, stages),
                                           sampler_binding(BUMP_BINDING_NORMAL0, stages),
                                           sampler_binding(BUMP_BINDING_NORMAL1, stages)});
-    const uint32_t sets = uint32_t(std::max<size_t>(1, objects.size()));
+    const uint32_t slots = uint32_t(std::max<size_t>(1, objects.size()));
+    const uint32_t sets = 2 * slots;  // one per texture footprint
     pool_ = create_descriptor_pool(
         context, sets,
         {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets * 2}});
 
     const VkDeviceSize alignment = context.properties().limits.minUniformBufferOffsetAlignment;
     const VkDeviceSize stride = (sizeof(BumpUniforms) + alignment - 1) / alignment * alignment;
-    uniformBuffer_ = Buffer(context, sets * stride, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+    uniformBuffer_ = Buffer(context, slots * stride, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
     flatSlopes_ = upload_texture(context, flat_slopes(), VK_FORMAT_R16G16_SFLOAT, false);
 
     std::map<std::pair<const ImageData*, float>, const Image*> cache;
     std::set<const ImageData*> heightsSeen;
-    const VkSampler aniso = scene.sampler(SamplerKind::TrilinearAnisoRepeat);
+    const std::pair<TextureFootprint, VkSampler> footprints[] = {
+        {TextureFootprint::Screen, scene.sampler(SamplerKind::TrilinearAnisoRepeat)},
+        {TextureFootprint::Isotropic, scene.sampler(SamplerKind::LinearRepeat)}};
     const std::string file = scene.scene().file.string();
     for (size_t i = 0; i < objects.size(); ++i) {
         const GpuObject& object = *objects[i];
@@ -145,13 +148,15 @@ BumpSets::BumpSets(Context& context, const GpuScene& scene, const std::vector<co
         }
         const VkDeviceSize offset = i * stride;
         uniformBuffer_.write(&u, sizeof u, offset);
-        const VkDescriptorSet set = allocate_descriptor_set(context.device(), pool_, layout_);
-        DescriptorWriter(set)
-            .buffer(BUMP_BINDING_UNIFORMS, uniformBuffer_.get(), offset, sizeof(BumpUniforms))
-            .image(BUMP_BINDING_NORMAL0, slopes[0]->view(), aniso)
-            .image(BUMP_BINDING_NORMAL1, slopes[1]->view(), aniso)
-            .update(context.device());
-        sets_[&object] = set;
+        for (const auto& [footprint, filtered] : footprints) {
+            const VkDescriptorSet set = allocate_descriptor_set(context.device(), pool_, layout_);
+            DescriptorWriter(set)
+                .buffer(BUMP_BINDING_UNIFORMS, uniformBuffer_.get(), offset, sizeof(BumpUniforms))
+                .image(BUMP_BINDING_NORMAL0, slopes[0]->view(), filtered)
+                .image(BUMP_BINDING_NORMAL1, slopes[1]->view(), filtered)
+                .update(context.device());
+            sets_[{&object, footprint}] = set;
+        }
         uniforms_[&object] = u;
     }
 }

@@ -50,7 +50,10 @@ public:
     BumpSets& operator=(const BumpSets&) = delete;
 
     VkDescriptorSetLayout layout() const { return layout_; }
-    VkDescriptorSet set(const GpuObject& object) const { return sets_.at(&object); }
+    VkDescriptorSet set(const GpuObject& object, TextureFootprint footprint = TextureFootprint::Screen) const
+    {
+        return sets_.at({&object, footprint});
+    }
     const BumpUniforms& uniforms(const GpuObject& object) const { return uniforms_.at(&object); }
     // Storage of the maps each form reads, mips included: R16 heights (2 B/texel) and the
     // derived RG16F slope maps (4 B/texel, as an RGBA8 normal map).
@@ -64,7 +67,7 @@ private:
     Buffer uniformBuffer_;
     std::vector<std::unique_ptr<Image>> slopeMaps_;
     Image flatSlopes_;
-    std::map<const GpuObject*, VkDescriptorSet> sets_;
+    std::map<std::pair<const GpuObject*, TextureFootprint>, VkDescriptorSet> sets_;
     std::map<const GpuObject*, BumpUniforms> uniforms_;
     VkDeviceSize heightBytes_ = 0, normalBytes_ = 0;
 };

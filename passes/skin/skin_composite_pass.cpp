@@ -37,8 +37,10 @@ void SkinCompositePass::add(FrameGraph& graph, const FrameView& frame, const Gpu
     pass.group(kSkinCompositeGroup).color(frame.hdr, LoadOp::Load).depth(frame.depth, LoadOp::Load);
     declare_skin_inputs(pass, frame, facial);
     for (ImageRef blur : blurs) pass.sample(blur);
-    pass.record(CompositeDraw{surface_draw(pipeline_.get(frame.samples), frame, object, facial, push), blurs},
-                record_composite);
+    pass.record(
+        CompositeDraw{surface_draw(pipeline_.get(frame.samples), frame, object, facial, push, TextureFootprint::Screen),
+                      blurs},
+        record_composite);
 }
 
 }  // namespace medusa

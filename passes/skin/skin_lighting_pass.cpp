@@ -46,7 +46,7 @@ SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameVie
         .color(out.irradiance, LoadOp::Clear, glm::vec4(0.0f))  // alpha 0: not covered
         .color(out.stretch, LoadOp::Clear, glm::vec4(0.0f));
     declare_skin_inputs(pass, frame, facial);
-    pass.record(surface_draw(pipeline_, frame, object, facial, push), record_lighting);
+    pass.record(surface_draw(pipeline_, frame, object, facial, push, TextureFootprint::Isotropic), record_lighting);
     return out;
 }
 

@@ -22,7 +22,7 @@ void draw_skin_surface(PassContext& ctx, const SkinSurfaceDraw& draw, VkDescript
     vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.layout, FRAME_SET, 1, &frameSet, 0, nullptr);
     vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.layout, BUMP_SET, 2, sets, 0, nullptr);
     vkCmdPushConstants(ctx.cmd, draw.layout, VK_SHADER_STAGE_ALL, 0, sizeof draw.push, &draw.push);
-    draw.scene->draw(ctx.cmd, *draw.object, draw.layout);
+    draw.scene->draw(ctx.cmd, *draw.object, draw.layout, draw.footprint);
 }
 
 void declare_skin_inputs(PassBuilder& pass, const FrameView& frame, const FacialMaps& facial)
@@ -42,12 +42,13 @@ SkinSurfacePass::SkinSurfacePass(Context& context, const GpuScene& scene, const 
 }
 
 SkinSurfaceDraw SkinSurfacePass::surface_draw(VkPipeline pipeline, const FrameView& frame, const GpuObject& object,
-                                              const FacialMaps& facial, const SkinPush& push) const
+                                              const FacialMaps& facial, const SkinPush& push,
+                                              TextureFootprint footprint) const
 {
     const SkinTables tables{shared_.beckmann.view(), shared_.rhod.view(), scene_.sampler(SamplerKind::ShadowCompare),
                             scene_.sampler(SamplerKind::NearestClamp), scene_.sampler(SamplerKind::LinearClamp)};
-    return {pipeline,        layout_, setLayout_, tables, &scene_, &object, shared_.bump.set(object),
-            frame.shadowMap, facial,  push};
+    return {pipeline,        layout_, setLayout_, tables,   &scene_, &object, shared_.bump.set(object, footprint),
+            frame.shadowMap, facial,  push,       footprint};
 }
 
 }  // namespace medusa

@@ -43,6 +43,7 @@ struct SkinSurfaceDraw {
     ImageRef shadowMap;
     FacialMaps facial;
     SkinPush push;
+    TextureFootprint footprint;
 };
 // A set 3 of `draw.setLayout` with the facial shadow and the tables written (more may be added).
 DescriptorWriter skin_set_writer(PassContext& ctx, const SkinSurfaceDraw& draw);
@@ -58,7 +59,7 @@ class SkinSurfacePass {
 protected:
     SkinSurfacePass(Context& context, const GpuScene& scene, const SkinShared& shared, uint32_t set3Samplers);
     SkinSurfaceDraw surface_draw(VkPipeline pipeline, const FrameView& frame, const GpuObject& object,
-                                 const FacialMaps& facial, const SkinPush& push) const;
+                                 const FacialMaps& facial, const SkinPush& push, TextureFootprint footprint) const;
 
     const GpuScene& scene_;
     SkinShared shared_;
