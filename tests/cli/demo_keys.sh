@@ -6,13 +6,10 @@ command -v xvfb-run >/dev/null || { echo "xvfb-run is not installed"; exit 1; }
 command -v xdotool >/dev/null || { echo "xdotool is not installed"; exit 1; }
 for key in q Escape; do
     cat > "$WORK/run.sh" <<SH
+. "$MEDUSA_SOURCE/tests/cli/window.bash"
 timeout 60 "$MEDUSA" demo --validation --msaa 1 --scene "$MEDUSA_SOURCE/scenes/boa-demo.json" --frames 0 &
 demo=\$!
-for i in \$(seq 1 300); do
-    window=\$(xdotool search --name '^medusa\$' 2>/dev/null | head -1)
-    [ -n "\$window" ] && break
-    sleep 0.1
-done
+window=\$(demo_window)
 [ -n "\$window" ] || { kill \$demo; exit 90; }
 sleep 2  # a few frames in, so that the tap lands mid-frame
 xdotool key --window "\$window" $key

@@ -10,15 +10,12 @@ tonemap="$WORK/glsl/base/tonemap.frag"
 cp "$tonemap" "$WORK/tonemap.good"
 line=$(($(wc -l < "$tonemap") + 1))
 cat > "$WORK/run.sh" <<SH
+. "$MEDUSA_SOURCE/tests/cli/window.bash"
 export MEDUSA_GLSL_DIR="$WORK/glsl" MEDUSA_SHADER_CACHE="$WORK/cache"
 timeout 180 "$MEDUSA" demo --validation --msaa 1 --scene "$MEDUSA_SOURCE/scenes/boa-demo.json" --frames 0 \
     > "$WORK/demo.log" 2>&1 &
 demo=\$!
-for i in \$(seq 1 300); do
-    window=\$(xdotool search --name '^medusa\$' 2>/dev/null | head -1)
-    [ -n "\$window" ] && break
-    sleep 0.1
-done
+window=\$(demo_window)
 [ -n "\$window" ] || { kill \$demo; exit 90; }
 # wait_for N TEXT: until the demo has printed TEXT N times (a reload happens in the frame after
 # the key). The window opens before the first renderer compiles the shaders: a first reload of the

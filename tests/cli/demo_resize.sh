@@ -4,13 +4,10 @@
 command -v xvfb-run >/dev/null || { echo "xvfb-run is not installed"; exit 1; }
 command -v xdotool >/dev/null || { echo "xdotool is not installed"; exit 1; }
 cat > "$WORK/run.sh" <<SH
+. "$MEDUSA_SOURCE/tests/cli/window.bash"
 "$MEDUSA" demo --validation --scene "$MEDUSA_SOURCE/scenes/boa-demo.json" --frames 40 --screenshot "$WORK/resized.png" &
 demo=\$!
-for i in \$(seq 1 100); do
-    window=\$(xdotool search --name '^medusa\$' 2>/dev/null | head -1)
-    [ -n "\$window" ] && break
-    sleep 0.1
-done
+window=\$(demo_window)
 [ -n "\$window" ] && xdotool windowsize "\$window" 512 288
 wait \$demo
 SH

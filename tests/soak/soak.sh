@@ -18,15 +18,13 @@ trap 'rm -rf "$work"' EXIT
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$work/xdg}
 mkdir -p -m 700 "$XDG_RUNTIME_DIR"
 
+window_lib=$(realpath "$(dirname "$0")/../cli/window.bash")
 cat > "$work/drive.sh" <<SH
 set -u
+. "$window_lib"
 "$medusa" demo --validation --msaa 1 --scene "$scene" --frames $frames > "$work/demo.log" 2>&1 &
 demo=\$!
-for i in \$(seq 1 300); do
-    window=\$(xdotool search --name '^medusa\$' 2>/dev/null | head -1)
-    [ -n "\$window" ] && break
-    sleep 0.1
-done
+window=\$(demo_window)
 [ -n "\$window" ] || { echo "soak: no demo window"; kill \$demo; exit 1; }
 xdotool windowsize "\$window" 320 180
 sizes=(1x1 320x180 64x36 640x360 2x200 200x2 160x90 unmap 480x270 96x54)
