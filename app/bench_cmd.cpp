@@ -11,21 +11,12 @@
 
 #include "app.h"
 #include "copy_reference.h"
+#include "statistics.h"
 #include "passes/registry.h"
 
 namespace medusa::app {
 
 namespace {
-
-double percentile(std::vector<double> values, double p)
-{
-    if (values.empty()) return 0.0;
-    std::sort(values.begin(), values.end());
-    const double index = p * double(values.size() - 1);
-    const size_t lo = static_cast<size_t>(index);
-    const size_t hi = std::min(lo + 1, values.size() - 1);
-    return values[lo] + (values[hi] - values[lo]) * (index - double(lo));
-}
 
 struct PassStats {
     PassTiming pass;  // name, group and technique (gpuMs unused)

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "engine/pipeline.h"
+#include "statistics.h"
 
 namespace medusa::app {
 
@@ -67,12 +68,6 @@ ImageDesc copy_image_desc(const PassTarget& target, VkFormat format, VkSampleCou
     desc.height = target.height;
     desc.samples = samples;
     return desc;
-}
-
-double median(std::vector<double> values)
-{
-    std::sort(values.begin(), values.end());
-    return values.empty() ? 0.0 : values[values.size() / 2];
 }
 
 }  // namespace

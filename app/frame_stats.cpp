@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "passes/registry.h"
+#include "statistics.h"
 
 namespace medusa::app {
 
@@ -23,14 +24,6 @@ std::string group_label(const PassTiming& pass)
     for (const BenchGroup& group : info->benchGroups)
         if (group.id == pass.group) return info->name == group.label ? group.label : info->name + ": " + group.label;
     return pass.group;
-}
-
-double median(std::vector<double> values)
-{
-    if (values.empty()) return 0.0;
-    const auto middle = values.begin() + std::ptrdiff_t(values.size() / 2);
-    std::nth_element(values.begin(), middle, values.end());
-    return *middle;
 }
 
 }  // namespace
