@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <stdexcept>
 
 #include "scene.h"
 #include "shader.h"
@@ -17,23 +18,30 @@ namespace {
 constexpr float kDepthBiasConstant = 1.5f;
 constexpr float kDepthBiasSlope = 2.0f;
 
-// The mesh layout of engine/scene.h's Vertex: position, normal, uv, tangent at locations 0-3.
+// The mesh layout of engine/scene.h's Vertex: position, normal, uv, tangent at locations 0-3, and
+// with secondUvStream the uv of binding 1 at location 4.
 struct VertexInput {
-    VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
-    VkVertexInputAttributeDescription attributes[4] = {
+    VkVertexInputBindingDescription bindings[2] = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX},
+                                                   {1, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+    VkVertexInputAttributeDescription attributes[5] = {
         {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
         {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
         {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)},
         {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, tangent)},
+        {4, 1, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)},
     };
     VkPipelineVertexInputStateCreateInfo state{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
 
     explicit VertexInput(const GraphicsPipelineDesc& desc)
     {
         if (!desc.meshVertices) return;
-        state.vertexBindingDescriptionCount = 1;
-        state.pVertexBindingDescriptions = &binding;
+        state.vertexBindingDescriptionCount = desc.secondUvStream ? 2 : 1;
+        state.pVertexBindingDescriptions = bindings;
         state.vertexAttributeDescriptionCount = std::min<uint32_t>(desc.vertexAttributes, 4);
+        if (desc.secondUvStream) {
+            if (desc.vertexAttributes != 4) throw std::logic_error("secondUvStream needs the four Vertex attributes");
+            state.vertexAttributeDescriptionCount = 5;
+        }
         state.pVertexAttributeDescriptions = attributes;
     }
     VertexInput(const VertexInput&) = delete;  // `state` points into this object

@@ -17,6 +17,9 @@ struct GraphicsPipelineDesc {
     std::vector<std::string> defines;
     bool meshVertices = true;       // false: no vertex input (full-screen triangle)
     uint32_t vertexAttributes = 4;  // the first N of Vertex: position, normal, uv, tangent
+    // Binding 1, a second Vertex stream whose uv is read at location 4 (the skin lighting pass: where
+    // each vertex lands in texture space, its own uv or a seam copy's unfolded one).
+    bool secondUvStream = false;
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkRenderPass renderPass = VK_NULL_HANDLE;
     uint32_t colorAttachments = 1;

@@ -32,7 +32,7 @@ void main()
     vec3 V = normalize(frame.cameraPosition - worldPos);
     float mixRatio = skin.mixRatio, m = skin.roughness, rhoS = skin.rhoS;
     float scale = skin.detailScale, half_texel = 0.5 / float(skin.targetSize);
-    vec2 coord = clamp(uv * scale, vec2(half_texel), vec2(scale - half_texel));
+    vec2 coord = clamp(skin_texspace(uv, skin.texspaceBorder) * scale, vec2(half_texel), vec2(scale - half_texel));
 
     vec3 diffuse = SKIN_WEIGHTS[0] * blurred_irradiance(blurred0, coord) + SKIN_WEIGHTS[1] * blurred_irradiance(blurred1, coord) +
                    SKIN_WEIGHTS[2] * blurred_irradiance(blurred2, coord) + SKIN_WEIGHTS[3] * blurred_irradiance(blurred3, coord) +

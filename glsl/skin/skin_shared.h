@@ -54,7 +54,7 @@ struct SkinPush {
     float normalOffset;        // world offset along the normal before the facial shadow lookup
     uint targetSize;           // texels a side of every texture-space target
     uint seamMask;             // 1: divide by the blurred coverage
-    uint pad0;
+    float texspaceBorder;      // UV [0, 1] lands on [b, 1 - b] of the used texels (seam_gutter.h)
 };
 
 // Push constants of glsl/skin/skin_shadow.vert.
@@ -85,6 +85,9 @@ inline constexpr vec3 SKIN_WEIGHTS[SKIN_GAUSSIANS] = {SKIN_PROFILE_WEIGHTS};
 #else
 const float SKIN_VARIANCES[SKIN_GAUSSIANS] = float[SKIN_GAUSSIANS](SKIN_PROFILE_VARIANCES);
 const vec3 SKIN_WEIGHTS[SKIN_GAUSSIANS] = vec3[SKIN_GAUSSIANS](SKIN_PROFILE_WEIGHTS);
+// Where uv lands in texture space (0..1 of the used texels): inside a border kept for seam copies
+// beyond the UV square's edge (passes/skin/seam_gutter.h, texspace_of).
+vec2 skin_texspace(vec2 uv, float border) { return vec2(border) + uv * (1.0 - 2.0 * border); }
 #endif
 
 #endif

@@ -1,18 +1,28 @@
 #include "skin.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
 #include "detail_scale.h"
 #include "passes/bump/bump.h"
 #include "passes/bump/bump_sets.h"
+#include "seam_gutter.h"
 #include "skin_blur_pass.h"
 #include "skin_composite_pass.h"
 #include "skin_lighting_pass.h"
 #include "skin_shadow_pass.h"
 
 namespace medusa {
+
+namespace {
+
+// How far a seam copy reaches from its seam, in millimetres on the surface: 4 sigma of the
+// profile's widest Gaussian, where its weight left outside is 6e-5.
+const float kSeamReachMm = 4.0f * std::sqrt(kSkinVariances[SKIN_GAUSSIANS - 1]);
+
+}  // namespace
 
 SkinTechnique::SkinTechnique(const TechniqueSetup& setup)
     : scene_(setup.scene), objects_(setup.scene.objects_of("skin")), size_(kSkinTextureSize)
@@ -21,6 +31,10 @@ SkinTechnique::SkinTechnique(const TechniqueSetup& setup)
     for (const GpuObject* object : objects_) {
         params_.push_back(read_skin_params(ParamReader(file, *object->object)));
         densestStretch_.push_back(densest_stretch(*object->object));
+        const SeamGutter gutter = build_seam_gutter(*object->object->mesh, object->object->transform,
+                                                    kSeamReachMm / params_.back().mmPerUnit);
+        gutters_.push_back(upload_gutter(setup.context, gutter));
+        borders_.push_back(texture_space_border(gutter.overflow));
     }
     bump_ = std::make_unique<BumpSets>(setup.context, setup.scene, objects_, kSkinDefaultBumpHeight);
     beckmann_ = upload_texture(setup.context, beckmann_table(), VK_FORMAT_R32_SFLOAT, false);
@@ -52,7 +66,7 @@ float SkinTechnique::last_detail_scale(const std::string& surface) const
 }
 
 SkinPush SkinTechnique::surface_push(const FrameView& frame, const GpuObject& object, const SkinParams& params,
-                                     const FacialLight& light, uint32_t texels) const
+                                     const FacialLight& light, uint32_t texels, float border) const
 {
     SkinPush push{};
     push.facialViewProj = light.viewProj;
@@ -72,32 +86,41 @@ SkinPush SkinTechnique::surface_push(const FrameView& frame, const GpuObject& ob
     push.normalOffset = 4.0f * object.bounds.radius / float(texels);
     push.targetSize = size_;
     push.seamMask = frame.options.toggle(seam_mask_option()) ? 1u : 0u;
+    push.texspaceBorder = border;
     return push;
+}
+
+SkinTechnique::Surface SkinTechnique::add_surface(FrameGraph& graph, const FrameView& frame, size_t i)
+{
+    const GpuObject& object = *objects_[i];
+    Surface s;
+    s.name = object.object->name;
+    s.object = &object;
+    s.detailScale = choose_detail_scale(frame, object);
+    const uint32_t texels = detail_texels(s.detailScale, size_);
+    const bool stitched = frame.options.toggle(seam_gutter_option()) && gutters_[i].vertexCount > 0;
+    const float border = stitched ? borders_[i] : 0.0f;
+    const FacialLight light = SkinShadowPass::facial_light(scene_.scene(), object.bounds);
+    const SkinPush push = surface_push(frame, object, params_[i], light, texels, border);
+    s.facial = shadow_->add(graph, frame, object, s.name, light, size_, texels);
+    const SkinLightingPass::Output lit =
+        lighting_->add(graph, frame, object, s.name, s.facial, push, size_, stitched ? &gutters_[i] : nullptr);
+    s.irradiance = lit.irradiance;
+    s.stretch = lit.stretch;
+    // The border shrinks UV onto 1 - 2 border of texture space: stretch in texture-space units.
+    const float densest = densestStretch_[i] * (1.0f - 2.0f * border);
+    const SkinBlurPass::Chain chain =
+        blur_->add(graph, lit.irradiance, lit.stretch, s.name, params_[i].mmPerUnit, densest, size_, texels, kernel_);
+    s.temp = chain.temp;
+    s.blurs = chain.blurs;
+    composite_->add(graph, frame, object, s.name, s.facial, s.blurs, push);
+    return s;
 }
 
 void SkinTechnique::declare(FrameGraph& graph, const FrameView& frame)
 {
     surfaces_.clear();
-    for (size_t i = 0; i < objects_.size(); ++i) {
-        const GpuObject& object = *objects_[i];
-        Surface s;
-        s.name = object.object->name;
-        s.object = &object;
-        s.detailScale = choose_detail_scale(frame, object);
-        const uint32_t texels = detail_texels(s.detailScale, size_);
-        const FacialLight light = SkinShadowPass::facial_light(scene_.scene(), object.bounds);
-        const SkinPush push = surface_push(frame, object, params_[i], light, texels);
-        s.facial = shadow_->add(graph, frame, object, s.name, light, size_, texels);
-        const SkinLightingPass::Output lit = lighting_->add(graph, frame, object, s.name, s.facial, push, size_);
-        s.irradiance = lit.irradiance;
-        s.stretch = lit.stretch;
-        const SkinBlurPass::Chain chain = blur_->add(graph, lit.irradiance, lit.stretch, s.name, params_[i].mmPerUnit,
-                                                     densestStretch_[i], size_, texels, kernel_);
-        s.temp = chain.temp;
-        s.blurs = chain.blurs;
-        composite_->add(graph, frame, object, s.name, s.facial, s.blurs, push);
-        surfaces_.push_back(s);
-    }
+    for (size_t i = 0; i < objects_.size(); ++i) surfaces_.push_back(add_surface(graph, frame, i));
 }
 
 VkDeviceSize SkinTechnique::texture_space_bytes(const FrameGraph& graph) const
@@ -119,9 +142,16 @@ std::vector<ReportLine> SkinTechnique::report(const FrameGraph& graph) const
         std::snprintf(scale, sizeof scale, "%.3f", s.detailScale);
         scales += (scales.empty() ? "" : ", ") + (surfaces_.size() > 1 ? s.name + " " : "") + scale;
     }
+    std::string copies;
+    for (size_t i = 0; i < objects_.size(); ++i) {
+        char line[96];
+        std::snprintf(line, sizeof line, "%u triangles, border %.4f", gutters_[i].vertexCount / 3, borders_[i]);
+        copies += (copies.empty() ? "" : "; ") + (objects_.size() > 1 ? objects_[i]->object->name + " " : "") + line;
+    }
     char bytes[64];
     std::snprintf(bytes, sizeof bytes, "%.1f MiB", double(texture_space_bytes(graph)) / (1 << 20));
     return {{"skinDetailScale", scales},
+            {"seam copies", copies},
             {"skin surfaces", std::to_string(objects_.size())},
             {"texture-space targets", bytes}};
 }
@@ -154,13 +184,25 @@ const Option& seam_mask_option()
     return option;
 }
 
+const Option& seam_gutter_option()
+{
+    static const Option option{
+        .name = "seam-gutter",
+        .help = "skin: copy the surface across each UV seam beside it so that the diffusion crosses seams (on) or "
+                "cut the diffusion at seams (off)",
+        .kind = OptionKind::Toggle,
+        .defaultValue = "on",
+    };
+    return option;
+}
+
 const TechniqueInfo& skin_technique()
 {
     static const TechniqueInfo info{
         .name = "skin",
         .material = "skin",
         .readParams = [](const ParamReader& reader) { read_skin_params(reader); },
-        .options = {&detail_scale_option(), &seam_mask_option()},
+        .options = {&detail_scale_option(), &seam_mask_option(), &seam_gutter_option()},
         .benchGroups = {{kSkinTextureSpaceGroup, "skin texture space"}, {kSkinCompositeGroup, "skin composite"}},
         .create = [](const TechniqueSetup& setup) -> std::unique_ptr<Technique> {
             return std::make_unique<SkinTechnique>(setup);

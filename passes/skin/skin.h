@@ -8,8 +8,8 @@
 // skin-composite/<surface> in "skin.composite"; <surface> is the object's name.
 // Images: skin/shadow, skin/entry, skin/irradiance, skin/stretch, skin/temp, skin/blur<i>, each
 // "/<surface>".
-// Options: --detail-scale (skinDetailScale; a shot may set it as "skinDetailScale") and
-// --seam-mask.
+// Options: --detail-scale (skinDetailScale; a shot may set it as "skinDetailScale"), --seam-mask
+// and --seam-gutter.
 #pragma once
 
 #include <array>
@@ -18,8 +18,9 @@
 #include <vector>
 
 #include "engine/technique.h"
-#include "skin_surface.h"
+#include "skin_lighting_pass.h"
 #include "skin_profile.h"
+#include "skin_surface.h"
 
 namespace medusa {
 
@@ -33,6 +34,7 @@ struct FacialLight;
 
 const Option& detail_scale_option();
 const Option& seam_mask_option();
+const Option& seam_gutter_option();
 const TechniqueInfo& skin_technique();
 
 class SkinTechnique final : public Technique {
@@ -66,12 +68,15 @@ private:
         std::array<ImageRef, SKIN_GAUSSIANS> blurs;
     };
     SkinPush surface_push(const FrameView& frame, const GpuObject& object, const SkinParams& params,
-                          const FacialLight& light, uint32_t texels) const;
+                          const FacialLight& light, uint32_t texels, float border) const;
+    Surface add_surface(FrameGraph& graph, const FrameView& frame, size_t i);
 
     const GpuScene& scene_;
     std::vector<const GpuObject*> objects_;
     std::vector<SkinParams> params_;     // per skin object, validated once
-    std::vector<float> densestStretch_;  // per skin object (SkinBlurPass)
+    std::vector<float> densestStretch_;  // per skin object (SkinBlurPass), in UV units
+    std::vector<GutterMesh> gutters_;    // per skin object: its seam copies
+    std::vector<float> borders_;         // per skin object: the texture-space border its copies need
     std::unique_ptr<BumpSets> bump_;
     Image beckmann_, rhod_;
     std::unique_ptr<SkinShared> shared_;

@@ -6,14 +6,55 @@ namespace medusa {
 
 namespace {
 
-void record_lighting(PassContext& ctx, const SkinSurfaceDraw& draw)
+struct LightingDraw {
+    SkinSurfaceDraw surface;
+    const GutterMesh* gutter;
+};
+
+void draw_gutter(PassContext& ctx, const LightingDraw& draw)
 {
-    DescriptorWriter writer = skin_set_writer(ctx, draw);
+    const VkDescriptorSet materialSet = draw.surface.object->material_set(draw.surface.footprint);
+    vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.surface.layout, MATERIAL_SET, 1,
+                            &materialSet, 0, nullptr);
+    const VkBuffer buffers[] = {draw.gutter->vertices.get(), draw.gutter->texspace.get()};
+    const VkDeviceSize offsets[] = {0, 0};
+    vkCmdBindVertexBuffers(ctx.cmd, 0, 2, buffers, offsets);
+    vkCmdDraw(ctx.cmd, draw.gutter->vertexCount, 1, 0, 0);
+}
+
+void record_lighting(PassContext& ctx, const LightingDraw& draw)
+{
+    DescriptorWriter writer = skin_set_writer(ctx, draw.surface);
     writer.update(ctx.context.device());
-    draw_skin_surface(ctx, draw, writer.set());
+    bind_skin_surface(ctx, draw.surface, writer.set());
+    if (draw.gutter && draw.gutter->vertexCount > 0) draw_gutter(ctx, draw);
+    // The mesh lands at its own uv: binding 1 is its vertex buffer again.
+    const VkBuffer own = draw.surface.object->mesh->vertices.get();
+    const VkDeviceSize offset = 0;
+    vkCmdBindVertexBuffers(ctx.cmd, 1, 1, &own, &offset);
+    draw.surface.scene->draw(ctx.cmd, *draw.surface.object, draw.surface.layout, draw.surface.footprint);
+}
+
+Buffer vertex_buffer(Context& context, const std::vector<Vertex>& vertices)
+{
+    Buffer buffer(context, vertices.size() * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, true);
+    buffer.write(vertices.data(), vertices.size() * sizeof(Vertex));
+    return buffer;
 }
 
 }  // namespace
+
+GutterMesh upload_gutter(Context& context, const SeamGutter& gutter)
+{
+    GutterMesh mesh;
+    mesh.vertexCount = uint32_t(gutter.vertices.size());
+    if (mesh.vertexCount == 0) return mesh;
+    std::vector<Vertex> texspace(gutter.texspace.size());
+    for (size_t i = 0; i < texspace.size(); ++i) texspace[i].uv = gutter.texspace[i];
+    mesh.vertices = vertex_buffer(context, gutter.vertices);
+    mesh.texspace = vertex_buffer(context, texspace);
+    return mesh;
+}
 
 SkinLightingPass::SkinLightingPass(Context& context, FrameGraph& graph, const GpuScene& scene, const SkinShared& shared)
     : SkinSurfacePass(context, scene, shared, SKIN_BINDING_RHOD + 1)
@@ -21,6 +62,7 @@ SkinLightingPass::SkinLightingPass(Context& context, FrameGraph& graph, const Gp
     GraphicsPipelineDesc desc;
     desc.vertexShader = "skin/skin_texspace.vert";
     desc.fragmentShader = "skin/skin_lighting.frag";
+    desc.secondUvStream = true;  // where each vertex lands in texture space
     desc.layout = layout_;
     desc.renderPass = graph.compatible_render_pass({kHdrFormat, VK_FORMAT_R16G16_SFLOAT}, VK_FORMAT_UNDEFINED);
     desc.colorAttachments = 2;
@@ -31,7 +73,7 @@ SkinLightingPass::SkinLightingPass(Context& context, FrameGraph& graph, const Gp
 
 SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
                                                const std::string& surface, const FacialMaps& facial,
-                                               const SkinPush& push, uint32_t size)
+                                               const SkinPush& push, uint32_t size, const GutterMesh* gutter)
 {
     ImageDesc desc;
     desc.format = kHdrFormat;
@@ -46,7 +88,8 @@ SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameVie
         .color(out.irradiance, LoadOp::Clear, glm::vec4(0.0f))  // alpha 0: not covered
         .color(out.stretch, LoadOp::Clear, glm::vec4(0.0f));
     declare_skin_inputs(pass, frame, facial);
-    pass.record(surface_draw(pipeline_, frame, object, facial, push, TextureFootprint::Isotropic), record_lighting);
+    pass.record(LightingDraw{surface_draw(pipeline_, frame, object, facial, push, TextureFootprint::Isotropic), gutter},
+                record_lighting);
     return out;
 }
 

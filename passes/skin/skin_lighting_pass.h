@@ -1,12 +1,24 @@
 // Texture-space lighting of one skin surface: the mesh rasterized at its UVs into the used
 // sub-rectangle of "skin/irradiance/<surface>" (RGBA16F: irradiance from every light, shadowed by
 // the facial shadow map, times 1 - rho_s rhodTex(N.L), times the pre-scatter albedo; alpha 1 on
-// covered texels) and "skin/stretch/<surface>" (RG16F: UV units per world unit along u and v).
+// covered texels) and "skin/stretch/<surface>" (RG16F: texture-space units per world unit along u
+// and v). The surface's seam copies (seam_gutter.h) are drawn first, so the mesh wins where they
+// overlap a chart.
 #pragma once
 
+#include "seam_gutter.h"
 #include "skin_surface.h"
 
 namespace medusa {
+
+// A surface's seam copies on the GPU: the far side's vertices (binding 0) and a second Vertex
+// stream whose uv is each copy's texture-space position (binding 1).
+struct GutterMesh {
+    Buffer vertices;
+    Buffer texspace;
+    uint32_t vertexCount = 0;
+};
+GutterMesh upload_gutter(Context& context, const SeamGutter& gutter);
 
 class SkinLightingPass : SkinSurfacePass {
 public:
@@ -16,9 +28,10 @@ public:
         ImageRef irradiance, stretch;
     };
     // Declares "skin-light/<surface>"; `facial` holds the surface's facial maps (cleared ones when
-    // the scene has no key light, push.facialShadowPresent = 0).
+    // the scene has no key light, push.facialShadowPresent = 0); `gutter` may be null (no seams,
+    // or --seam-gutter off).
     Output add(FrameGraph& graph, const FrameView& frame, const GpuObject& object, const std::string& surface,
-               const FacialMaps& facial, const SkinPush& push, uint32_t size);
+               const FacialMaps& facial, const SkinPush& push, uint32_t size, const GutterMesh* gutter);
 
 private:
     PipelineHandle pipeline_;

@@ -14,7 +14,7 @@ DescriptorWriter skin_set_writer(PassContext& ctx, const SkinSurfaceDraw& draw)
     return writer;
 }
 
-void draw_skin_surface(PassContext& ctx, const SkinSurfaceDraw& draw, VkDescriptorSet skinSet)
+void bind_skin_surface(PassContext& ctx, const SkinSurfaceDraw& draw, VkDescriptorSet skinSet)
 {
     const VkDescriptorSet frameSet = draw.scene->frame_set(ctx, draw.shadowMap);
     const VkDescriptorSet sets[] = {draw.bumpSet, skinSet};
@@ -22,6 +22,11 @@ void draw_skin_surface(PassContext& ctx, const SkinSurfaceDraw& draw, VkDescript
     vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.layout, FRAME_SET, 1, &frameSet, 0, nullptr);
     vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.layout, BUMP_SET, 2, sets, 0, nullptr);
     vkCmdPushConstants(ctx.cmd, draw.layout, VK_SHADER_STAGE_ALL, 0, sizeof draw.push, &draw.push);
+}
+
+void draw_skin_surface(PassContext& ctx, const SkinSurfaceDraw& draw, VkDescriptorSet skinSet)
+{
+    bind_skin_surface(ctx, draw, skinSet);
     draw.scene->draw(ctx.cmd, *draw.object, draw.layout, draw.footprint);
 }
 

@@ -47,7 +47,9 @@ struct SkinSurfaceDraw {
 };
 // A set 3 of `draw.setLayout` with the facial shadow and the tables written (more may be added).
 DescriptorWriter skin_set_writer(PassContext& ctx, const SkinSurfaceDraw& draw);
-// Binds the pipeline, sets 0 (frame), 2 (bump) and 3 (`skinSet`), pushes and draws the surface.
+// Binds the pipeline and sets 0 (frame), 2 (bump) and 3 (`skinSet`), and pushes the constants.
+void bind_skin_surface(PassContext& ctx, const SkinSurfaceDraw& draw, VkDescriptorSet skinSet);
+// bind_skin_surface, then draws the surface (binding its mesh and material set).
 void draw_skin_surface(PassContext& ctx, const SkinSurfaceDraw& draw, VkDescriptorSet skinSet);
 // The uses of a pass that binds set 3: the frame's shadow map and the surface's facial maps.
 void declare_skin_inputs(PassBuilder& pass, const FrameView& frame, const FacialMaps& facial);

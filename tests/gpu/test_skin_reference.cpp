@@ -147,12 +147,13 @@ struct SphereRenderer {
     glm::dvec3 to_light() const { return -glm::normalize(glm::dvec3(scene.lights[0].direction)); }
     const Sphere& bounds() const { return gpuScene->objects_of("skin")[0]->bounds; }
 
-    // detailScale: "auto" or a number.
-    RenderedFrame render(const Camera& camera, const std::string& detailScale)
+    // detailScale: "auto" or a number; seamGutter: "on" or "off".
+    RenderedFrame render(const Camera& camera, const std::string& detailScale, const std::string& seamGutter = "on")
     {
         const auto images = run_frame(*graph, [&](FrameGraph& g) {
             FrameRequest request{camera, kFrame, kFrame, {}, OptionValues(all_options(techniques)), ""};
             request.options.set(detail_scale_option(), detailScale);
+            request.options.set(seam_gutter_option(), seamGutter);
             request.options.set(msaa_option(), "1");  // one sample: the depth is read back
             renderer->build_frame(g, request);
             return std::vector<ImageRef>{g.find("hdr"), g.find("depth")};
@@ -319,15 +320,23 @@ TEST_CASE("skin reference: a 70 mm sphere's radiance across the terminator match
     EXPECT_NO_VALIDATION();
 }
 
-// Known to fail (docs/skin.md): texture space has no neighbours across the u seam. The blur's taps
-// clamp at the texture's edge, so no light diffuses across the seam, and the composite's lookup is
-// clamped half a texel from the edge.
-// Skipped in the suite, not hidden: run it with --no-skip to see the numbers docs/skin.md gives.
-TEST_CASE("skin reference: known to fail: the same across the sphere's u seam" * doctest::skip())
+// From behind, the u seam crosses the terminator at the centre: the diffusion must cross it. The
+// seam copies (passes/skin/seam_gutter.h) do that; without them the blur's taps stop at the chart's
+// edge, and the same comparison fails by far (docs/skin.md gives both).
+TEST_CASE("skin reference: the same across the sphere's u seam, and not without the seam copies")
 {
     SphereRenderer& renderer = sphere_renderer();
     const Camera camera = camera_facing_sphere(-1.0f);
     check_against_reference(renderer.render(camera, "1"), renderer, camera, 0.05, ShadowSide::Checked);
     check_against_reference(renderer.render(camera, "auto"), renderer, camera, 0.10, ShadowSide::Reported);
+
+    const RenderedFrame cut = renderer.render(camera, "1", "off");
+    const std::vector<Sample> samples = terminator_samples(cut, camera, renderer.to_light());
+    const double redPeak = reference_radiance(0.0).r;
+    const ChannelErrors red = channel_errors(samples, 0, redPeak);
+    MESSAGE("seam copies off, scale 1, red: max relative error " << 100 * red.worstLit << "% in the 1% band, "
+                                                                 << 100 * red.worstShadow << "% on the shadow side");
+    CHECK(red.worstLit > 0.2);
+    CHECK(red.worstShadow > 0.5);
     EXPECT_NO_VALIDATION();
 }
