@@ -171,23 +171,32 @@ double distance_to_segment(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b)
     return glm::length(p - (a + t * d));
 }
 
-// Copies already emitted, keyed by the source triangle and its (rounded) unfolding: neighbouring
-// edges of one seam often unfold the same triangles the same way (a periodic chart's seam always).
-using CopyKey = std::tuple<uint32_t, long long, long long, long long, long long, bool>;
-
-CopyKey copy_key(uint32_t triangle, const Unfolding& f)
+// Each triangle's chart: the connected parts of the mesh across edges not cut in UV.
+std::vector<uint32_t> chart_ids(const MeshTopology& topology)
 {
-    const glm::dvec2 at0 = f.apply(glm::dvec2(0.0)), at1 = f.apply(glm::dvec2(1.0, 0.0));
-    auto q = [](double x) { return (long long)std::llround(x * 1e6); };
-    return {triangle, q(at0.x), q(at0.y), q(at1.x), q(at1.y), f.reflect};
+    std::vector<uint32_t> chart(topology.neighbours.size(), UINT32_MAX);
+    uint32_t next = 0;
+    for (uint32_t start = 0; start < chart.size(); ++start) {
+        if (chart[start] != UINT32_MAX) continue;
+        std::vector<uint32_t> stack{start};
+        chart[start] = next;
+        while (!stack.empty()) {
+            const uint32_t t = stack.back();
+            stack.pop_back();
+            for (uint32_t n : topology.neighbours[t])
+                if (chart[n] == UINT32_MAX) stack.push_back(n), chart[n] = next;
+        }
+        ++next;
+    }
+    return chart;
 }
 
 struct GutterBuilder {
     const MeshData& mesh;
     const MeshTopology& topology;
+    const std::vector<uint32_t> chart;
     size_t maxTriangles;
     SeamGutter gutter;
-    std::set<CopyKey> emitted;
 
     // A copy and its distance from the seam edge it continues (its centroid's, in UV units).
     struct Copy {
@@ -196,10 +205,18 @@ struct GutterBuilder {
         Unfolding unfolding;
     };
     std::vector<Copy> copies;
+    // One copy of a triangle beside each chart, from the seam edge nearest it: the edges along one
+    // seam unfold its far side almost alike (exactly alike on a periodic chart), and copying it
+    // from each of them would multiply the copies by the seam's length in edges.
+    std::map<std::pair<uint32_t, uint32_t>, size_t> copyOf;  // (triangle, near chart) -> copies[i]
 
-    void emit(uint32_t triangle, const Unfolding& f, double distance)
+    void emit(uint32_t triangle, uint32_t nearChart, const Unfolding& f, double distance)
     {
-        if (emitted.insert(copy_key(triangle, f)).second) copies.push_back({distance, triangle, f});
+        const auto [it, added] = copyOf.emplace(std::pair{triangle, nearChart}, copies.size());
+        if (added)
+            copies.push_back({distance, triangle, f});
+        else if (distance < copies[it->second].distance)
+            copies[it->second] = {distance, triangle, f};
     }
 
     // Farthest first: where the copies of two chart edges meet in the space between the charts, each
@@ -238,7 +255,7 @@ struct GutterBuilder {
                 centroid += p / 3.0;
             }
             if (nearest > reachUv) continue;
-            emit(t, f, distance_to_segment(centroid, a1, b1));
+            emit(t, chart[near.triangle], f, distance_to_segment(centroid, a1, b1));
             for (uint32_t n : topology.neighbours[t])
                 if (seen.insert(n).second) queue.push_back(n);
         }
@@ -251,7 +268,7 @@ SeamGutter build_seam_gutter(const MeshData& mesh, const glm::mat4& model, float
                              size_t maxTriangles)
 {
     const MeshTopology topology = mesh_topology(mesh);
-    GutterBuilder builder{mesh, topology, maxTriangles, {}, {}};
+    GutterBuilder builder{mesh, topology, chart_ids(topology), maxTriangles, {}, {}, {}};
     const glm::dmat3 linear(model);
     for (const auto& [s, t] : topology.seams) {
         ++builder.gutter.seamEdges;

@@ -192,6 +192,7 @@ const Option& seam_gutter_option()
                 "cut the diffusion at seams (off)",
         .kind = OptionKind::Toggle,
         .defaultValue = "on",
+        .sweep = {{"off", "on"}, {kSkinTextureSpaceGroup}},  // the cost of the copies
     };
     return option;
 }
