@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <set>
+#include <thread>
 #include <vector>
 
 #include <glm/gtc/constants.hpp>
@@ -523,15 +524,24 @@ std::shared_ptr<ImageData> new_image(const std::string& name, Params& p, int cha
 }
 
 // Calls fn(u, v, out) for each pixel centre; out points at the pixel's channels.
+// Every pixel from `fn` (clamped to [0, 1]), rows shared among the cores: `fn` only reads what it
+// captures, and each pixel depends on its own (u, v) alone, so the result is the same on any count.
 void fill(ImageData& image, const std::function<void(double, double, float*)>& fn)
 {
-    for (int y = 0; y < image.height; ++y) {
-        for (int x = 0; x < image.width; ++x) {
-            float* out = &image.pixels[(size_t(y) * size_t(image.width) + size_t(x)) * size_t(image.channels)];
-            fn((x + 0.5) / image.width, (y + 0.5) / image.height, out);
-            for (int c = 0; c < image.channels; ++c) out[c] = std::clamp(out[c], 0.0f, 1.0f);
+    auto fill_rows = [&](int first, int step) {
+        for (int y = first; y < image.height; y += step) {
+            for (int x = 0; x < image.width; ++x) {
+                float* out = &image.pixels[(size_t(y) * size_t(image.width) + size_t(x)) * size_t(image.channels)];
+                fn((x + 0.5) / image.width, (y + 0.5) / image.height, out);
+                for (int c = 0; c < image.channels; ++c) out[c] = std::clamp(out[c], 0.0f, 1.0f);
+            }
         }
-    }
+    };
+    const int workers = std::clamp(int(std::thread::hardware_concurrency()), 1, 16);
+    std::vector<std::thread> threads;
+    for (int w = 1; w < workers; ++w) threads.emplace_back(fill_rows, w, workers);
+    fill_rows(0, workers);
+    for (std::thread& t : threads) t.join();
 }
 
 std::shared_ptr<ImageData> make_skin_albedo(Params& p)
