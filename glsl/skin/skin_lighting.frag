@@ -1,8 +1,12 @@
 #version 460
 // Texture-space irradiance of a skin surface (rgb; alpha 1 marks covered texels, the seam mask)
-// and the stretch map: UV units per world unit along u and v.
+// and the stretch map: texture-space units per world unit along u and v.
 // Texture space: dFdx(uv) is one texel along u and dFdy(uv) one along v, an isotropic footprint.
+// With SKIN_SCREEN_SPACE (the screen method, skin_screen_light_pass): the same irradiance drawn
+// in screen space, and the view depth (world units) instead of the stretch.
+#ifndef SKIN_SCREEN_SPACE
 #define BUMP_ISOTROPIC_FOOTPRINT
+#endif
 #include "skin_common.glsl"
 
 layout(location = 0) in vec3 worldPos;
@@ -10,14 +14,22 @@ layout(location = 1) in vec3 worldNormal;
 layout(location = 2) in vec2 uv;
 layout(location = 3) in vec4 worldTangent;
 layout(location = 0) out vec4 outIrradiance;
+#ifdef SKIN_SCREEN_SPACE
+layout(location = 1) out float outViewDepth;
+#else
 layout(location = 1) out vec2 outStretch;
+#endif
 
 void main()
 {
-    // One texel is 1 / texels of UV, so |dP/dx| * texels is the world length of one UV unit.
+#ifdef SKIN_SCREEN_SPACE
+    outViewDepth = -(frame.view * vec4(worldPos, 1.0)).z;
+#else
+    // One texel is 1 / texels of texture space, so |dP/dx| * texels is the world length of one unit.
     vec3 dPdx = dFdx(worldPos), dPdy = dFdy(worldPos);
     float texels = float(skin.texels);
     outStretch = vec2(1.0 / max(length(dPdx) * texels, 1e-20), 1.0 / max(length(dPdy) * texels, 1e-20));
+#endif
 
     vec3 Ng = normalize(worldNormal);
     vec3 N = skin_normal(uv, worldPos, worldNormal, worldTangent);

@@ -31,6 +31,12 @@
 #define SKIN_BLUR_BINDING_SOURCE 0
 #define SKIN_BLUR_BINDING_STRETCH 1  // nearest
 
+// Set 0 of the screen method's blur shader (skin_screen_blur.frag).
+#define SKIN_SCREEN_BINDING_SOURCE 0  // irradiance, linear
+#define SKIN_SCREEN_BINDING_DEPTH 1   // view depth, nearest (0: not skin)
+#define SKIN_SCREEN_BINDING_KERNEL 2  // uniform buffer: SKIN_SCREEN_MAX_TAPS vec4 (rgb weight, offset mm)
+#define SKIN_SCREEN_MAX_TAPS 25
+
 GPU_SHARED_BEGIN
 
 GPU_CONST float SKIN_F0 = 0.028;        // Schlick F0 of skin (index of refraction 1.4)
@@ -73,6 +79,18 @@ struct SkinBlurPush {
     float detailScale;  // used texels / target size
     float invSize;      // 1 / target size
     float pad0;
+};
+
+// Push constants of glsl/skin/skin_screen_blur.frag, one direction of the screen method's blur.
+struct SkinScreenBlurPush {
+    int directionX;  // (1, 0): along x, (0, 1): along y
+    int directionY;
+    float focalPx;    // pixels per unit of (lateral size / view depth): (height / 2) / tan(fovY / 2)
+    float mmPerUnit;  // millimetres per world unit
+    float invWidth;   // 1 / the frame's size in pixels
+    float invHeight;
+    uint taps;        // kernel taps in use (odd)
+    uint pad0;
 };
 
 GPU_SHARED_END

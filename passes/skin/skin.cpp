@@ -12,6 +12,9 @@
 #include "skin_blur_pass.h"
 #include "skin_composite_pass.h"
 #include "skin_lighting_pass.h"
+#include "skin_screen_blur_pass.h"
+#include "skin_screen_kernel.h"
+#include "skin_screen_light_pass.h"
 #include "skin_shadow_pass.h"
 
 namespace medusa {
@@ -44,6 +47,8 @@ SkinTechnique::SkinTechnique(const TechniqueSetup& setup)
     lighting_ = std::make_unique<SkinLightingPass>(setup.context, setup.graph, setup.scene, *shared_);
     blur_ = std::make_unique<SkinBlurPass>(setup.context, setup.graph, setup.scene);
     composite_ = std::make_unique<SkinCompositePass>(setup.context, setup.graph, setup.scene, *shared_);
+    screenLight_ = std::make_unique<SkinScreenLightPass>(setup.context, setup.graph, setup.scene, *shared_);
+    screenBlur_ = std::make_unique<SkinScreenBlurPass>(setup.context, setup.graph, setup.scene);
 }
 
 SkinTechnique::~SkinTechnique() = default;
@@ -90,6 +95,11 @@ SkinPush SkinTechnique::surface_push(const FrameView& frame, const GpuObject& ob
     return push;
 }
 
+bool SkinTechnique::stitched(const FrameView& frame, size_t i) const
+{
+    return frame.options.toggle(seam_gutter_option()) && gutters_[i].vertexCount > 0;
+}
+
 SkinTechnique::Surface SkinTechnique::add_surface(FrameGraph& graph, const FrameView& frame, size_t i)
 {
     const GpuObject& object = *objects_[i];
@@ -98,23 +108,41 @@ SkinTechnique::Surface SkinTechnique::add_surface(FrameGraph& graph, const Frame
     s.object = &object;
     s.detailScale = choose_detail_scale(frame, object);
     const uint32_t texels = detail_texels(s.detailScale, size_);
-    const bool stitched = frame.options.toggle(seam_gutter_option()) && gutters_[i].vertexCount > 0;
-    const float border = stitched ? borders_[i] : 0.0f;
+    const bool screen = frame.options.text(skin_method_option()) == "screen";
     const FacialLight light = SkinShadowPass::facial_light(scene_.scene(), object.bounds);
+    const float border = !screen && stitched(frame, i) ? borders_[i] : 0.0f;
     const SkinPush push = surface_push(frame, object, params_[i], light, texels, border);
     s.facial = shadow_->add(graph, frame, object, s.name, light, size_, texels);
-    const SkinLightingPass::Output lit =
-        lighting_->add(graph, frame, object, s.name, s.facial, push, size_, stitched ? &gutters_[i] : nullptr);
+    if (screen)
+        add_screen_space(graph, frame, i, s, push);
+    else
+        add_texture_space(graph, frame, i, s, push);
+    return s;
+}
+
+void SkinTechnique::add_texture_space(FrameGraph& graph, const FrameView& frame, size_t i, Surface& s,
+                                      const SkinPush& push)
+{
+    const GutterMesh* gutter = stitched(frame, i) ? &gutters_[i] : nullptr;
+    const SkinLightingPass::Output lit = lighting_->add(graph, frame, *s.object, s.name, s.facial, push, size_, gutter);
     s.irradiance = lit.irradiance;
     s.stretch = lit.stretch;
     // The border shrinks UV onto 1 - 2 border of texture space: stretch in texture-space units.
-    const float densest = densestStretch_[i] * (1.0f - 2.0f * border);
-    const SkinBlurPass::Chain chain =
-        blur_->add(graph, lit.irradiance, lit.stretch, s.name, params_[i].mmPerUnit, densest, size_, texels, kernel_);
+    const float densest = densestStretch_[i] * (1.0f - 2.0f * push.texspaceBorder);
+    const SkinBlurPass::Chain chain = blur_->add(graph, lit.irradiance, lit.stretch, s.name, params_[i].mmPerUnit,
+                                                 densest, size_, push.texels, kernel_);
     s.temp = chain.temp;
     s.blurs = chain.blurs;
-    composite_->add(graph, frame, object, s.name, s.facial, s.blurs, push);
-    return s;
+    composite_->add(graph, frame, *s.object, s.name, s.facial, s.blurs, push);
+}
+
+void SkinTechnique::add_screen_space(FrameGraph& graph, const FrameView& frame, size_t i, Surface& s,
+                                     const SkinPush& push)
+{
+    const SkinScreenLightPass::Output lit = screenLight_->add(graph, frame, *s.object, s.name, s.facial, push);
+    const int taps = std::stoi(frame.options.text(sss_samples_option()));
+    s.screenDiffuse = screenBlur_->add(graph, frame, lit, s.name, params_[i].mmPerUnit, taps);
+    composite_->add_screen(graph, frame, *s.object, s.name, s.facial, s.screenDiffuse, push);
 }
 
 void SkinTechnique::declare(FrameGraph& graph, const FrameView& frame)
@@ -130,6 +158,7 @@ VkDeviceSize SkinTechnique::texture_space_bytes(const FrameGraph& graph) const
         images.insert(images.end(), {s.facial.depth, s.facial.entry, s.irradiance, s.stretch, s.temp});
         images.insert(images.end(), s.blurs.begin(), s.blurs.end());
     }
+    std::erase_if(images, [](ImageRef image) { return !image.valid(); });  // the screen method has none
     return graph.pool_bytes(images);
 }
 
@@ -197,14 +226,43 @@ const Option& seam_gutter_option()
     return option;
 }
 
+const Option& skin_method_option()
+{
+    static const Option option{
+        .name = "skin-method",
+        .help = "skin diffusion: texture (texture space, d'Eon and Luebke, the Medusa demo's) or screen (screen "
+                "space, Jimenez's separable kernel of the same profile)",
+        .kind = OptionKind::Choice,
+        .choices = {"texture", "screen"},
+        .defaultValue = "texture",
+        .sweep = {{"texture", "screen"}, {kSkinTextureSpaceGroup, kSkinScreenSpaceGroup, kSkinCompositeGroup}},
+    };
+    return option;
+}
+
+const Option& sss_samples_option()
+{
+    static const Option option{
+        .name = "sss-samples",
+        .help = "skin, screen method: taps of its kernel along each direction",
+        .kind = OptionKind::Choice,
+        .choices = {"11", "17", "25"},
+        .defaultValue = std::to_string(kScreenKernelDefaultTaps),
+    };
+    return option;
+}
+
 const TechniqueInfo& skin_technique()
 {
     static const TechniqueInfo info{
         .name = "skin",
         .material = "skin",
         .readParams = [](const ParamReader& reader) { read_skin_params(reader); },
-        .options = {&detail_scale_option(), &seam_mask_option(), &seam_gutter_option()},
-        .benchGroups = {{kSkinTextureSpaceGroup, "skin texture space"}, {kSkinCompositeGroup, "skin composite"}},
+        .options = {&detail_scale_option(), &seam_mask_option(), &seam_gutter_option(), &skin_method_option(),
+                    &sss_samples_option()},
+        .benchGroups = {{kSkinTextureSpaceGroup, "skin texture space"},
+                        {kSkinScreenSpaceGroup, "skin screen space"},
+                        {kSkinCompositeGroup, "skin composite"}},
         .create = [](const TechniqueSetup& setup) -> std::unique_ptr<Technique> {
             return std::make_unique<SkinTechnique>(setup);
         },

@@ -8,8 +8,10 @@
 // skin-composite/<surface> in "skin.composite"; <surface> is the object's name.
 // Images: skin/shadow, skin/entry, skin/irradiance, skin/stretch, skin/temp, skin/blur<i>, each
 // "/<surface>".
-// Options: --detail-scale (skinDetailScale; a shot may set it as "skinDetailScale"), --seam-mask
-// and --seam-gutter.
+// Options: --detail-scale (skinDetailScale; a shot may set it as "skinDetailScale"), --seam-mask,
+// --seam-gutter, --skin-method (texture: the above; screen: facial shadow -> screen-space
+// irradiance -> two screen-space blur passes -> the same composite, docs/skin.md "Screen-space
+// diffusion") and --sss-samples (the screen method's kernel taps).
 #pragma once
 
 #include <array>
@@ -29,12 +31,16 @@ class SkinShadowPass;
 class SkinLightingPass;
 class SkinBlurPass;
 class SkinCompositePass;
+class SkinScreenLightPass;
+class SkinScreenBlurPass;
 struct SkinShared;
 struct FacialLight;
 
 const Option& detail_scale_option();
 const Option& seam_mask_option();
 const Option& seam_gutter_option();
+const Option& skin_method_option();
+const Option& sss_samples_option();
 const TechniqueInfo& skin_technique();
 
 class SkinTechnique final : public Technique {
@@ -64,12 +70,16 @@ private:
         const GpuObject* object = nullptr;
         float detailScale = 1.0f;
         FacialMaps facial;
-        ImageRef irradiance, stretch, temp;
+        ImageRef irradiance, stretch, temp;  // texture method
         std::array<ImageRef, SKIN_GAUSSIANS> blurs;
+        ImageRef screenDiffuse;  // screen method
     };
     SkinPush surface_push(const FrameView& frame, const GpuObject& object, const SkinParams& params,
                           const FacialLight& light, uint32_t texels, float border) const;
+    bool stitched(const FrameView& frame, size_t i) const;  // the surface's seam copies are drawn
     Surface add_surface(FrameGraph& graph, const FrameView& frame, size_t i);
+    void add_texture_space(FrameGraph& graph, const FrameView& frame, size_t i, Surface& s, const SkinPush& push);
+    void add_screen_space(FrameGraph& graph, const FrameView& frame, size_t i, Surface& s, const SkinPush& push);
 
     const GpuScene& scene_;
     std::vector<const GpuObject*> objects_;
@@ -84,6 +94,8 @@ private:
     std::unique_ptr<SkinLightingPass> lighting_;
     std::unique_ptr<SkinBlurPass> blur_;
     std::unique_ptr<SkinCompositePass> composite_;
+    std::unique_ptr<SkinScreenLightPass> screenLight_;
+    std::unique_ptr<SkinScreenBlurPass> screenBlur_;
     uint32_t size_;
     KernelKind kernel_ = KernelKind::ExactGaussian;
     std::vector<Surface> surfaces_;

@@ -11,6 +11,21 @@ struct CompositeDraw {
     std::array<ImageRef, SKIN_GAUSSIANS> blurs;
 };
 
+struct ScreenCompositeDraw {
+    SkinSurfaceDraw surface;
+    ImageRef diffuse;
+};
+
+void record_screen_composite(PassContext& ctx, const ScreenCompositeDraw& draw)
+{
+    DescriptorWriter writer = skin_set_writer(ctx, draw.surface);
+    // The shader reads the first; the set layout has six, and each must hold a valid image.
+    for (uint32_t i = 0; i < SKIN_GAUSSIANS; ++i)
+        writer.image(SKIN_BINDING_BLURRED + i, ctx.view(draw.diffuse), draw.surface.tables.nearest);
+    writer.update(ctx.context.device());
+    draw_skin_surface(ctx, draw.surface, writer.set());
+}
+
 void record_composite(PassContext& ctx, const CompositeDraw& draw)
 {
     DescriptorWriter writer = skin_set_writer(ctx, draw.surface);
@@ -27,6 +42,9 @@ SkinCompositePass::SkinCompositePass(Context& context, FrameGraph& graph, const 
     : SkinSurfacePass(context, scene, shared, SKIN_BINDING_BLURRED + SKIN_GAUSSIANS)
 {
     pipeline_ = ScenePipeline(context, graph, scene_pipeline_desc("skin/skin_composite.frag", layout_));
+    GraphicsPipelineDesc screen = scene_pipeline_desc("skin/skin_composite.frag", layout_);
+    screen.defines = {"SKIN_SCREEN_DIFFUSE"};
+    screenPipeline_ = ScenePipeline(context, graph, screen);
 }
 
 void SkinCompositePass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
@@ -41,6 +59,19 @@ void SkinCompositePass::add(FrameGraph& graph, const FrameView& frame, const Gpu
         CompositeDraw{surface_draw(pipeline_.get(frame.samples), frame, object, facial, push, TextureFootprint::Screen),
                       blurs},
         record_composite);
+}
+
+void SkinCompositePass::add_screen(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
+                                   const std::string& surface, const FacialMaps& facial, ImageRef diffuse,
+                                   const SkinPush& push)
+{
+    PassBuilder pass = graph.add_pass("skin-composite/" + surface);
+    pass.group(kSkinCompositeGroup).color(frame.hdr, LoadOp::Load).depth(frame.depth, LoadOp::Load);
+    declare_skin_inputs(pass, frame, facial);
+    pass.sample(diffuse);
+    const SkinSurfaceDraw draw =
+        surface_draw(screenPipeline_.get(frame.samples), frame, object, facial, push, TextureFootprint::Screen);
+    pass.record(ScreenCompositeDraw{draw, diffuse}, record_screen_composite);
 }
 
 }  // namespace medusa

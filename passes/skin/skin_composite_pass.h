@@ -1,5 +1,6 @@
 // The skin in screen space: the mesh drawn normally into frame.hdr (depth-tested against
-// frame.depth, loaded), reading the six blurred targets in the used sub-rectangle (uv * scale).
+// frame.depth, loaded), reading the six blurred targets in the used sub-rectangle (uv * scale),
+// or for the screen method the screen-space blurred irradiance at its pixel.
 #pragma once
 
 #include <array>
@@ -15,9 +16,13 @@ public:
     // Declares "skin-composite/<surface>".
     void add(FrameGraph& graph, const FrameView& frame, const GpuObject& object, const std::string& surface,
              const FacialMaps& facial, const std::array<ImageRef, SKIN_GAUSSIANS>& blurs, const SkinPush& push);
+    // The same for the screen method: `diffuse` is skin_screen_blur_pass's output.
+    void add_screen(FrameGraph& graph, const FrameView& frame, const GpuObject& object, const std::string& surface,
+                    const FacialMaps& facial, ImageRef diffuse, const SkinPush& push);
 
 private:
     ScenePipeline pipeline_;
+    ScenePipeline screenPipeline_;
 };
 
 }  // namespace medusa
