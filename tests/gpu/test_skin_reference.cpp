@@ -147,13 +147,15 @@ struct SphereRenderer {
     glm::dvec3 to_light() const { return -glm::normalize(glm::dvec3(scene.lights[0].direction)); }
     const Sphere& bounds() const { return gpuScene->objects_of("skin")[0]->bounds; }
 
-    // detailScale: "auto" or a number; seamGutter: "on" or "off".
-    RenderedFrame render(const Camera& camera, const std::string& detailScale, const std::string& seamGutter = "on")
+    // detailScale: "auto" or a number; seamGutter: "on" or "off"; method: "texture" or "screen".
+    RenderedFrame render(const Camera& camera, const std::string& detailScale, const std::string& seamGutter = "on",
+                         const std::string& method = "texture")
     {
         const auto images = run_frame(*graph, [&](FrameGraph& g) {
             FrameRequest request{camera, kFrame, kFrame, {}, OptionValues(all_options(techniques)), ""};
             request.options.set(detail_scale_option(), detailScale);
             request.options.set(seam_gutter_option(), seamGutter);
+            request.options.set(skin_method_option(), method);
             request.options.set(msaa_option(), "1");  // one sample: the depth is read back
             renderer->build_frame(g, request);
             return std::vector<ImageRef>{g.find("hdr"), g.find("depth")};
@@ -338,5 +340,18 @@ TEST_CASE("skin reference: the same across the sphere's u seam, and not without 
                                                                  << 100 * red.worstShadow << "% on the shadow side");
     CHECK(red.worstLit > 0.2);
     CHECK(red.worstShadow > 0.5);
+    EXPECT_NO_VALIDATION();
+}
+
+// The screen method (docs/skin.md, "Screen-space diffusion") against the same reference, from the
+// front and across the seam (which it does not see): within 10%.
+TEST_CASE("skin reference: the screen method's sphere matches the CPU reference within 10%")
+{
+    SphereRenderer& renderer = sphere_renderer();
+    for (float side : {1.0f, -1.0f}) {
+        const Camera camera = camera_facing_sphere(side);
+        check_against_reference(renderer.render(camera, "1", "on", "screen"), renderer, camera, 0.10,
+                                ShadowSide::Reported);
+    }
     EXPECT_NO_VALIDATION();
 }
