@@ -74,8 +74,11 @@ int finish(int code, bool validation);
 
 int run_render(const CommonOptions& common, uint32_t width, uint32_t height, const std::string& out,
                const std::string& dumpDir);
+// `sweeps`: "all", "none" or a comma-separated list of bench_sweep_names().
 int run_bench(const CommonOptions& common, uint32_t width, uint32_t height, int frames, int warmup,
-              const std::string& json);
+              const std::string& json, const std::string& sweeps);
+// The options the bench sweeps (Option::sweep), by name, in the order it runs them.
+std::vector<std::string> bench_sweep_names();
 int run_demo(const CommonOptions& common, int frames, const std::string& screenshot);
 
 }  // namespace medusa::app

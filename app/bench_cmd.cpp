@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 #include <unistd.h>
 
@@ -203,8 +204,30 @@ void write_json(const std::string& file, const nlohmann::json& out)
 
 }  // namespace
 
+std::vector<std::string> bench_sweep_names()
+{
+    std::vector<std::string> names;
+    for (const TechniqueInfo* info : bench_entries())
+        for (const Option* option : info->options)
+            if (!option->sweep.values.empty()) names.push_back(option->name);
+    return names;
+}
+
+namespace {
+
+bool sweep_selected(const std::string& sweeps, const std::string& name)
+{
+    if (sweeps == "all") return true;
+    std::stringstream list(sweeps);
+    for (std::string item; std::getline(list, item, ',');)
+        if (item == name) return true;
+    return false;
+}
+
+}  // namespace
+
 int run_bench(const CommonOptions& common, uint32_t width, uint32_t height, int frames, int warmup,
-              const std::string& json)
+              const std::string& json, const std::string& sweeps)
 {
     if (!json.empty()) {  // fail before measuring, and without creating the file
         const std::filesystem::path folder = std::filesystem::absolute(json).parent_path();
@@ -231,11 +254,12 @@ int run_bench(const CommonOptions& common, uint32_t width, uint32_t height, int 
     out["copy_reference"] = print_copies(copies);
 
     const int sweepFrames = std::max(3, frames / 3);
-    nlohmann::json sweeps = nlohmann::json::array();
+    nlohmann::json swept = nlohmann::json::array();
     for (const TechniqueInfo* info : bench_entries())
         for (const Option* option : info->options)
-            if (!option->sweep.values.empty()) sweeps.push_back(sweep(headless, base, *info, *option, sweepFrames));
-    out["sweeps"] = sweeps;
+            if (!option->sweep.values.empty() && sweep_selected(sweeps, option->name))
+                swept.push_back(sweep(headless, base, *info, *option, sweepFrames));
+    out["sweeps"] = swept;
     if (!json.empty()) write_json(json, out);
     return kOk;
 }

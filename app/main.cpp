@@ -1,8 +1,10 @@
 // medusa: render (headless frame dump), demo (window) and bench (per-pass GPU times).
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <sstream>
 
 #include <unistd.h>
 
@@ -48,6 +50,30 @@ void add_technique_options(CLI::App& command, CommonOptions& options)
                 [&options, option](const std::string& value) { options.techniqueOptions[option->name] = value; }, help)
             ->check(option_validator(*option));
     }
+}
+
+std::string join_names(const std::vector<std::string>& names)
+{
+    std::string joined;
+    for (const std::string& n : names) joined += (joined.empty() ? "" : ", ") + n;
+    return joined;
+}
+
+// "all", "none", or a comma-separated list of the bench's sweeps.
+CLI::Validator sweeps_validator()
+{
+    return CLI::Validator(
+        [](std::string& value) -> std::string {
+            if (value == "all" || value == "none") return "";
+            const std::vector<std::string> known = bench_sweep_names();
+            std::stringstream list(value);
+            for (std::string item; std::getline(list, item, ',');)
+                if (std::find(known.begin(), known.end(), item) == known.end())
+                    return "unknown sweep '" + item.substr(0, 40) + "' (expected all, none or a list of " +
+                           join_names(known) + ")";
+            return "";
+        },
+        "all|none|LIST");
 }
 
 // A file name ending in one of `allowed` (lower case; the name's case does not matter: F.PNG).
@@ -133,6 +159,13 @@ int main(int argc, char** argv)
     bench->add_option("--warmup", warmup, "frames rendered before measuring")->check(CLI::Range(0, 100000));
     bench->add_option("--json", json, "also write the results as JSON to this file")
         ->check(extension_validator({".json"}));
+    std::string sweeps = "all";
+    bench
+        ->add_option("--sweeps", sweeps,
+                     "the option sweeps to run after the main measurement: all, none, or a "
+                     "comma-separated list of " +
+                         join_names(bench_sweep_names()) + " (default all)")
+        ->check(sweeps_validator());
 
     int demoFrames = 0;
     std::string screenshot;
@@ -167,7 +200,7 @@ int main(int argc, char** argv)
         }
         if (bench->parsed()) {
             validation = benchOptions.validation;
-            return finish(run_bench(benchOptions, benchWidth, benchHeight, frames, warmup, json), validation);
+            return finish(run_bench(benchOptions, benchWidth, benchHeight, frames, warmup, json, sweeps), validation);
         }
         validation = demoOptions.validation;
         return finish(run_demo(demoOptions, demoFrames, screenshot), validation);

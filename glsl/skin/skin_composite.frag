@@ -8,21 +8,33 @@
 
 #ifdef SKIN_SCREEN_DIFFUSE
 layout(set = SKIN_SET, binding = SKIN_BINDING_BLURRED + 0) uniform sampler2D screenDiffuse;
+layout(set = SKIN_SET, binding = SKIN_BINDING_BLURRED + 1) uniform sampler2D screenDepth;  // view depth, 0 off skin
 
-// The blurred irradiance at this pixel; at a silhouette, where the pixel's centre missed the skin
-// but a sample hit it, the mean of the neighbours that are skin.
-vec3 screen_diffuse()
+// The blurred irradiance of this fragment's surface point. The screen targets hold one surface per
+// pixel (the nearest at its centre) while the composite shades every sample, so where a pixel
+// straddles two skin surfaces (an ear's rim before the head, a fold) or the skin's silhouette, the
+// pixel's own value may belong to another surface: if its view depth is off this fragment's by more
+// than a millimetre or two pixels' width, the pixel of the 3x3 around it whose depth is nearest is
+// taken instead.
+vec3 screen_diffuse(float viewDepth)
 {
-    ivec2 p = ivec2(gl_FragCoord.xy), last = textureSize(screenDiffuse, 0) - 1;
-    vec4 here = texelFetch(screenDiffuse, p, 0);
-    if (here.a > 0.5) return here.rgb;
-    vec4 sum = vec4(0.0);
+    ivec2 p = ivec2(gl_FragCoord.xy), size = textureSize(screenDiffuse, 0), last = size - 1;
+    float focalPx = 0.5 * float(size.y) * abs(frame.proj[1][1]);
+    float sameSurface = max(1.0 / skin.mmPerUnit, 2.0 * viewDepth / focalPx);
+    float here = texelFetch(screenDepth, p, 0).r;
+    if (here > 0.0 && abs(here - viewDepth) <= sameSurface) return texelFetch(screenDiffuse, p, 0).rgb;
+    vec3 best = vec3(0.0);
+    float bestGap = 1e30;
     for (int y = -1; y <= 1; ++y)
         for (int x = -1; x <= 1; ++x) {
-            vec4 n = texelFetch(screenDiffuse, clamp(p + ivec2(x, y), ivec2(0), last), 0);
-            if (n.a > 0.5) sum += vec4(n.rgb, 1.0);
+            ivec2 q = clamp(p + ivec2(x, y), ivec2(0), last);
+            float d = texelFetch(screenDepth, q, 0).r;
+            if (d > 0.0 && abs(d - viewDepth) < bestGap) {
+                bestGap = abs(d - viewDepth);
+                best = texelFetch(screenDiffuse, q, 0).rgb;
+            }
         }
-    return sum.a > 0.0 ? sum.rgb / sum.a : vec3(0.0);
+    return best;
 }
 #else
 layout(set = SKIN_SET, binding = SKIN_BINDING_BLURRED + 0) uniform sampler2D blurred0;
@@ -54,7 +66,7 @@ void main()
     vec3 V = normalize(frame.cameraPosition - worldPos);
     float mixRatio = skin.mixRatio, m = skin.roughness, rhoS = skin.rhoS;
 #ifdef SKIN_SCREEN_DIFFUSE
-    vec3 diffuse = screen_diffuse();
+    vec3 diffuse = screen_diffuse(-(frame.view * vec4(worldPos, 1.0)).z);
 #else
     float scale = skin.detailScale, half_texel = 0.5 / float(skin.targetSize);
     vec2 coord = clamp(skin_texspace(uv, skin.texspaceBorder) * scale, vec2(half_texel), vec2(scale - half_texel));

@@ -141,8 +141,9 @@ void SkinTechnique::add_screen_space(FrameGraph& graph, const FrameView& frame, 
 {
     const SkinScreenLightPass::Output lit = screenLight_->add(graph, frame, *s.object, s.name, s.facial, push);
     const int taps = std::stoi(frame.options.text(sss_samples_option()));
-    s.screenDiffuse = screenBlur_->add(graph, frame, lit, s.name, params_[i].mmPerUnit, taps);
-    composite_->add_screen(graph, frame, *s.object, s.name, s.facial, s.screenDiffuse, push);
+    const SkinScreenBlurPass::Output blurred = screenBlur_->add(graph, frame, lit, s.name, params_[i].mmPerUnit, taps);
+    s.screenImages = {lit.irradiance, lit.viewDepth, lit.zbuffer, blurred.temp, blurred.diffuse};
+    composite_->add_screen(graph, frame, *s.object, s.name, s.facial, blurred.diffuse, lit.viewDepth, push);
 }
 
 void SkinTechnique::declare(FrameGraph& graph, const FrameView& frame)
@@ -162,6 +163,13 @@ VkDeviceSize SkinTechnique::texture_space_bytes(const FrameGraph& graph) const
     return graph.pool_bytes(images);
 }
 
+VkDeviceSize SkinTechnique::screen_space_bytes(const FrameGraph& graph) const
+{
+    std::vector<ImageRef> images;
+    for (const Surface& s : surfaces_) images.insert(images.end(), s.screenImages.begin(), s.screenImages.end());
+    return graph.pool_bytes(images);
+}
+
 std::vector<ReportLine> SkinTechnique::report(const FrameGraph& graph) const
 {
     if (objects_.empty()) return {};
@@ -177,12 +185,24 @@ std::vector<ReportLine> SkinTechnique::report(const FrameGraph& graph) const
         std::snprintf(line, sizeof line, "%u triangles, border %.4f", gutters_[i].vertexCount / 3, borders_[i]);
         copies += (copies.empty() ? "" : "; ") + (objects_.size() > 1 ? objects_[i]->object->name + " " : "") + line;
     }
-    char bytes[64];
+    std::string bounds;
+    for (const GpuObject* object : objects_) {
+        char line[160];
+        std::snprintf(line, sizeof line, "%s centre (%.4f, %.4f, %.4f) radius %.4f", object->object->name.c_str(),
+                      object->bounds.center.x, object->bounds.center.y, object->bounds.center.z, object->bounds.radius);
+        bounds += (bounds.empty() ? "" : "; ") + std::string(line);
+    }
+    char bytes[64], screenBytes[64];
     std::snprintf(bytes, sizeof bytes, "%.1f MiB", double(texture_space_bytes(graph)) / (1 << 20));
-    return {{"skinDetailScale", scales},
+    std::snprintf(screenBytes, sizeof screenBytes, "%.1f MiB", double(screen_space_bytes(graph)) / (1 << 20));
+    const bool screen = !surfaces_.empty() && !surfaces_.front().screenImages.empty();
+    return {{"skin method", screen ? "screen" : "texture"},
+            {"skinDetailScale", scales},
             {"seam copies", copies},
             {"skin surfaces", std::to_string(objects_.size())},
-            {"texture-space targets", bytes}};
+            {"bounding spheres", bounds},
+            {"texture-space targets", bytes},
+            {"screen-space targets", screenBytes}};
 }
 
 const Option& detail_scale_option()

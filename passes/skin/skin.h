@@ -55,8 +55,10 @@ public:
     // A surface's skinDetailScale this frame: the detail-scale option's value (for every surface),
     // else automatic from that surface's own projected bounding sphere (passes/skin/detail_scale.h).
     float choose_detail_scale(const FrameView& frame, const GpuObject& object) const;
-    // Bytes of the pool images holding the last frame's texture-space targets.
+    // Bytes of the pool images holding the last frame's texture-space targets, and those of the
+    // screen method's targets (0 where the other method ran).
     VkDeviceSize texture_space_bytes(const FrameGraph& graph) const;
+    VkDeviceSize screen_space_bytes(const FrameGraph& graph) const;
     // The last frame's scale of the surface named `surface`, or the largest over the surfaces.
     float last_detail_scale(const std::string& surface = "") const;
 
@@ -72,7 +74,7 @@ private:
         FacialMaps facial;
         ImageRef irradiance, stretch, temp;  // texture method
         std::array<ImageRef, SKIN_GAUSSIANS> blurs;
-        ImageRef screenDiffuse;  // screen method
+        std::vector<ImageRef> screenImages;  // screen method: its targets, the blurred irradiance last
     };
     SkinPush surface_push(const FrameView& frame, const GpuObject& object, const SkinParams& params,
                           const FacialLight& light, uint32_t texels, float border) const;

@@ -13,15 +13,16 @@ struct CompositeDraw {
 
 struct ScreenCompositeDraw {
     SkinSurfaceDraw surface;
-    ImageRef diffuse;
+    ImageRef diffuse, viewDepth;
 };
 
 void record_screen_composite(PassContext& ctx, const ScreenCompositeDraw& draw)
 {
     DescriptorWriter writer = skin_set_writer(ctx, draw.surface);
-    // The shader reads the first; the set layout has six, and each must hold a valid image.
-    for (uint32_t i = 0; i < SKIN_GAUSSIANS; ++i)
-        writer.image(SKIN_BINDING_BLURRED + i, ctx.view(draw.diffuse), draw.surface.tables.nearest);
+    // The shader reads the first two; the set layout has six, and each must hold a valid image.
+    writer.image(SKIN_BINDING_BLURRED, ctx.view(draw.diffuse), draw.surface.tables.nearest);
+    for (uint32_t i = 1; i < SKIN_GAUSSIANS; ++i)
+        writer.image(SKIN_BINDING_BLURRED + i, ctx.view(draw.viewDepth), draw.surface.tables.nearest);
     writer.update(ctx.context.device());
     draw_skin_surface(ctx, draw.surface, writer.set());
 }
@@ -63,15 +64,15 @@ void SkinCompositePass::add(FrameGraph& graph, const FrameView& frame, const Gpu
 
 void SkinCompositePass::add_screen(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
                                    const std::string& surface, const FacialMaps& facial, ImageRef diffuse,
-                                   const SkinPush& push)
+                                   ImageRef viewDepth, const SkinPush& push)
 {
     PassBuilder pass = graph.add_pass("skin-composite/" + surface);
     pass.group(kSkinCompositeGroup).color(frame.hdr, LoadOp::Load).depth(frame.depth, LoadOp::Load);
     declare_skin_inputs(pass, frame, facial);
-    pass.sample(diffuse);
+    pass.sample(diffuse).sample(viewDepth);
     const SkinSurfaceDraw draw =
         surface_draw(screenPipeline_.get(frame.samples), frame, object, facial, push, TextureFootprint::Screen);
-    pass.record(ScreenCompositeDraw{draw, diffuse}, record_screen_composite);
+    pass.record(ScreenCompositeDraw{draw, diffuse, viewDepth}, record_screen_composite);
 }
 
 }  // namespace medusa

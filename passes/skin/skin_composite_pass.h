@@ -16,9 +16,10 @@ public:
     // Declares "skin-composite/<surface>".
     void add(FrameGraph& graph, const FrameView& frame, const GpuObject& object, const std::string& surface,
              const FacialMaps& facial, const std::array<ImageRef, SKIN_GAUSSIANS>& blurs, const SkinPush& push);
-    // The same for the screen method: `diffuse` is skin_screen_blur_pass's output.
+    // The same for the screen method: `diffuse` is skin_screen_blur_pass's output, `viewDepth` the
+    // screen light pass's.
     void add_screen(FrameGraph& graph, const FrameView& frame, const GpuObject& object, const std::string& surface,
-                    const FacialMaps& facial, ImageRef diffuse, const SkinPush& push);
+                    const FacialMaps& facial, ImageRef diffuse, ImageRef viewDepth, const SkinPush& push);
 
 private:
     ScenePipeline pipeline_;

@@ -69,8 +69,9 @@ const Buffer& SkinScreenBlurPass::kernel_buffer(int taps) const
     throw std::logic_error("skin screen blur: no kernel of " + std::to_string(taps) + " taps");
 }
 
-ImageRef SkinScreenBlurPass::add(FrameGraph& graph, const FrameView& frame, const SkinScreenLightPass::Output& lit,
-                                 const std::string& surface, float mmPerUnit, int taps)
+SkinScreenBlurPass::Output SkinScreenBlurPass::add(FrameGraph& graph, const FrameView& frame,
+                                                   const SkinScreenLightPass::Output& lit, const std::string& surface,
+                                                   float mmPerUnit, int taps)
 {
     ImageDesc desc;
     desc.format = kHdrFormat;
@@ -111,7 +112,7 @@ ImageRef SkinScreenBlurPass::add(FrameGraph& graph, const FrameView& frame, cons
         .color(diffuse, LoadOp::Clear, glm::vec4(0.0f))
         .depth_read(lit.zbuffer)
         .record(draw, record_screen_blur);
-    return diffuse;
+    return {temp, diffuse};
 }
 
 }  // namespace medusa

@@ -17,10 +17,12 @@ class SkinScreenBlurPass {
 public:
     SkinScreenBlurPass(Context& context, FrameGraph& graph, const GpuScene& scene);
 
-    // The blurred irradiance ("skin/screen-diffuse/<surface>"), with a kernel of `taps` taps (one
-    // of kScreenKernelTapChoices).
-    ImageRef add(FrameGraph& graph, const FrameView& frame, const SkinScreenLightPass::Output& lit,
-                 const std::string& surface, float mmPerUnit, int taps);
+    struct Output {
+        ImageRef temp, diffuse;  // diffuse: the blurred irradiance
+    };
+    // With a kernel of `taps` taps (one of kScreenKernelTapChoices).
+    Output add(FrameGraph& graph, const FrameView& frame, const SkinScreenLightPass::Output& lit,
+               const std::string& surface, float mmPerUnit, int taps);
 
 private:
     const Buffer& kernel_buffer(int taps) const;

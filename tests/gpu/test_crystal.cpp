@@ -480,8 +480,8 @@ TEST_CASE("crystal: the fitted sphere against an exact trace of the faceted crys
     // pixels with each sphere fit against a CPU trace of the faceted mesh itself.
     const glm::dvec3 absorption(0.4, 1.0, 2.5);
     const double ior = 1.5;
-    Scene scene = sphere_scene({{"ior", ior}, {"absorption", {absorption.r, absorption.g, absorption.b}},
-                                {"bounces", 6}});
+    Scene scene =
+        sphere_scene({{"ior", ior}, {"absorption", {absorption.r, absorption.g, absorption.b}}, {"bounces", 6}});
     scene.objects[0].mesh = generate_mesh("crystal", {{"radius", 0.5}}, "test");
     const std::vector<Facet> facets = facets_of(*scene.objects[0].mesh);
     const Camera camera = test_camera();
@@ -491,8 +491,8 @@ TEST_CASE("crystal: the fitted sphere against an exact trace of the faceted crys
     std::vector<bool> mask(size_t(kSize) * kSize, false);
     for (int y = 0; y < int(kSize); ++y)
         for (int x = 0; x < int(kSize); ++x) {
-            const glm::dvec3 d = glm::normalize(glm::dvec3(((x + 0.5) / kSize * 2.0 - 1.0) * t,
-                                                           -((y + 0.5) / kSize * 2.0 - 1.0) * t, -1.0));
+            const glm::dvec3 d = glm::normalize(
+                glm::dvec3(((x + 0.5) / kSize * 2.0 - 1.0) * t, -((y + 0.5) / kSize * 2.0 - 1.0) * t, -1.0));
             bool hitIt = false;
             const glm::dvec3 c = trace_facets(facets, glm::dvec3(camera.position), d, ior, absorption, 6, hitIt);
             if (!hitIt) continue;

@@ -147,15 +147,17 @@ struct SphereRenderer {
     glm::dvec3 to_light() const { return -glm::normalize(glm::dvec3(scene.lights[0].direction)); }
     const Sphere& bounds() const { return gpuScene->objects_of("skin")[0]->bounds; }
 
-    // detailScale: "auto" or a number; seamGutter: "on" or "off"; method: "texture" or "screen".
+    // detailScale: "auto" or a number; seamGutter: "on" or "off"; method: "texture" or "screen"; taps:
+    // the screen method's.
     RenderedFrame render(const Camera& camera, const std::string& detailScale, const std::string& seamGutter = "on",
-                         const std::string& method = "texture")
+                         const std::string& method = "texture", const std::string& taps = "17")
     {
         const auto images = run_frame(*graph, [&](FrameGraph& g) {
             FrameRequest request{camera, kFrame, kFrame, {}, OptionValues(all_options(techniques)), ""};
             request.options.set(detail_scale_option(), detailScale);
             request.options.set(seam_gutter_option(), seamGutter);
             request.options.set(skin_method_option(), method);
+            request.options.set(sss_samples_option(), taps);
             request.options.set(msaa_option(), "1");  // one sample: the depth is read back
             renderer->build_frame(g, request);
             return std::vector<ImageRef>{g.find("hdr"), g.find("depth")};
@@ -344,14 +346,17 @@ TEST_CASE("skin reference: the same across the sphere's u seam, and not without 
 }
 
 // The screen method (docs/skin.md, "Screen-space diffusion") against the same reference, from the
-// front and across the seam (which it does not see): within 10%.
+// front and across the seam (which it does not see): within 10%, with each of its sample counts.
 TEST_CASE("skin reference: the screen method's sphere matches the CPU reference within 10%")
 {
     SphereRenderer& renderer = sphere_renderer();
-    for (float side : {1.0f, -1.0f}) {
-        const Camera camera = camera_facing_sphere(side);
-        check_against_reference(renderer.render(camera, "1", "on", "screen"), renderer, camera, 0.10,
-                                ShadowSide::Reported);
+    for (const char* taps : {"11", "17", "25"}) {
+        MESSAGE("screen method, " << std::string(taps) << " taps");
+        for (float side : {1.0f, -1.0f}) {
+            const Camera camera = camera_facing_sphere(side);
+            check_against_reference(renderer.render(camera, "1", "on", "screen", taps), renderer, camera, 0.10,
+                                    ShadowSide::Reported);
+        }
     }
     EXPECT_NO_VALIDATION();
 }
