@@ -13,7 +13,7 @@ vec3 shading_normal()
 {
     vec3 N = normalize(worldNormal);
     if (object.hasNormalMap == 0u) return N;
-    vec3 T = normalize(worldTangent.xyz - N * dot(N, worldTangent.xyz));
+    vec3 T = tangent_along(N, worldTangent.xyz);
     vec3 B = cross(N, T) * worldTangent.w;
     vec3 t = texture(normalTexture, uv).xyz * 2.0 - 1.0;
     return normalize(T * t.x + B * t.y + N * t.z);

@@ -85,14 +85,23 @@ vec2 bump_normal_slope(sampler2D slopeMap, vec2 uv)
     return vec2(texture(slopeMap, uv - vec2(half_texel.x, 0.0)).r, texture(slopeMap, uv - vec2(0.0, half_texel.y)).g);
 }
 
+// A UV derivative fit to sample with: finite and at most one UV unit per pixel. A pixel's centre
+// extrapolated past a sliver triangle (multisampling shades pixels the centre of which the triangle
+// misses) can give inf or NaN; lavapipe's anisotropic sampling loops without end on such
+// gradients, even in lanes that a branch masks off.
+vec2 bump_safe_gradient(vec2 g)
+{
+    return mix(clamp(g, vec2(-1.0), vec2(1.0)), vec2(0.0), bvec2(isnan(g.x), isnan(g.y)));
+}
+
 vec3 bumped_normal(uint form, vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 worldTangent)
 {
     vec3 N = normalize(worldNormal);
-    vec3 T = normalize(worldTangent.xyz - N * dot(N, worldTangent.xyz));
+    vec3 T = tangent_along(N, worldTangent.xyz);
     vec3 B = cross(N, T) * worldTangent.w;
     uint count = bump.mapCount;
     if (count == 0u) return N;
-    vec2 duvdx = dFdx(uv), duvdy = dFdy(uv);
+    vec2 duvdx = bump_safe_gradient(dFdx(uv)), duvdy = bump_safe_gradient(dFdy(uv));
     vec3 dPdx = dFdx(worldPos), dPdy = dFdy(worldPos);
     vec2 uvWorld = bump_local_uv_world(dPdx, dPdy, duvdx, duvdy);
     if (form == BUMP_NORMAL_MAP) {

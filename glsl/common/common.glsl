@@ -23,6 +23,19 @@ layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_DISPLACEMENT1) uniform sam
 layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_DISPLACEMENT0_TRILINEAR) uniform sampler2D displacement0Trilinear;
 layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_DISPLACEMENT1_TRILINEAR) uniform sampler2D displacement1Trilinear;
 
+// The unit tangent of the shading frame: `tangent` made perpendicular to the unit normal N. Where
+// the interpolated tangent vanishes or lies along N (degenerate UVs, a multisampled pixel's centre
+// extrapolated past a sliver triangle), any unit vector perpendicular to N: a NaN here would reach
+// texture coordinates, and lavapipe has been seen to hang sampling at NaN.
+vec3 tangent_along(vec3 N, vec3 tangent)
+{
+    vec3 t = tangent - N * dot(N, tangent);
+    float len = length(t);
+    if (len > 1e-6 && !isnan(len) && !isinf(len)) return t / len;
+    vec3 axis = abs(N.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0);
+    return normalize(cross(axis, N));
+}
+
 // Direction towards the light and its unshadowed irradiance scale at `p`.
 void light_at(int i, vec3 p, out vec3 L, out vec3 radiance)
 {

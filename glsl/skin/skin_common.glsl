@@ -121,7 +121,7 @@ vec3 skin_normal(vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 worldTangent)
 {
     vec3 N = normalize(worldNormal);
     if (object.hasNormalMap != 0u) {
-        vec3 T = normalize(worldTangent.xyz - N * dot(N, worldTangent.xyz));
+        vec3 T = tangent_along(N, worldTangent.xyz);
         vec3 B = cross(N, T) * worldTangent.w;
         vec3 t = texture(normalTexture, uv).xyz * 2.0 - 1.0;
         N = normalize(T * t.x + B * t.y + N * t.z);

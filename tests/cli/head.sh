@@ -20,4 +20,14 @@ golden="$MEDUSA_SOURCE/tests/golden/skin-head-320.png"
     --width 320 --height 320 --out "$WORK/head.png" || fail "render of the head scene exited $?"
 if [ -n "${MEDUSA_UPDATE_GOLDEN:-}" ]; then cp "$WORK/head.png" "$golden"; fi
 image_matches "$WORK/head.png" "$golden" || fail "the head differs from $golden"
+
+# The front shot at 640x640 with 4x MSAA once hung lavapipe: pixels whose centre lies past a sliver
+# triangle gave the bump's texture gradients inf/NaN (glsl/bump/bump.glsl, bump_safe_gradient).
+# Both skin methods; a hang fails here after two minutes instead of stalling the suite.
+for method in texture screen; do
+    timeout 120 "$MEDUSA" render --validation --scene "$MEDUSA_SOURCE/scenes/lee-perry-smith.json" --shot front \
+        --width 640 --height 640 --skin-method "$method" --out "$WORK/front-$method.png" ||
+        fail "the $method method's front shot at 640x640 exited $? (124: it hung)"
+    not_blank "$WORK/front-$method.png" || fail "the $method method's front shot is blank"
+done
 finish
