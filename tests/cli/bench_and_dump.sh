@@ -1,5 +1,5 @@
-# The bench prints a row per pass and writes the JSON it promises (the --msaa sweep among its
-# variants); --dump-passes writes every single-sampled image each pass wrote, named
+# The bench prints a row per pass and writes the JSON it promises (the --msaa and --skin-method
+# sweeps among its variants), and --sweeps picks the sweeps it runs; --dump-passes writes every single-sampled image each pass wrote, named
 # NN-<pass>-<image>.exr in execution order (a multisampled target through its resolve).
 . "$(dirname "$0")/lib.bash"
 "$MEDUSA" bench --validation --width 160 --height 90 --frames 2 --warmup 0 --json "$WORK/bench.json" > "$WORK/bench.txt" \
@@ -15,6 +15,11 @@ names = [p["name"] for p in b["passes"]]
 assert "shadow" in names and "forward" in names and "msaa-resolve" in names and "tonemap" in names, names
 msaa = [s for s in b["sweeps"] if s["option"] == "msaa"]
 assert len(msaa) == 1 and [v["value"] for v in msaa[0]["variants"]] == ["1", "4"], msaa
+# Both skin methods, each with its own skin passes measured and reported.
+method = [s for s in b["sweeps"] if s["option"] == "skin-method"]
+assert len(method) == 1 and [v["value"] for v in method[0]["variants"]] == ["texture", "screen"], method
+for v in method[0]["variants"]:
+    assert v["gpu_ms"] > 0 and v["reports"]["skin"]["skin method"] == v["value"], v
 assert any(g["id"] == "frame.msaa-resolve" for g in b["groups"]), b["groups"]
 for p in b["passes"]:
     assert p["gpu_ms_median"] >= 0 and p["gpu_ms_p95"] >= p["gpu_ms_median"] - 1e-9, p
@@ -33,6 +38,10 @@ assert by_name["forward"]["target"] == "160x90 RGBA16F x4", by_name["forward"]
 assert by_name["tonemap"]["target"] == "160x90 RGBA8-sRGB", by_name["tonemap"]
 assert by_name["msaa-resolve"]["target"] == "-", by_name["msaa-resolve"]
 PY
+"$MEDUSA" bench --width 96 --height 54 --frames 1 --warmup 0 --sweeps skin-method --json "$WORK/one.json" > /dev/null \
+    || fail "bench --sweeps skin-method exited $?"
+python3 -c 'import json, sys; s = json.load(open(sys.argv[1]))["sweeps"]; assert [x["option"] for x in s] == ["skin-method"], s' \
+    "$WORK/one.json" || fail "bench --sweeps skin-method ran other sweeps"
 "$MEDUSA" render --validation --width 96 --height 54 --out "$WORK/f.png" --dump-passes "$WORK/dump" || fail "dump exited $?"
 ls "$WORK/dump" | grep -qE '^[0-9]{2}-shadow-shadow-map\.exr$' || fail "no shadow map dump: $(ls "$WORK/dump")"
 ls "$WORK/dump" | grep -qE '^[0-9]{2}-msaa-resolve-hdr\.exr$' || fail "no resolved hdr dump: $(ls "$WORK/dump")"
