@@ -55,9 +55,7 @@ void record_copy(PassContext& ctx, const CopyDraw& draw)
 {
     const VkDescriptorSet set = ctx.allocate_set(draw.setLayout);
     DescriptorWriter(set).image(0, ctx.view(draw.source), draw.sampler).update(ctx.context.device());
-    vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.pipeline);
-    vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.layout, 0, 1, &set, 0, nullptr);
-    vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
+    draw_fullscreen(ctx.cmd, draw.pipeline, draw.layout, set);
 }
 
 ImageDesc copy_image_desc(const PassTarget& target, VkFormat format, VkSampleCountFlagBits samples)

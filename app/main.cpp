@@ -128,6 +128,69 @@ void ensure_runtime_dir()
     if (!ec) setenv("XDG_RUNTIME_DIR", dir.c_str(), 0);
 }
 
+struct RenderArgs {
+    CommonOptions common;
+    uint32_t width = 1280, height = 720;
+    std::string out = "frame.png", dumpDir;
+};
+
+CLI::App* add_render_command(CLI::App& cli, RenderArgs& args)
+{
+    CLI::App* render = cli.add_subcommand("render", "render one frame headless and write it to an image");
+    add_common(*render, args.common);
+    render->add_option("--width", args.width, "image width")->check(CLI::Range(16u, 8192u));
+    render->add_option("--height", args.height, "image height")->check(CLI::Range(16u, 8192u));
+    render->add_option("--out", args.out, "output image (.png or .exr)")->check(extension_validator({".png", ".exr"}));
+    render
+        ->add_option("--dump-passes", args.dumpDir, "also write every image each pass wrote, as EXR, into this folder")
+        ->check(non_empty_file_name());
+    return render;
+}
+
+struct BenchArgs {
+    CommonOptions common;
+    uint32_t width = 1280, height = 720;
+    int frames = 30, warmup = 3;
+    std::string json, sweeps = "all";
+};
+
+CLI::App* add_bench_command(CLI::App& cli, BenchArgs& args)
+{
+    CLI::App* bench = cli.add_subcommand("bench", "render frames and print per-pass GPU times");
+    add_common(*bench, args.common);
+    bench->add_option("--width", args.width, "frame width")->check(CLI::Range(16u, 8192u));
+    bench->add_option("--height", args.height, "frame height")->check(CLI::Range(16u, 8192u));
+    bench->add_option("--frames", args.frames, "measured frames")->check(CLI::Range(1, 100000));
+    bench->add_option("--warmup", args.warmup, "frames rendered before measuring")->check(CLI::Range(0, 100000));
+    bench->add_option("--json", args.json, "also write the results as JSON to this file")
+        ->check(extension_validator({".json"}));
+    bench
+        ->add_option("--sweeps", args.sweeps,
+                     "the option sweeps to run after the main measurement: all, none, or a comma-separated list of " +
+                         join_names(bench_sweep_names()) + " (default all)")
+        ->check(sweeps_validator());
+    return bench;
+}
+
+struct DemoArgs {
+    CommonOptions common;
+    int frames = 0;
+    std::string screenshot;
+};
+
+CLI::App* add_demo_command(CLI::App& cli, DemoArgs& args)
+{
+    CLI::App* demo =
+        cli.add_subcommand("demo", "open a window and render the scene interactively (drag: orbit, right drag: pan, "
+                                   "wheel: zoom, keys 1-9: shots, N/P: next/previous shot, Esc or Q: quit)");
+    add_common(*demo, args.common);
+    demo->add_option("--frames", args.frames, "exit after this many frames (0: run until closed)")
+        ->check(CLI::Range(0, 1000000));
+    demo->add_option("--screenshot", args.screenshot, "write the last frame to this image (.png) on exit")
+        ->check(extension_validator({".png"}));
+    return demo;
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -137,46 +200,12 @@ int main(int argc, char** argv)
     cli.set_version_flag("--version", std::string("medusa ") + MEDUSA_VERSION + " (" + MEDUSA_REVISION + ")");
     cli.require_subcommand(1);
 
-    CommonOptions renderOptions, benchOptions, demoOptions;
-    uint32_t width = 1280, height = 720;
-    std::string out = "frame.png", dumpDir;
-    CLI::App* render = cli.add_subcommand("render", "render one frame headless and write it to an image");
-    add_common(*render, renderOptions);
-    render->add_option("--width", width, "image width")->check(CLI::Range(16u, 8192u));
-    render->add_option("--height", height, "image height")->check(CLI::Range(16u, 8192u));
-    render->add_option("--out", out, "output image (.png or .exr)")->check(extension_validator({".png", ".exr"}));
-    render->add_option("--dump-passes", dumpDir, "also write every image each pass wrote, as EXR, into this folder")
-        ->check(non_empty_file_name());
-
-    uint32_t benchWidth = 1280, benchHeight = 720;
-    int frames = 30, warmup = 3;
-    std::string json;
-    CLI::App* bench = cli.add_subcommand("bench", "render frames and print per-pass GPU times");
-    add_common(*bench, benchOptions);
-    bench->add_option("--width", benchWidth, "frame width")->check(CLI::Range(16u, 8192u));
-    bench->add_option("--height", benchHeight, "frame height")->check(CLI::Range(16u, 8192u));
-    bench->add_option("--frames", frames, "measured frames")->check(CLI::Range(1, 100000));
-    bench->add_option("--warmup", warmup, "frames rendered before measuring")->check(CLI::Range(0, 100000));
-    bench->add_option("--json", json, "also write the results as JSON to this file")
-        ->check(extension_validator({".json"}));
-    std::string sweeps = "all";
-    bench
-        ->add_option("--sweeps", sweeps,
-                     "the option sweeps to run after the main measurement: all, none, or a "
-                     "comma-separated list of " +
-                         join_names(bench_sweep_names()) + " (default all)")
-        ->check(sweeps_validator());
-
-    int demoFrames = 0;
-    std::string screenshot;
-    CLI::App* demo =
-        cli.add_subcommand("demo", "open a window and render the scene interactively (drag: orbit, right drag: pan, "
-                                   "wheel: zoom, keys 1-9: shots, N/P: next/previous shot, Esc or Q: quit)");
-    add_common(*demo, demoOptions);
-    demo->add_option("--frames", demoFrames, "exit after this many frames (0: run until closed)")
-        ->check(CLI::Range(0, 1000000));
-    demo->add_option("--screenshot", screenshot, "write the last frame to this image (.png) on exit")
-        ->check(extension_validator({".png"}));
+    RenderArgs renderArgs;
+    BenchArgs benchArgs;
+    DemoArgs demoArgs;
+    CLI::App* render = add_render_command(cli, renderArgs);
+    CLI::App* bench = add_bench_command(cli, benchArgs);
+    add_demo_command(cli, demoArgs);
 
     try {
         cli.parse(argc, argv);
@@ -195,15 +224,19 @@ int main(int argc, char** argv)
     bool validation = false;
     try {
         if (render->parsed()) {
-            validation = renderOptions.validation;
-            return finish(run_render(renderOptions, width, height, out, dumpDir), validation);
+            validation = renderArgs.common.validation;
+            return finish(
+                run_render(renderArgs.common, renderArgs.width, renderArgs.height, renderArgs.out, renderArgs.dumpDir),
+                validation);
         }
         if (bench->parsed()) {
-            validation = benchOptions.validation;
-            return finish(run_bench(benchOptions, benchWidth, benchHeight, frames, warmup, json, sweeps), validation);
+            validation = benchArgs.common.validation;
+            return finish(run_bench(benchArgs.common, benchArgs.width, benchArgs.height, benchArgs.frames,
+                                    benchArgs.warmup, benchArgs.json, benchArgs.sweeps),
+                          validation);
         }
-        validation = demoOptions.validation;
-        return finish(run_demo(demoOptions, demoFrames, screenshot), validation);
+        validation = demoArgs.common.validation;
+        return finish(run_demo(demoArgs.common, demoArgs.frames, demoArgs.screenshot), validation);
     } catch (const InputError& e) {
         std::fprintf(stderr, "medusa: %s\n", e.what());
     } catch (const DeviceError& e) {

@@ -135,6 +135,15 @@ GraphicsPipelineDesc fullscreen_pipeline_desc(const std::string& fragmentShader,
     return desc;
 }
 
+void draw_fullscreen(VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout, VkDescriptorSet set,
+                     const void* push, uint32_t pushBytes)
+{
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
+    if (pushBytes > 0) vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_ALL, 0, pushBytes, push);
+    vkCmdDraw(cmd, 3, 1, 0, 0);
+}
+
 DescriptorPoolHandle create_descriptor_pool(Context& context, uint32_t maxSets,
                                             const std::vector<VkDescriptorPoolSize>& sizes,
                                             VkDescriptorPoolCreateFlags flags)

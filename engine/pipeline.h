@@ -38,6 +38,10 @@ PipelineHandle create_graphics_pipeline(Context& context, const GraphicsPipeline
 // test and no culling: the image-processing passes.
 GraphicsPipelineDesc fullscreen_pipeline_desc(const std::string& fragmentShader, VkPipelineLayout layout,
                                               VkRenderPass renderPass);
+// Records such a pass's draw: binds `pipeline` and `set` as set 0, pushes `pushBytes` of `push` (to
+// every stage) where given, and draws the triangle.
+void draw_fullscreen(VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout, VkDescriptorSet set,
+                     const void* push = nullptr, uint32_t pushBytes = 0);
 
 DescriptorPoolHandle create_descriptor_pool(Context& context, uint32_t maxSets,
                                             const std::vector<VkDescriptorPoolSize>& sizes,

@@ -22,10 +22,7 @@ void record_tonemap(PassContext& ctx, const TonemapDraw& draw)
     DescriptorWriter(set)
         .image(TONEMAP_BINDING_SOURCE, ctx.view(draw.input), draw.sampler)
         .update(ctx.context.device());
-    vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.pipeline);
-    vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.layout, 0, 1, &set, 0, nullptr);
-    vkCmdPushConstants(ctx.cmd, draw.layout, VK_SHADER_STAGE_ALL, 0, sizeof draw.push, &draw.push);
-    vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
+    draw_fullscreen(ctx.cmd, draw.pipeline, draw.layout, set, &draw.push, sizeof draw.push);
 }
 
 class TonemapPass final : public Technique {

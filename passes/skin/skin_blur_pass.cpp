@@ -25,10 +25,7 @@ void record_blur(PassContext& ctx, const BlurDraw& draw)
         .image(SKIN_BLUR_BINDING_SOURCE, ctx.view(draw.source), draw.linear)
         .image(SKIN_BLUR_BINDING_STRETCH, ctx.view(draw.stretch), draw.nearest)
         .update(ctx.context.device());
-    vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.pipeline);
-    vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.layout, 0, 1, &set, 0, nullptr);
-    vkCmdPushConstants(ctx.cmd, draw.layout, VK_SHADER_STAGE_ALL, 0, sizeof draw.push, &draw.push);
-    vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
+    draw_fullscreen(ctx.cmd, draw.pipeline, draw.layout, set, &draw.push, sizeof draw.push);
 }
 
 }  // namespace

@@ -29,10 +29,7 @@ void record_screen_blur(PassContext& ctx, const ScreenBlurDraw& draw)
         .image(SKIN_SCREEN_BINDING_DEPTH, ctx.view(draw.viewDepth), draw.nearest)
         .buffer(SKIN_SCREEN_BINDING_KERNEL, draw.kernel, 0, VK_WHOLE_SIZE)
         .update(ctx.context.device());
-    vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.pipeline);
-    vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.layout, 0, 1, &set, 0, nullptr);
-    vkCmdPushConstants(ctx.cmd, draw.layout, VK_SHADER_STAGE_ALL, 0, sizeof draw.push, &draw.push);
-    vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
+    draw_fullscreen(ctx.cmd, draw.pipeline, draw.layout, set, &draw.push, sizeof draw.push);
 }
 
 Buffer upload_kernel(Context& context, int taps)

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "harness.h"
+#include "skin_frame.h"
 
 #include "engine/msaa.h"
 #include "engine/renderer.h"
@@ -35,42 +35,9 @@ std::string scene_json(const std::string& objects, const std::string& lights)
            lights + "], " + kSky + R"(, "objects": [)" + objects + "]}";
 }
 
-// A scene on the GPU with the techniques a skin frame needs: shadow, standard, skin.
-struct SkinFrame {
-    Scene scene;
-    std::unique_ptr<GpuScene> gpuScene;
-    std::unique_ptr<FrameGraph> graph;
-    std::unique_ptr<Renderer> renderer;
-    const TechniqueList techniques = {&shadow_technique(), &standard_technique(), &bump_technique(), &skin_technique()};
-
-    explicit SkinFrame(Scene s, uint32_t textureSize) : scene(std::move(s))
-    {
-        gpuScene = std::make_unique<GpuScene>(gpu(), scene);
-        graph = std::make_unique<FrameGraph>(gpu());
-        renderer = std::make_unique<Renderer>(gpu(), *graph, *gpuScene, VK_FORMAT_R8G8B8A8_SRGB, techniques);
-        skin().set_texture_size(textureSize);
-    }
-    SkinTechnique& skin() { return dynamic_cast<SkinTechnique&>(*renderer->technique("skin")); }
-
-    // Renders one frame; returns hdr, depth, then the images named `extra`.
-    std::vector<ImageData> render(const Camera& camera, uint32_t w, uint32_t h, float detailScale,
-                                  const std::vector<std::string>& extra = {})
-    {
-        return run_frame(*graph, [&](FrameGraph& g) {
-            FrameRequest request{camera, w, h, {}, OptionValues(all_options(techniques)), ""};
-            request.options.set(detail_scale_option(), std::to_string(detailScale));
-            request.options.set(msaa_option(), "1");  // one sample: the depth is read back
-            renderer->build_frame(g, request);
-            std::vector<ImageRef> out{g.find("hdr"), g.find("depth")};
-            for (const std::string& name : extra) out.push_back(g.find(name));
-            return out;
-        });
-    }
-};
-
 Scene parse(const std::string& json)
 {
-    return parse_scene(json, "test-skin.json", scene_schema(technique_registry()));
+    return parse_test_scene(json, "test-skin.json");
 }
 
 // A rectangle of the bound colour attachment cleared inside the pass (no barrier: a draw-time op).

@@ -9,17 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "harness.h"
+#include "skin_frame.h"
 
-#include "engine/msaa.h"
-#include "engine/renderer.h"
-#include "passes/base/forward.h"
-#include "passes/base/shadow.h"
-#include "passes/bump/bump.h"
-#include "passes/registry.h"
 #include "passes/skin/detail_scale.h"
-#include "passes/skin/skin.h"
-#include "passes/skin/skin_profile.h"
 
 using namespace medusa;
 using namespace medusa::test;
@@ -129,40 +121,22 @@ struct RenderedFrame {
 };
 
 struct SphereRenderer {
-    Scene scene;
-    std::unique_ptr<GpuScene> gpuScene;
-    std::unique_ptr<FrameGraph> graph;
-    std::unique_ptr<Renderer> renderer;
-    const TechniqueList techniques = {&shadow_technique(), &standard_technique(), &bump_technique(), &skin_technique()};
+    SkinFrame frame{parse_test_scene(sphere_scene(), "test-skin-reference.json")};
 
-    SphereRenderer()
-        : scene(parse_scene(sphere_scene(), "test-skin-reference.json", scene_schema(technique_registry())))
-    {
-        gpuScene = std::make_unique<GpuScene>(gpu(), scene);
-        graph = std::make_unique<FrameGraph>(gpu());
-        renderer = std::make_unique<Renderer>(gpu(), *graph, *gpuScene, VK_FORMAT_R8G8B8A8_SRGB, techniques);
-        skin().set_texture_size(kSkinTextureSize);
-    }
-    SkinTechnique& skin() { return dynamic_cast<SkinTechnique&>(*renderer->technique("skin")); }
-    glm::dvec3 to_light() const { return -glm::normalize(glm::dvec3(scene.lights[0].direction)); }
-    const Sphere& bounds() const { return gpuScene->objects_of("skin")[0]->bounds; }
+    glm::dvec3 to_light() const { return -glm::normalize(glm::dvec3(frame.scene.lights[0].direction)); }
+    const Sphere& bounds() const { return frame.gpuScene->objects_of("skin")[0]->bounds; }
 
     // detailScale: "auto" or a number; seamGutter: "on" or "off"; method: "texture" or "screen"; taps:
     // the screen method's.
     RenderedFrame render(const Camera& camera, const std::string& detailScale, const std::string& seamGutter = "on",
                          const std::string& method = "texture", const std::string& taps = "17")
     {
-        const auto images = run_frame(*graph, [&](FrameGraph& g) {
-            FrameRequest request{camera, kFrame, kFrame, {}, OptionValues(all_options(techniques)), ""};
-            request.options.set(detail_scale_option(), detailScale);
-            request.options.set(seam_gutter_option(), seamGutter);
-            request.options.set(skin_method_option(), method);
-            request.options.set(sss_samples_option(), taps);
-            request.options.set(msaa_option(), "1");  // one sample: the depth is read back
-            renderer->build_frame(g, request);
-            return std::vector<ImageRef>{g.find("hdr"), g.find("depth")};
-        });
-        return {images[0], images[1], skin().last_detail_scale()};
+        const std::vector<ImageData> images = frame.render(camera, kFrame, kFrame,
+                                                           {{&detail_scale_option(), detailScale},
+                                                            {&seam_gutter_option(), seamGutter},
+                                                            {&skin_method_option(), method},
+                                                            {&sss_samples_option(), taps}});
+        return {images[0], images[1], frame.skin().last_detail_scale()};
     }
 };
 

@@ -6,15 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "harness.h"
+#include "skin_frame.h"
 
-#include "engine/msaa.h"
-#include "engine/renderer.h"
-#include "passes/base/forward.h"
-#include "passes/base/shadow.h"
-#include "passes/bump/bump.h"
-#include "passes/registry.h"
-#include "passes/skin/skin.h"
 #include "passes/skin/skin_screen_kernel.h"
 
 using namespace medusa;
@@ -22,34 +15,16 @@ using namespace medusa::test;
 
 namespace {
 
-struct SceneRenderer {
-    Scene scene;
-    std::unique_ptr<GpuScene> gpuScene;
-    std::unique_ptr<FrameGraph> graph;
-    std::unique_ptr<Renderer> renderer;
-    const TechniqueList techniques = {&shadow_technique(), &standard_technique(), &bump_technique(), &skin_technique()};
+// The hdr target and the depth with `method` and the default taps.
+std::vector<ImageData> render_method(SkinFrame& frame, uint32_t width, uint32_t height, const std::string& method)
+{
+    return frame.render(Camera::from_shot(frame.scene.shots[0]), width, height, {{&skin_method_option(), method}});
+}
 
-    explicit SceneRenderer(const std::string& json)
-        : scene(parse_scene(json, "test-skin-screen.json", scene_schema(technique_registry())))
-    {
-        gpuScene = std::make_unique<GpuScene>(gpu(), scene);
-        graph = std::make_unique<FrameGraph>(gpu());
-        renderer = std::make_unique<Renderer>(gpu(), *graph, *gpuScene, VK_FORMAT_R8G8B8A8_SRGB, techniques);
-    }
-
-    // The hdr target and the depth, one sample per pixel, with `method` and the default taps.
-    std::vector<ImageData> render(uint32_t width, uint32_t height, const std::string& method)
-    {
-        return run_frame(*graph, [&](FrameGraph& g) {
-            FrameRequest request{Camera::from_shot(scene.shots[0]),     width, height, {},
-                                 OptionValues(all_options(techniques)), ""};
-            request.options.set(msaa_option(), "1");
-            request.options.set(skin_method_option(), method);
-            renderer->build_frame(g, request);
-            return std::vector<ImageRef>{g.find("hdr"), g.find("depth")};
-        });
-    }
-};
+SkinFrame scene_frame(const std::string& json)
+{
+    return SkinFrame(parse_test_scene(json, "test-skin-screen.json"));
+}
 
 const char* kBlackSky = R"("environment": {"type": "sky", "zenith": [0,0,0], "horizon": [0,0,0], "ground": [0,0,0],
                                            "sunIntensity": 0, "intensity": 0})";
@@ -132,8 +107,8 @@ std::string sphere_before_wall_scene(const std::string& sphereMaterial)
 TEST_CASE("skin screen method: the diffusion's variance across an edge, in millimetres on screen, is the profile's "
           "within 3% along x and along y")
 {
-    SceneRenderer renderer(checker_plane_scene());
-    const std::vector<ImageData> frame = renderer.render(kPlaneFrame, kPlaneFrame, "screen");
+    SkinFrame renderer = scene_frame(checker_plane_scene());
+    const std::vector<ImageData> frame = render_method(renderer, kPlaneFrame, kPlaneFrame, "screen");
     const ImageData& hdr = frame[0];
     const glm::dvec3 target = profile_line_variance();
     // 12 mm either side of the edge (the kernel reaches 8.2 mm), 10 mm from the other edge and from
@@ -158,12 +133,12 @@ TEST_CASE("skin screen method: follow-surface: a skin sphere before a bright wal
           "its silhouette as a plain sphere does")
 {
     const uint32_t size = 256;
-    SceneRenderer skin(
-        sphere_before_wall_scene(R"({"type": "skin", "baseColor": [0.9, 0.6, 0.5], "mmPerUnit": 1000})"));
-    SceneRenderer plain(sphere_before_wall_scene(R"({"type": "standard", "baseColor": [0.9, 0.6, 0.5]})"));
-    const std::vector<ImageData> screen = skin.render(size, size, "screen");
-    const std::vector<ImageData> texture = skin.render(size, size, "texture");
-    const std::vector<ImageData> reference = plain.render(size, size, "texture");
+    SkinFrame skin =
+        scene_frame(sphere_before_wall_scene(R"({"type": "skin", "baseColor": [0.9, 0.6, 0.5], "mmPerUnit": 1000})"));
+    SkinFrame plain = scene_frame(sphere_before_wall_scene(R"({"type": "standard", "baseColor": [0.9, 0.6, 0.5]})"));
+    const std::vector<ImageData> screen = render_method(skin, size, size, "screen");
+    const std::vector<ImageData> texture = render_method(skin, size, size, "texture");
+    const std::vector<ImageData> reference = render_method(plain, size, size, "texture");
     const ImageData& depth = reference[1];
     auto is_sphere = [&](int x, int y) { return texel(depth, x, y, 0) < texel(depth, 0, 0, 0) - 1e-4f; };
     int beside = 0;
