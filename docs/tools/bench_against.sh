@@ -8,8 +8,9 @@
 #   docs/tools/bench_against.sh b4fe7a8 2 -- --msaa 1
 #
 # REV defaults to b4fe7a8 (the tree issue 9 measured from), ROUNDS to 2; the arguments default to
-# the default scene's wide shot at 1280x720 with one sample per pixel where the old tree knows
-# --msaa. Needs this tree built in build/ (./setup.sh) and OpenImageIO's idiff.
+# the default scene's wide shot at 1280x720. Each tree runs with one sample per pixel: --msaa 1 is
+# added for a tree that has the option (one from before MSAA has none). Needs this tree built in
+# build/ (./setup.sh) and OpenImageIO's idiff.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 rev=${1:-b4fe7a8}
@@ -29,15 +30,23 @@ cmake --build "$work/tree/build" --target medusa > "$work/build.log" || { tail -
 old=$work/tree/build/medusa
 
 args=("$@")
-if [ ${#args[@]} -eq 0 ]; then
-    args=(--width 1280 --height 720)
-    "$old" render --help | grep -q -- "--msaa" && args+=(--msaa 1)
-fi
-# The old tree reads its shaders from its own glsl/, this one from its own.
+[ ${#args[@]} -eq 0 ] && args=(--width 1280 --height 720)
+# What a binary needs beyond `args`: one sample per pixel, and no option sweeps in its bench.
+extra_for() {  # BINARY COMMAND
+    "$1" "$2" --help | grep -q -- "--msaa" && printf '%s\n' --msaa 1
+    [ "$2" = bench ] && "$1" bench --help | grep -q -- "--sweeps" && printf '%s\n' --sweeps none
+    true
+}
+# Each tree runs from its own folder: the old one reads its own scenes and shaders.
 run_bench() {  # BINARY SOURCE OUT.json
-    local extra=()
-    "$1" bench --help | grep -q -- "--sweeps" && extra=(--sweeps none)
+    local extra
+    mapfile -t extra < <(extra_for "$1" bench)
     (cd "$2" && "$1" bench --frames 8 --warmup 2 "${args[@]}" "${extra[@]}" --json "$3" > "$3.txt")
+}
+run_render() {  # BINARY SOURCE OUT.png
+    local extra
+    mapfile -t extra < <(extra_for "$1" render)
+    (cd "$2" && "$1" render "${args[@]}" "${extra[@]}" --out "$3" > /dev/null)
 }
 frame_ms() { python3 -c 'import json, sys; print("%.1f" % json.load(open(sys.argv[1]))["frame_ms_median"])' "$1"; }
 
@@ -55,8 +64,9 @@ print("frame (median of the rounds' medians): %s %.1f ms, this tree %.1f ms: x%.
       % (rev, statistics.median(old), statistics.median(new), statistics.median(old) / statistics.median(new)))
 PY
 
-(cd "$work/tree" && "$old" render "${args[@]}" --out "$work/old.png" > /dev/null)
-"$new" render "${args[@]}" --out "$work/new.png" > /dev/null
+run_render "$old" "$work/tree" "$work/old.png"
+run_render "$new" "$PWD" "$work/new.png"
+cp "$work/old.png" "${BENCH_AGAINST_KEEP:-$work}/against-$rev.png" 2> /dev/null || true
 oiiotool "$work/old.png" --ch R,G,B -o "$work/a.png"
 oiiotool "$work/new.png" --ch R,G,B -o "$work/b.png"
 t=$(python3 -c 'print(5.5 / 255)')
