@@ -79,6 +79,8 @@ int run_bench(const CommonOptions& common, uint32_t width, uint32_t height, int 
               const std::string& json, const std::string& sweeps);
 // The options the bench sweeps (Option::sweep), by name, in the order it runs them.
 std::vector<std::string> bench_sweep_names();
+// The names `text` selects ("all", "none" or a comma-separated list); InputError on an unknown one.
+std::vector<std::string> parse_sweeps(const std::string& text);
 int run_demo(const CommonOptions& common, int frames, const std::string& screenshot);
 
 }  // namespace medusa::app

@@ -13,6 +13,7 @@
 #include "app.h"
 #include "copy_reference.h"
 #include "statistics.h"
+#include "engine/params.h"
 #include "passes/registry.h"
 
 namespace medusa::app {
@@ -213,18 +214,21 @@ std::vector<std::string> bench_sweep_names()
     return names;
 }
 
-namespace {
-
-bool sweep_selected(const std::string& sweeps, const std::string& name)
+std::vector<std::string> parse_sweeps(const std::string& text)
 {
-    if (sweeps == "all") return true;
-    std::stringstream list(sweeps);
-    for (std::string item; std::getline(list, item, ',');)
-        if (item == name) return true;
-    return false;
+    const std::vector<std::string> known = bench_sweep_names();
+    if (text == "all") return known;
+    if (text == "none") return {};
+    std::vector<std::string> chosen;
+    std::stringstream list(text);
+    for (std::string item; std::getline(list, item, ',');) {
+        if (std::find(known.begin(), known.end(), item) == known.end())
+            throw InputError("unknown sweep '" + shortened(item) + "' (expected all, none or a list of " + join(known) +
+                             ")");
+        chosen.push_back(item);
+    }
+    return chosen;
 }
-
-}  // namespace
 
 int run_bench(const CommonOptions& common, uint32_t width, uint32_t height, int frames, int warmup,
               const std::string& json, const std::string& sweeps)
@@ -253,11 +257,12 @@ int run_bench(const CommonOptions& common, uint32_t width, uint32_t height, int 
                           {"reports", reports_json(main.reports)}};
     out["copy_reference"] = print_copies(copies);
 
+    const std::vector<std::string> chosen = parse_sweeps(sweeps);
     const int sweepFrames = std::max(3, frames / 3);
     nlohmann::json swept = nlohmann::json::array();
     for (const TechniqueInfo* info : bench_entries())
         for (const Option* option : info->options)
-            if (!option->sweep.values.empty() && sweep_selected(sweeps, option->name))
+            if (!option->sweep.values.empty() && std::count(chosen.begin(), chosen.end(), option->name) > 0)
                 swept.push_back(sweep(headless, base, *info, *option, sweepFrames));
     out["sweeps"] = swept;
     if (!json.empty()) write_json(json, out);

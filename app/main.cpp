@@ -4,7 +4,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
-#include <sstream>
 
 #include <unistd.h>
 
@@ -59,18 +58,16 @@ std::string join_names(const std::vector<std::string>& names)
     return joined;
 }
 
-// "all", "none", or a comma-separated list of the bench's sweeps.
+// "all", "none", or a comma-separated list of the bench's sweeps (parse_sweeps).
 CLI::Validator sweeps_validator()
 {
     return CLI::Validator(
         [](std::string& value) -> std::string {
-            if (value == "all" || value == "none") return "";
-            const std::vector<std::string> known = bench_sweep_names();
-            std::stringstream list(value);
-            for (std::string item; std::getline(list, item, ',');)
-                if (std::find(known.begin(), known.end(), item) == known.end())
-                    return "unknown sweep '" + item.substr(0, 40) + "' (expected all, none or a list of " +
-                           join_names(known) + ")";
+            try {
+                parse_sweeps(value);
+            } catch (const InputError& e) {
+                return e.what();
+            }
             return "";
         },
         "all|none|LIST");

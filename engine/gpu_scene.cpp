@@ -315,15 +315,21 @@ void GpuScene::create_dummy_depth()
     });
 }
 
+void GpuScene::bind_material(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayout layout,
+                             TextureFootprint footprint) const
+{
+    const VkDescriptorSet materialSet = object.material_set(footprint);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, MATERIAL_SET, 1, &materialSet, 0, nullptr);
+}
+
 void GpuScene::draw(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayout layout,
                     TextureFootprint footprint) const
 {
-    const VkDescriptorSet materialSet = object.material_set(footprint);
     const VkDeviceSize offset = 0;
     const VkBuffer vertices = object.mesh->vertices.get();
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
     vkCmdBindIndexBuffer(cmd, object.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, MATERIAL_SET, 1, &materialSet, 0, nullptr);
+    bind_material(cmd, object, layout, footprint);
     vkCmdDrawIndexed(cmd, object.mesh->indexCount, 1, 0, 0, 0);
 }
 

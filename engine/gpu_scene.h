@@ -76,6 +76,9 @@ public:
     // Set 0 with a 1x1 stand-in for the shadow map, for passes that run before it is written.
     VkDescriptorSet frame_set_without_shadow(const PassContext& ctx) const;
 
+    // Binds the object's material set (set 1) for `footprint`.
+    void bind_material(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayout layout,
+                       TextureFootprint footprint) const;
     // Binds the object's buffers and material set and draws it.
     void draw(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayout layout,
               TextureFootprint footprint = TextureFootprint::Screen) const;

@@ -7,8 +7,8 @@
 #include "skin_common.glsl"
 
 #ifdef SKIN_SCREEN_DIFFUSE
-layout(set = SKIN_SET, binding = SKIN_BINDING_BLURRED + 0) uniform sampler2D screenDiffuse;
-layout(set = SKIN_SET, binding = SKIN_BINDING_BLURRED + 1) uniform sampler2D screenDepth;  // view depth, 0 off skin
+layout(set = SKIN_SET, binding = SKIN_BINDING_SCREEN_DIFFUSE) uniform sampler2D screenDiffuse;
+layout(set = SKIN_SET, binding = SKIN_BINDING_SCREEN_DEPTH) uniform sampler2D screenDepth;  // view depth, 0 off skin
 
 // The blurred irradiance of this fragment's surface point. The screen targets hold one surface per
 // pixel (the nearest at its centre) while the composite shades every sample, so where a pixel

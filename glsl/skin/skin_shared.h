@@ -26,6 +26,8 @@
 #define SKIN_BINDING_BECKMANN 3       // P(N.H, m)
 #define SKIN_BINDING_RHOD 4           // rhodTex(cos, m)
 #define SKIN_BINDING_BLURRED 5        // composite: the six blurred irradiances at 5..10
+#define SKIN_BINDING_SCREEN_DIFFUSE 5  // screen method's composite: the blurred irradiance ...
+#define SKIN_BINDING_SCREEN_DEPTH 6    // ... and the view depth of the screen light pass
 
 // Set 0 of the blur shader.
 #define SKIN_BLUR_BINDING_SOURCE 0

@@ -6,7 +6,6 @@
 #include <deque>
 #include <map>
 #include <set>
-#include <tuple>
 #include <unordered_map>
 
 namespace medusa {

@@ -49,6 +49,7 @@ SkinTechnique::SkinTechnique(const TechniqueSetup& setup)
     composite_ = std::make_unique<SkinCompositePass>(setup.context, setup.graph, setup.scene, *shared_);
     screenLight_ = std::make_unique<SkinScreenLightPass>(setup.context, setup.graph, setup.scene, *shared_);
     screenBlur_ = std::make_unique<SkinScreenBlurPass>(setup.context, setup.graph, setup.scene);
+    screenComposite_ = std::make_unique<SkinScreenCompositePass>(setup.context, setup.graph, setup.scene, *shared_);
 }
 
 SkinTechnique::~SkinTechnique() = default;
@@ -143,7 +144,7 @@ void SkinTechnique::add_screen_space(FrameGraph& graph, const FrameView& frame, 
     const int taps = std::stoi(frame.options.text(sss_samples_option()));
     const SkinScreenBlurPass::Output blurred = screenBlur_->add(graph, frame, lit, s.name, params_[i].mmPerUnit, taps);
     s.screenImages = {lit.irradiance, lit.viewDepth, lit.zbuffer, blurred.temp, blurred.diffuse};
-    composite_->add_screen(graph, frame, *s.object, s.name, s.facial, blurred.diffuse, lit.viewDepth, push);
+    screenComposite_->add(graph, frame, *s.object, s.name, s.facial, blurred.diffuse, lit.viewDepth, push);
 }
 
 void SkinTechnique::declare(FrameGraph& graph, const FrameView& frame)

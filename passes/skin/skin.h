@@ -33,6 +33,7 @@ class SkinBlurPass;
 class SkinCompositePass;
 class SkinScreenLightPass;
 class SkinScreenBlurPass;
+class SkinScreenCompositePass;
 struct SkinShared;
 struct FacialLight;
 
@@ -98,6 +99,7 @@ private:
     std::unique_ptr<SkinCompositePass> composite_;
     std::unique_ptr<SkinScreenLightPass> screenLight_;
     std::unique_ptr<SkinScreenBlurPass> screenBlur_;
+    std::unique_ptr<SkinScreenCompositePass> screenComposite_;
     uint32_t size_;
     KernelKind kernel_ = KernelKind::ExactGaussian;
     std::vector<Surface> surfaces_;

@@ -19,11 +19,9 @@ struct ScreenCompositeDraw {
 void record_screen_composite(PassContext& ctx, const ScreenCompositeDraw& draw)
 {
     DescriptorWriter writer = skin_set_writer(ctx, draw.surface);
-    // The shader reads the first two; the set layout has six, and each must hold a valid image.
-    writer.image(SKIN_BINDING_BLURRED, ctx.view(draw.diffuse), draw.surface.tables.nearest);
-    for (uint32_t i = 1; i < SKIN_GAUSSIANS; ++i)
-        writer.image(SKIN_BINDING_BLURRED + i, ctx.view(draw.viewDepth), draw.surface.tables.nearest);
-    writer.update(ctx.context.device());
+    writer.image(SKIN_BINDING_SCREEN_DIFFUSE, ctx.view(draw.diffuse), draw.surface.tables.nearest)
+        .image(SKIN_BINDING_SCREEN_DEPTH, ctx.view(draw.viewDepth), draw.surface.tables.nearest)
+        .update(ctx.context.device());
     draw_skin_surface(ctx, draw.surface, writer.set());
 }
 
@@ -43,9 +41,6 @@ SkinCompositePass::SkinCompositePass(Context& context, FrameGraph& graph, const 
     : SkinSurfacePass(context, scene, shared, SKIN_BINDING_BLURRED + SKIN_GAUSSIANS)
 {
     pipeline_ = ScenePipeline(context, graph, scene_pipeline_desc("skin/skin_composite.frag", layout_));
-    GraphicsPipelineDesc screen = scene_pipeline_desc("skin/skin_composite.frag", layout_);
-    screen.defines = {"SKIN_SCREEN_DIFFUSE"};
-    screenPipeline_ = ScenePipeline(context, graph, screen);
 }
 
 void SkinCompositePass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
@@ -62,16 +57,25 @@ void SkinCompositePass::add(FrameGraph& graph, const FrameView& frame, const Gpu
         record_composite);
 }
 
-void SkinCompositePass::add_screen(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
-                                   const std::string& surface, const FacialMaps& facial, ImageRef diffuse,
-                                   ImageRef viewDepth, const SkinPush& push)
+SkinScreenCompositePass::SkinScreenCompositePass(Context& context, FrameGraph& graph, const GpuScene& scene,
+                                                 const SkinShared& shared)
+    : SkinSurfacePass(context, scene, shared, SKIN_BINDING_SCREEN_DEPTH + 1)
+{
+    GraphicsPipelineDesc desc = scene_pipeline_desc("skin/skin_composite.frag", layout_);
+    desc.defines = {"SKIN_SCREEN_DIFFUSE"};
+    pipeline_ = ScenePipeline(context, graph, desc);
+}
+
+void SkinScreenCompositePass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
+                                  const std::string& surface, const FacialMaps& facial, ImageRef diffuse,
+                                  ImageRef viewDepth, const SkinPush& push)
 {
     PassBuilder pass = graph.add_pass("skin-composite/" + surface);
     pass.group(kSkinCompositeGroup).color(frame.hdr, LoadOp::Load).depth(frame.depth, LoadOp::Load);
     declare_skin_inputs(pass, frame, facial);
     pass.sample(diffuse).sample(viewDepth);
     const SkinSurfaceDraw draw =
-        surface_draw(screenPipeline_.get(frame.samples), frame, object, facial, push, TextureFootprint::Screen);
+        surface_draw(pipeline_.get(frame.samples), frame, object, facial, push, TextureFootprint::Screen);
     pass.record(ScreenCompositeDraw{draw, diffuse, viewDepth}, record_screen_composite);
 }
 

@@ -13,9 +13,7 @@ struct LightingDraw {
 
 void draw_gutter(PassContext& ctx, const LightingDraw& draw)
 {
-    const VkDescriptorSet materialSet = draw.surface.object->material_set(draw.surface.footprint);
-    vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.surface.layout, MATERIAL_SET, 1,
-                            &materialSet, 0, nullptr);
+    draw.surface.scene->bind_material(ctx.cmd, *draw.surface.object, draw.surface.layout, draw.surface.footprint);
     const VkBuffer buffers[] = {draw.gutter->vertices.get(), draw.gutter->texspace.get()};
     const VkDeviceSize offsets[] = {0, 0};
     vkCmdBindVertexBuffers(ctx.cmd, 0, 2, buffers, offsets);
