@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "engine/frame_commands.h"
 #include "engine/frame_graph.h"
 #include "engine/gpu_scene.h"
@@ -24,6 +26,8 @@ struct CommonOptions {
     std::string shot = "0";
     std::string device;
     bool validation = false;
+    // --time: render the sequence at this time (its camera and shot options) instead of a still shot.
+    std::optional<double> time;
     // The technique options given on the command line (by Option::name), already checked.
     std::map<std::string, std::string> techniqueOptions;
 };
@@ -32,6 +36,16 @@ struct CommonOptions {
 Scene load_registered_scene(const std::string& file);
 // Every registered option at its default, then `shot`'s values, then the command line's.
 OptionValues frame_options(const CommonOptions& options, const Shot& shot);
+
+// What a frame of the sequence at time t shows: the sequence's camera, and the options of the
+// shot playing (over the command line's, which win).
+struct SequenceView {
+    Camera camera;
+    size_t shot = 0;  // index into Scene::sequence.shots
+};
+SequenceView sequence_view(const Scene& scene, double t);
+// Throws InputError naming the scene file when it has no sequence, or t is outside [0, duration].
+void check_sequence_time(const Scene& scene, double t, const std::string& option);
 
 // Everything needed to render frames offscreen into an sRGB image and read it back.
 class Headless {
@@ -44,6 +58,9 @@ public:
         double wallMs = 0.0;  // submit to fence
     };
     FrameResult render(bool dumpPasses = false);
+    // Moves to sequence time t: the sequence's camera, the playing shot's options, every animated
+    // object posed at t (check_sequence_time first).
+    void set_sequence_time(double t);
     // The last frame's pixels: sRGB-encoded (for PNG) or linear (for EXR) floats, RGBA.
     ImageData pixels(bool linear) const;
     // What the techniques report of the last frame.
@@ -56,6 +73,7 @@ public:
     const Scene& scene() const { return scene_; }
     Camera camera;
     OptionValues options;
+    double time = 0.0;  // where the animated objects are
 
 private:
     Scene scene_;
@@ -74,9 +92,24 @@ int finish(int code, bool validation);
 
 int run_render(const CommonOptions& common, uint32_t width, uint32_t height, const std::string& out,
                const std::string& dumpDir);
+struct SequenceArgs {
+    std::string dir;                 // where frame-NNNNN.png go
+    double fps = 24.0;               // frames per second of sequence time
+    std::optional<double> from, to;  // default: the whole sequence
+    std::string video;               // "" or an .mp4 to encode with ffmpeg
+};
+int run_render_sequence(const CommonOptions& common, uint32_t width, uint32_t height, const SequenceArgs& args);
 // `sweeps`: "all", "none" or a comma-separated list of bench_sweep_names().
 int run_bench(const CommonOptions& common, uint32_t width, uint32_t height, int frames, int warmup,
               const std::string& json, const std::string& sweeps);
+// --sequence: per-shot medians of the frame and of the skin's texture-space passes, and the same
+// at skinDetailScale 1.
+int run_bench_sequence(const CommonOptions& common, uint32_t width, uint32_t height, int frames,
+                       const std::string& json);
+// Fails (InputError) unless the folder of the --json file exists and is writable; "" passes.
+void check_json_folder(const std::string& json);
+// Writes `out` to `file` through a temporary file (no half-written JSON is left behind).
+void write_json_file(const std::string& file, const nlohmann::json& out);
 // The options the bench sweeps (Option::sweep), by name, in the order it runs them.
 std::vector<std::string> bench_sweep_names();
 // The names `text` selects ("all", "none" or a comma-separated list); InputError on an unknown one.

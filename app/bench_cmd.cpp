@@ -191,7 +191,17 @@ nlohmann::json sweep(Headless& headless, const OptionValues& base, const Techniq
     return {{"option", option.name}, {"technique", info.name}, {"groups", option.sweep.groups}, {"variants", variants}};
 }
 
-void write_json(const std::string& file, const nlohmann::json& out)
+}  // namespace
+
+void check_json_folder(const std::string& json)
+{
+    if (json.empty()) return;
+    const std::filesystem::path folder = std::filesystem::absolute(json).parent_path();
+    if (!std::filesystem::is_directory(folder) || access(folder.c_str(), W_OK) != 0)
+        throw InputError(json + ": --json folder " + folder.string() + " does not exist or is not writable");
+}
+
+void write_json_file(const std::string& file, const nlohmann::json& out)
 {
     const std::string temp = file + ".tmp";
     {
@@ -202,8 +212,6 @@ void write_json(const std::string& file, const nlohmann::json& out)
     std::filesystem::rename(temp, file);
     std::printf("\nmedusa: wrote %s\n", file.c_str());
 }
-
-}  // namespace
 
 std::vector<std::string> bench_sweep_names()
 {
@@ -233,11 +241,7 @@ std::vector<std::string> parse_sweeps(const std::string& text)
 int run_bench(const CommonOptions& common, uint32_t width, uint32_t height, int frames, int warmup,
               const std::string& json, const std::string& sweeps)
 {
-    if (!json.empty()) {  // fail before measuring, and without creating the file
-        const std::filesystem::path folder = std::filesystem::absolute(json).parent_path();
-        if (!std::filesystem::is_directory(folder) || access(folder.c_str(), W_OK) != 0)
-            throw InputError(json + ": --json folder " + folder.string() + " does not exist or is not writable");
-    }
+    check_json_folder(json);
     Headless headless(common, width, height);
     const OptionValues base = headless.options;
     const RunStats main = measure(headless, frames, warmup);
@@ -265,7 +269,7 @@ int run_bench(const CommonOptions& common, uint32_t width, uint32_t height, int 
             if (!option->sweep.values.empty() && std::count(chosen.begin(), chosen.end(), option->name) > 0)
                 swept.push_back(sweep(headless, base, *info, *option, sweepFrames));
     out["sweeps"] = swept;
-    if (!json.empty()) write_json(json, out);
+    if (!json.empty()) write_json_file(json, out);
     return kOk;
 }
 

@@ -23,12 +23,39 @@ OptionValues frame_options(const CommonOptions& options, const Shot& shot)
     return values;
 }
 
+SequenceView sequence_view(const Scene& scene, double t)
+{
+    const CameraPose pose = sequence_camera(scene.sequence, t);
+    SequenceView view;
+    view.camera.position = pose.position;
+    view.camera.target = pose.target;
+    view.camera.fovYDegrees = pose.fovYDegrees;
+    view.shot = shot_at(scene.sequence, t);
+    return view;
+}
+
+void check_sequence_time(const Scene& scene, double t, const std::string& option)
+{
+    if (scene.sequence.empty())
+        throw InputError(scene.file.string() + ": " + option + " needs a scene with a \"sequence\"; this one has none");
+    const double end = scene.sequence.duration();
+    if (!(t >= 0.0 && t <= end)) {
+        char why[160];
+        std::snprintf(why, sizeof why, ": %s %g is outside the sequence (0 to %g s)", option.c_str(), t, end);
+        throw InputError(scene.file.string() + why);
+    }
+}
+
 Headless::Headless(const CommonOptions& common, uint32_t width, uint32_t height)
     : scene_(load_registered_scene(common.scene)), width_(width), height_(height)
 {
     const Shot& shot = scene_.shots[find_shot(scene_, common.shot)];
     camera = Camera::from_shot(shot);
     options = frame_options(common, shot);
+    if (common.time) {
+        check_sequence_time(scene_, *common.time, "--time");
+        set_sequence_time(*common.time);
+    }
 
     ContextOptions contextOptions;
     contextOptions.validation = common.validation;
@@ -51,6 +78,14 @@ Headless::Headless(const CommonOptions& common, uint32_t width, uint32_t height)
     commands_ = std::make_unique<FrameCommands>(*context_);
 }
 
+void Headless::set_sequence_time(double t)
+{
+    const SequenceView view = sequence_view(scene_, t);
+    camera = view.camera;
+    options.set_from_shot(scene_.sequence.shots[view.shot].options);
+    time = t;
+}
+
 Headless::~Headless()
 {
     if (context_) vkDeviceWaitIdle(context_->device());
@@ -60,7 +95,7 @@ Headless::FrameResult Headless::render(bool dumpPasses)
 {
     graph_->begin_frame();
     graph_->set_dump(dumpPasses);
-    FrameRequest request{camera, width_, height_, graph_->import(*output_, ImportOptions{true}), options, ""};
+    FrameRequest request{camera, width_, height_, graph_->import(*output_, ImportOptions{true}), options, "", time};
     renderer_->build_frame(*graph_, request);
     graph_->add_pass("readback")
         .transfer_src(request.output)

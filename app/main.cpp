@@ -99,7 +99,13 @@ void add_common(CLI::App& command, CommonOptions& options)
 {
     command.add_option("--scene", options.scene, "scene file (.json) or a glTF file (.gltf/.glb)")
         ->check(non_empty_file_name());
-    command.add_option("--shot", options.shot, "shot name or index");
+    CLI::Option* shot = command.add_option("--shot", options.shot, "shot name or index");
+    command
+        .add_option_function<double>(
+            "--time", [&options](double t) { options.time = t; },
+            "render the scene's sequence at this time in seconds (its camera, shot options and animation)")
+        ->check(CLI::Range(0.0, 1e5))
+        ->excludes(shot);
     command.add_option("--device", options.device, "use the Vulkan device whose name contains this");
     command
         .add_option_function<std::string>(
@@ -129,7 +135,35 @@ struct RenderArgs {
     CommonOptions common;
     uint32_t width = 1280, height = 720;
     std::string out = "frame.png", dumpDir;
+    SequenceArgs sequence;
 };
+
+void add_sequence_options(CLI::App& render, RenderArgs& args, CLI::Option* out, CLI::Option* dump)
+{
+    SequenceArgs& s = args.sequence;
+    CLI::Option* sequence =
+        render.add_option("--sequence", s.dir, "render the scene's sequence into this folder as frame-NNNNN.png")
+            ->check(non_empty_file_name())
+            ->excludes(out)
+            ->excludes(dump)
+            ->excludes("--time");
+    render.add_option("--fps", s.fps, "--sequence: frames per second (default 24)")
+        ->check(CLI::Range(0.01, 1000.0))
+        ->needs(sequence);
+    render
+        .add_option_function<double>(
+            "--from", [&s](double t) { s.from = t; }, "--sequence: first time (s)")
+        ->check(CLI::Range(0.0, 1e5))
+        ->needs(sequence);
+    render
+        .add_option_function<double>(
+            "--to", [&s](double t) { s.to = t; }, "--sequence: end time (s, not included)")
+        ->check(CLI::Range(0.0, 1e5))
+        ->needs(sequence);
+    render.add_option("--video", s.video, "--sequence: also encode the frames into this .mp4 with ffmpeg")
+        ->check(extension_validator({".mp4"}))
+        ->needs(sequence);
+}
 
 CLI::App* add_render_command(CLI::App& cli, RenderArgs& args)
 {
@@ -137,10 +171,13 @@ CLI::App* add_render_command(CLI::App& cli, RenderArgs& args)
     add_common(*render, args.common);
     render->add_option("--width", args.width, "image width")->check(CLI::Range(16u, 8192u));
     render->add_option("--height", args.height, "image height")->check(CLI::Range(16u, 8192u));
-    render->add_option("--out", args.out, "output image (.png or .exr)")->check(extension_validator({".png", ".exr"}));
-    render
-        ->add_option("--dump-passes", args.dumpDir, "also write every image each pass wrote, as EXR, into this folder")
-        ->check(non_empty_file_name());
+    CLI::Option* out = render->add_option("--out", args.out, "output image (.png or .exr)")
+                           ->check(extension_validator({".png", ".exr"}));
+    CLI::Option* dump = render
+                            ->add_option("--dump-passes", args.dumpDir,
+                                         "also write every image each pass wrote, as EXR, into this folder")
+                            ->check(non_empty_file_name());
+    add_sequence_options(*render, args, out, dump);
     return render;
 }
 
@@ -149,6 +186,7 @@ struct BenchArgs {
     uint32_t width = 1280, height = 720;
     int frames = 30, warmup = 3;
     std::string json, sweeps = "all";
+    bool sequence = false;
 };
 
 CLI::App* add_bench_command(CLI::App& cli, BenchArgs& args)
@@ -166,6 +204,13 @@ CLI::App* add_bench_command(CLI::App& cli, BenchArgs& args)
                      "the option sweeps to run after the main measurement: all, none, or a comma-separated list of " +
                          join_names(bench_sweep_names()) + " (default all)")
         ->check(sweeps_validator());
+    bench
+        ->add_flag("--sequence", args.sequence,
+                   "per shot of the scene's sequence: median frame and skin texture-space times, and what "
+                   "skinDetailScale saved against 1 (--frames per shot, default 3)")
+        ->excludes("--sweeps")
+        ->excludes("--warmup")
+        ->excludes("--time");
     return bench;
 }
 
@@ -222,12 +267,20 @@ int main(int argc, char** argv)
     try {
         if (render->parsed()) {
             validation = renderArgs.common.validation;
+            if (!renderArgs.sequence.dir.empty())
+                return finish(
+                    run_render_sequence(renderArgs.common, renderArgs.width, renderArgs.height, renderArgs.sequence),
+                    validation);
             return finish(
                 run_render(renderArgs.common, renderArgs.width, renderArgs.height, renderArgs.out, renderArgs.dumpDir),
                 validation);
         }
         if (bench->parsed()) {
             validation = benchArgs.common.validation;
+            if (benchArgs.sequence)
+                return finish(run_bench_sequence(benchArgs.common, benchArgs.width, benchArgs.height,
+                                                 bench->count("--frames") ? benchArgs.frames : 3, benchArgs.json),
+                              validation);
             return finish(run_bench(benchArgs.common, benchArgs.width, benchArgs.height, benchArgs.frames,
                                     benchArgs.warmup, benchArgs.json, benchArgs.sweeps),
                           validation);

@@ -65,6 +65,14 @@ void record_image_resolve(PassContext& ctx, const ImageResolve& resolve)
                       ctx.image(resolve.target), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
 }
 
+VkBuffer PassContext::buffer(BufferRef buffer) const
+{
+    const std::string& name = graph.buffers_.at(buffer.index).name;
+    for (const BufferUse& use : pass.bufferUses)
+        if (use.buffer.index == buffer.index) return graph.buffers_[buffer.index].buffer;
+    throw std::logic_error("pass '" + pass.name + "' uses buffer '" + name + "' it did not declare");
+}
+
 VkDescriptorSet PassContext::allocate_set(VkDescriptorSetLayout layout) const
 {
     return allocate_descriptor_set(context.device(), graph.descriptorPool_, layout);
@@ -89,6 +97,35 @@ PassBuilder& PassBuilder::add(ImageRef image, Use use, LoadOp load, VkClearValue
                                    graph_.images_[image.index].name + "' twice");
     graph_.passes_[index_].uses.push_back({image, use, load, clear});
     return *this;
+}
+
+PassBuilder& PassBuilder::add(BufferRef buffer, BufferUsage usage)
+{
+    PassDecl& pass = graph_.passes_[index_];
+    if (!buffer.valid()) throw std::logic_error("pass '" + pass.name + "' declares an invalid buffer");
+    for (const BufferUse& u : pass.bufferUses)
+        if (u.buffer.index == buffer.index)
+            throw std::logic_error("pass '" + pass.name + "' declares buffer '" + graph_.buffers_[buffer.index].name +
+                                   "' twice");
+    pass.bufferUses.push_back({buffer, usage});
+    return *this;
+}
+PassBuilder& PassBuilder::vertex_input(BufferRef buffer)
+{
+    return add(buffer, BufferUsage::VertexInput);
+}
+PassBuilder& PassBuilder::storage_read(BufferRef buffer)
+{
+    return add(buffer, BufferUsage::StorageRead);
+}
+PassBuilder& PassBuilder::storage_write(BufferRef buffer)
+{
+    return add(buffer, BufferUsage::StorageWrite);
+}
+
+PassBuilder& PassBuilder::transfer_src(BufferRef buffer)
+{
+    return add(buffer, BufferUsage::TransferSrc);
 }
 
 PassBuilder& PassBuilder::sample(ImageRef image, Use use)
@@ -220,6 +257,7 @@ void FrameGraph::begin_frame()
 {
     VK_CHECK(vkResetDescriptorPool(context_.device(), descriptorPool_, 0));
     images_.clear();
+    buffers_.clear();
     passes_.clear();
     dumps_.clear();
 }
@@ -250,6 +288,12 @@ ImageRef FrameGraph::import(const std::string& name, VkImage image, VkImageView 
 ImageRef FrameGraph::import(const Image& image, const ImportOptions& options)
 {
     return import(image.name(), image.get(), image.view(), image.desc(), options);
+}
+
+BufferRef FrameGraph::import_buffer(const std::string& name, VkBuffer buffer)
+{
+    buffers_.push_back({name, buffer});
+    return BufferRef{static_cast<uint32_t>(buffers_.size() - 1)};
 }
 
 PassBuilder FrameGraph::add_pass(const std::string& name)
@@ -454,11 +498,51 @@ void FrameGraph::record_barriers(VkCommandBuffer cmd, const PassDecl& pass, std:
         vb.subresourceRange = {aspect_of(image.desc.format), 0, VK_REMAINING_MIP_LEVELS, 0, VK_REMAINING_ARRAY_LAYERS};
         barriers.push_back(vb);
     }
-    if (barriers.empty() || pass.name == missingBarrierPass_) return;
+    std::vector<VkBufferMemoryBarrier2> bufferBarriers;
+    add_buffer_barriers(pass, bufferBarriers);
+    if ((barriers.empty() && bufferBarriers.empty()) || pass.name == missingBarrierPass_) return;
     VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
     dep.imageMemoryBarrierCount = static_cast<uint32_t>(barriers.size());
     dep.pImageMemoryBarriers = barriers.data();
+    dep.bufferMemoryBarrierCount = static_cast<uint32_t>(bufferBarriers.size());
+    dep.pBufferMemoryBarriers = bufferBarriers.data();
     vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+// Buffers keep their contents (there is no layout to discard), so their state carries across
+// frames: a write waits for the previous frame's reads.
+void FrameGraph::add_buffer_barriers(const PassDecl& pass, std::vector<VkBufferMemoryBarrier2>& barriers)
+{
+    for (const BufferUse& use : pass.bufferUses) {
+        const VkBuffer buffer = buffers_[use.buffer.index].buffer;
+        const std::optional<Barrier> b = transition(bufferStates_[buffer], access_for(use.usage), false);
+        if (!b) continue;
+        VkBufferMemoryBarrier2 vb{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
+        vb.srcStageMask = b->srcStages;
+        vb.srcAccessMask = b->srcAccess;
+        vb.dstStageMask = b->dstStages;
+        vb.dstAccessMask = b->dstAccess;
+        vb.srcQueueFamilyIndex = vb.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        vb.buffer = buffer;
+        vb.offset = 0;
+        vb.size = VK_WHOLE_SIZE;
+        barriers.push_back(vb);
+    }
+}
+
+// A buffer read before any pass of the frame wrote it would see the last frame's data.
+void FrameGraph::check_buffer_reads() const
+{
+    std::vector<bool> written(buffers_.size(), false);
+    for (const PassDecl& pass : passes_)
+        for (const BufferUse& use : pass.bufferUses) {
+            if (use.usage == BufferUsage::StorageWrite) {
+                written[use.buffer.index] = true;
+            } else if (!written[use.buffer.index]) {
+                throw std::logic_error("pass '" + pass.name + "' reads buffer '" + buffers_[use.buffer.index].name +
+                                       "' before any pass of the frame wrote it");
+            }
+        }
 }
 
 VkRenderPass FrameGraph::render_pass_for(const std::vector<Attachment>& uses)
@@ -568,6 +652,7 @@ void FrameGraph::record_pass(VkCommandBuffer cmd, const PassDecl& pass, uint32_t
 void FrameGraph::execute(VkCommandBuffer cmd)
 {
     if (dump_) add_dump_passes();
+    check_buffer_reads();
     plan_slots();
 
     const uint32_t needed = static_cast<uint32_t>(passes_.size() * 2);

@@ -32,6 +32,13 @@ struct ImageRef {
     bool valid() const { return index != UINT32_MAX; }
 };
 
+// A buffer the graph tracks: imported each frame (FrameGraph::import_buffer), its barriers derived
+// from the passes' declarations like an image's.
+struct BufferRef {
+    uint32_t index = UINT32_MAX;
+    bool valid() const { return index != UINT32_MAX; }
+};
+
 class FrameGraph;
 struct PassDecl;
 
@@ -48,6 +55,7 @@ struct PassContext {
     VkImageView view(ImageRef image) const;
     VkImage image(ImageRef image) const;
     const ImageDesc& desc(ImageRef image) const;
+    VkBuffer buffer(BufferRef buffer) const;
     VkDescriptorSet allocate_set(VkDescriptorSetLayout layout) const;  // valid for this frame
     // Sets viewport and scissor to the top-left `width` x `height` texels.
     void set_viewport(uint32_t width, uint32_t height) const;
@@ -76,9 +84,15 @@ struct ImageUse {
     VkClearValue clear{};
 };
 
+struct BufferUse {
+    BufferRef buffer;
+    BufferUsage usage;
+};
+
 struct PassDecl {
     std::string name;
     std::vector<ImageUse> uses;
+    std::vector<BufferUse> bufferUses;
     std::function<void(PassContext&)> record;
     VkExtent2D area{};      // 0: the attachments' full size
     bool dump = false;      // synthetic pass inserted for --dump-passes
@@ -97,6 +111,11 @@ public:
     PassBuilder& depth_read(ImageRef image);
     PassBuilder& transfer_src(ImageRef image);
     PassBuilder& transfer_dst(ImageRef image);
+    // Buffers: a read needs a write of the same buffer by an earlier pass of the frame.
+    PassBuilder& vertex_input(BufferRef buffer);
+    PassBuilder& storage_read(BufferRef buffer);
+    PassBuilder& storage_write(BufferRef buffer);
+    PassBuilder& transfer_src(BufferRef buffer);
     // Renders only the top-left `width` x `height` of the attachments (clears included): the
     // texture-space passes at a reduced skinDetailScale.
     PassBuilder& render_area(uint32_t width, uint32_t height);
@@ -113,6 +132,7 @@ public:
 
 private:
     PassBuilder& add(ImageRef image, Use use, LoadOp load = LoadOp::Load, VkClearValue clear = {});
+    PassBuilder& add(BufferRef buffer, BufferUsage usage);
     PassBuilder& set_record(std::function<void(PassContext&)> fn);
     FrameGraph& graph_;
     size_t index_;
@@ -160,6 +180,8 @@ public:
     ImageRef import(const std::string& name, VkImage image, VkImageView view, const ImageDesc& desc,
                     const ImportOptions& options = {});
     ImageRef import(const Image& image, const ImportOptions& options = {});
+    // A buffer for this frame; what the graph knows of its accesses carries over from frame to frame.
+    BufferRef import_buffer(const std::string& name, VkBuffer buffer);
     PassBuilder add_pass(const std::string& name);
     // The image of this frame with this name (created or imported), or an invalid ref.
     ImageRef find(const std::string& name) const;
@@ -231,6 +253,8 @@ private:
     void plan_slots();
     ImageState& state_of(uint32_t logical);
     void record_barriers(VkCommandBuffer cmd, const PassDecl& pass, std::vector<bool>& seen);
+    void add_buffer_barriers(const PassDecl& pass, std::vector<VkBufferMemoryBarrier2>& barriers);
+    void check_buffer_reads() const;
     void record_pass(VkCommandBuffer cmd, const PassDecl& pass, uint32_t index);
     PassTarget target_of(const PassDecl& pass) const;
     struct Attachment {
@@ -248,6 +272,12 @@ private:
     std::vector<PassDecl> passes_;
     std::vector<PoolImage> pool_;
     std::map<VkImage, ImageState> importedStates_;
+    struct LogicalBuffer {
+        std::string name;
+        VkBuffer buffer = VK_NULL_HANDLE;
+    };
+    std::vector<LogicalBuffer> buffers_;
+    std::map<VkBuffer, ImageState> bufferStates_;
     std::map<std::string, RenderPassHandle> renderPasses_;
     std::map<std::string, FramebufferHandle> framebuffers_;
     DescriptorPoolHandle descriptorPool_;

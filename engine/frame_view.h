@@ -30,8 +30,18 @@ struct FrameView {
     ImageRef output;      // the display image the frame ends in
     ImageRef shownImage;  // the demo's image viewer: show this image instead of hdr (may be invalid)
     OptionValues options;
+    double time = 0.0;                // sequence time of the frame (seconds)
+    std::vector<BufferRef> geometry;  // the morphed vertex buffers (GpuScene::declare_deformation)
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;  // of hdr and depth while the scene is drawn (--msaa)
 };
+
+// Every pass that draws scene meshes reads the frame's morphed vertices: declaring them orders the
+// pass after the morph passes (and the next frame's morph passes after it).
+inline PassBuilder& read_geometry(PassBuilder& pass, const FrameView& frame)
+{
+    for (BufferRef buffer : frame.geometry) pass.vertex_input(buffer);
+    return pass;
+}
 
 // A pass that shades meshes into the frame's HDR target over the scene depth, lit with the key
 // light's shadow map (set 0 from GpuScene::frame_set): the declarations every such pass shares.
@@ -39,6 +49,7 @@ inline PassBuilder add_scene_pass(FrameGraph& graph, const FrameView& frame, con
 {
     PassBuilder pass = graph.add_pass(name);
     pass.color(frame.hdr, LoadOp::Load).depth(frame.depth, LoadOp::Load).sample(frame.shadowMap);
+    read_geometry(pass, frame);
     return pass;
 }
 

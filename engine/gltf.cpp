@@ -1,5 +1,6 @@
 // glTF 2.0 loading through tinygltf: every triangle primitive of the default scene becomes an
-// Object with its node's world transform and its material's colour, roughness and textures.
+// Object with its node's world transform and its material's colour, roughness and textures, its
+// morph targets, and the first animation's channels on its node chain.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -16,6 +17,7 @@
 
 #include "image_io.h"
 #include "json_limits.h"
+#include "params.h"
 #include "procedural.h"
 #include "scene.h"
 
@@ -176,8 +178,19 @@ AccessorRule rule_for(const std::string& semantic)
                 {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
                  TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
                 "5121 UNSIGNED_BYTE, 5123 UNSIGNED_SHORT or 5125 UNSIGNED_INT"};
-    return {TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, "5126 FLOAT"};  // POSITION, NORMAL
+    if (semantic == "input") return {TINYGLTF_TYPE_SCALAR, {TINYGLTF_COMPONENT_TYPE_FLOAT}, "5126 FLOAT"};
+    if (semantic == "rotation output" || semantic == "weights output")
+        return {semantic == "weights output" ? TINYGLTF_TYPE_SCALAR : TINYGLTF_TYPE_VEC4,
+                {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                 TINYGLTF_COMPONENT_TYPE_SHORT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                "5126 FLOAT, or 5120 BYTE, 5121 UNSIGNED_BYTE, 5122 SHORT, 5123 UNSIGNED_SHORT normalized"};
+    // POSITION, NORMAL (and their morph-target offsets), translation and scale outputs
+    return {TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, "5126 FLOAT"};
 }
+
+// Morph-target offsets a file may ask for without data behind them (sparse accessors without a
+// bufferView start as zeros): beyond this many, it is refused rather than allocated.
+constexpr size_t kMaxUnbackedOffsets = size_t(1) << 24;
 
 std::string type_name(int type)
 {
@@ -230,7 +243,9 @@ public:
             ext == ".glb" ? load_binary(loader, files.base(), err, warn) : load_text(loader, files.base(), err, warn);
         if (!files.refusal().empty()) fail(files.refusal());
         if (!ok || !err.empty()) fail("cannot load glTF: " + trim(err.empty() ? warn : err));
-        for (int root : root_nodes()) visit(root, glm::mat4(1.0f), 0);
+        read_animation();
+        std::vector<int> chain;
+        for (int root : root_nodes()) visit(root, glm::mat4(1.0f), chain);
         check_images();
         if (!warn.empty()) fail("glTF loader warning: " + trim(warn));
         if (objects_.empty())
@@ -292,11 +307,12 @@ private:
         return roots;
     }
 
-    void visit(int index, const glm::mat4& parent, int depth)
+    // `chain`: the nodes from the root down to the parent, `index` is pushed onto it while visited.
+    void visit(int index, const glm::mat4& parent, std::vector<int>& chain)
     {
         if (index < 0 || size_t(index) >= model_.nodes.size())
             fail("node " + std::to_string(index) + " does not exist");
-        if (depth > 256) fail("node hierarchy deeper than 256 (a cycle?)");
+        if (chain.size() > 256) fail("node hierarchy deeper than 256 (a cycle?)");
         const tinygltf::Node& node = model_.nodes[size_t(index)];
         glm::mat4 local(1.0f);
         if (node.matrix.size() == 16) {
@@ -311,11 +327,13 @@ private:
                 local = glm::scale(local, glm::vec3(node.scale[0], node.scale[1], node.scale[2]));
         }
         const glm::mat4 world = parent * local;
-        if (node.mesh >= 0) add_mesh(node.mesh, world);
-        for (int child : node.children) visit(child, world, depth + 1);
+        chain.push_back(index);
+        if (node.mesh >= 0) add_mesh(node.mesh, world, chain);
+        for (int child : node.children) visit(child, world, chain);
+        chain.pop_back();
     }
 
-    void add_mesh(int meshIndex, const glm::mat4& world)
+    void add_mesh(int meshIndex, const glm::mat4& world, const std::vector<int>& chain)
     {
         if (size_t(meshIndex) >= model_.meshes.size()) fail("mesh " + std::to_string(meshIndex) + " does not exist");
         const tinygltf::Mesh& mesh = model_.meshes[size_t(meshIndex)];
@@ -325,7 +343,7 @@ private:
             Object object;
             object.name = mesh.primitives.size() == 1 ? meshName : meshName + "/" + std::to_string(p);
             auto& cached = meshes_[{meshIndex, int(p)}];
-            if (!cached) cached = read_primitive(mesh.primitives[p], object.name, where);
+            if (!cached) cached = read_primitive(mesh, p, object.name, "mesh '" + meshName + "'");
             if (cached->indices.empty()) {
                 std::fprintf(stderr, "medusa: warning: %s: %s has no triangles (skipped)\n", file_.c_str(),
                              where.c_str());
@@ -334,14 +352,17 @@ private:
             }
             object.mesh = cached;
             object.transform = world;
+            object.animation = animation_for(chain, *cached);
             if (mesh.primitives[p].material >= 0) object.material = material(mesh.primitives[p].material);
             objects_.push_back(std::move(object));
         }
     }
 
-    std::shared_ptr<MeshData> read_primitive(const tinygltf::Primitive& prim, const std::string& name,
-                                             const std::string& where)
+    std::shared_ptr<MeshData> read_primitive(const tinygltf::Mesh& gltfMesh, size_t p, const std::string& name,
+                                             const std::string& meshWhere)
     {
+        const tinygltf::Primitive& prim = gltfMesh.primitives[p];
+        const std::string where = meshWhere + " primitive " + std::to_string(p);
         if (prim.mode != -1 && prim.mode != TINYGLTF_MODE_TRIANGLES)
             fail(where + ": mode " + std::to_string(prim.mode) + " is not supported (only triangles)");
         auto attribute = [&](const char* key, bool required) {
@@ -384,9 +405,171 @@ private:
         }
         if (mesh->indices.empty()) return mesh;  // an empty primitive, skipped by add_mesh
         if (mesh->indices.size() % 3 != 0) fail(where + ": index count is not a multiple of 3");
+        // The loader keeps the file's vertices as they are (no welding or splitting), so target
+        // offsets apply to them one to one.
+        read_targets(gltfMesh, p, *mesh, meshWhere);
         if (tangents.empty()) compute_tangents(*mesh);
         compute_bounds(*mesh);
         return mesh;
+    }
+
+    // --- the first animation -------------------------------------------------------------------
+
+    // Every channel of animations[0] as a Track, by node and path, checked against the node (and
+    // the mesh) it animates. The clip loops with the period of its latest key.
+    void read_animation()
+    {
+        if (model_.animations.empty()) return;
+        animated_ = true;
+        const tinygltf::Animation& animation = model_.animations[0];
+        for (size_t c = 0; c < animation.channels.size(); ++c) read_channel(animation, c);
+    }
+
+    void read_channel(const tinygltf::Animation& animation, size_t c)
+    {
+        const tinygltf::AnimationChannel& channel = animation.channels[c];
+        if (channel.target_node < 0) return;  // no node: glTF says to ignore the channel
+        const std::string node = "node " + std::to_string(channel.target_node);
+        const std::string where =
+            "animation 0 channel " + std::to_string(c) + " (" + node + " " + shortened(channel.target_path) + ")";
+        if (size_t(channel.target_node) >= model_.nodes.size()) fail(where + ": " + node + " does not exist");
+        const int width = channel_width(channel.target_path, model_.nodes[size_t(channel.target_node)], where);
+        if (channel.sampler < 0 || size_t(channel.sampler) >= animation.samplers.size())
+            fail(where + ": sampler " + std::to_string(channel.sampler) + " does not exist");
+        Track track = read_sampler(animation.samplers[size_t(channel.sampler)], channel.target_path, width,
+                                   where + " sampler " + std::to_string(channel.sampler));
+        clipDuration_ = std::max(clipDuration_, track.duration());
+        if (!tracks_.emplace(std::pair(channel.target_node, channel.target_path), std::move(track)).second)
+            fail(where + ": another channel already animates the " + channel.target_path + " of " + node);
+    }
+
+    // Floats per key of a channel on `path` of `node`: 3 (translation, scale), 4 (rotation) or
+    // the number of morph targets of the node's mesh (weights).
+    int channel_width(const std::string& path, const tinygltf::Node& node, const std::string& where) const
+    {
+        if (path == "weights") {
+            const bool hasMesh = node.mesh >= 0 && size_t(node.mesh) < model_.meshes.size() &&
+                                 !model_.meshes[size_t(node.mesh)].primitives.empty();
+            const size_t count = hasMesh ? model_.meshes[size_t(node.mesh)].primitives[0].targets.size() : 0;
+            if (count == 0) fail(where + ": the node has no mesh with morph targets");
+            return int(count);
+        }
+        if (path != "translation" && path != "rotation" && path != "scale")
+            fail(where + ": target path " + quoted(path) +
+                 " is not supported (expected translation, rotation, scale "
+                 "or weights)");
+        if (node.matrix.size() == 16)
+            fail(where + ": the node gives a matrix; an animated node must give translation, rotation and scale");
+        return path == "rotation" ? 4 : 3;
+    }
+
+    Track read_sampler(const tinygltf::AnimationSampler& sampler, const std::string& path, int width,
+                       const std::string& where) const
+    {
+        Track track;
+        track.width = width;
+        track.quaternion = path == "rotation";
+        track.interpolation = interpolation_of(sampler.interpolation, where);
+        for (const glm::dvec4& t : read(sampler.input, "input", where)) track.times.push_back(float(t.x));
+        if (track.times.empty()) fail(where + " input: no keys");
+        for (size_t i = 1; i < track.times.size(); ++i)
+            if (!(track.times[i] > track.times[i - 1]))
+                fail(where + " input: key times are not strictly increasing (key " + std::to_string(i) + " at " +
+                     std::to_string(track.times[i]) + " s, key " + std::to_string(i - 1) + " at " +
+                     std::to_string(track.times[i - 1]) + " s)");
+        track.values = read_outputs(sampler.output, path, track, where);
+        return track;
+    }
+
+    Interpolation interpolation_of(const std::string& name, const std::string& where) const
+    {
+        if (name == "LINEAR") return Interpolation::Linear;
+        if (name == "STEP") return Interpolation::Step;
+        if (name == "CUBICSPLINE") return Interpolation::CubicSpline;
+        fail(where + ": interpolation " + quoted(name) + " is not supported (expected LINEAR, STEP or CUBICSPLINE)");
+    }
+
+    // The output accessor's values, flattened: `width` floats per key (three times that for
+    // CUBICSPLINE: in-tangent, value, out-tangent); rotation keys normalized.
+    std::vector<float> read_outputs(int index, const std::string& path, const Track& track,
+                                    const std::string& where) const
+    {
+        const auto elements = read(index, path + " output", where);
+        const size_t perKey = path == "weights" ? size_t(track.width) : 1;
+        const size_t triples = track.interpolation == Interpolation::CubicSpline ? 3 : 1;
+        if (elements.size() != track.times.size() * perKey * triples)
+            fail(where + " output: " + std::to_string(elements.size()) + " elements for " +
+                 std::to_string(track.times.size()) + " keys (expected " +
+                 std::to_string(track.times.size() * perKey * triples) + ")");
+        const int components = path == "weights" ? 1 : track.width;
+        std::vector<float> values;
+        for (size_t e = 0; e < elements.size(); ++e) {
+            glm::dvec4 v = elements[e];
+            if (path == "rotation" && triples == 1) v = unit_quaternion(v, where + " output: key " + std::to_string(e));
+            for (int c = 0; c < components; ++c) {
+                if (std::abs(v[c]) > kMaxCoordinate)
+                    fail(where + " output: element " + std::to_string(e) + " has " + std::to_string(v[c]) +
+                         ", beyond the limit of 1e6 in magnitude");
+                values.push_back(float(v[c]));
+            }
+        }
+        return values;
+    }
+
+    glm::dvec4 unit_quaternion(const glm::dvec4& q, const std::string& what) const
+    {
+        const double length = glm::length(q);
+        if (!(length > 1e-6)) fail(what + " is a zero quaternion, not a rotation");
+        return q / length;
+    }
+
+    // One node's rest transform and the tracks that animate it.
+    NodeTransform node_transform(int index) const
+    {
+        const tinygltf::Node& node = model_.nodes[size_t(index)];
+        NodeTransform out;
+        if (node.matrix.size() == 16) {
+            out.hasMatrix = true;
+            for (int i = 0; i < 16; ++i) glm::value_ptr(out.restMatrix)[i] = float(node.matrix[size_t(i)]);
+        }
+        if (node.translation.size() == 3)
+            out.translation = glm::vec3(node.translation[0], node.translation[1], node.translation[2]);
+        if (node.rotation.size() == 4)
+            out.rotation = glm::quat(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]),
+                                     float(node.rotation[2]));
+        if (node.scale.size() == 3) out.scale = glm::vec3(node.scale[0], node.scale[1], node.scale[2]);
+        auto track = [&](const char* path) {
+            const auto it = tracks_.find({index, path});
+            return it == tracks_.end() ? std::optional<Track>() : std::optional<Track>(it->second);
+        };
+        out.translationTrack = track("translation");
+        out.rotationTrack = track("rotation");
+        out.scaleTrack = track("scale");
+        return out;
+    }
+
+    // How the object drawn by the last node of `chain` moves; null for a file without animations
+    // when neither the mesh has morph targets nor the node weights.
+    std::shared_ptr<const ObjectAnimation> animation_for(const std::vector<int>& chain, const MeshData& mesh) const
+    {
+        const tinygltf::Node& node = model_.nodes[size_t(chain.back())];
+        if (!animated_ && mesh.targets.empty() && node.weights.empty()) return nullptr;
+        auto animation = std::make_shared<ObjectAnimation>();
+        for (int index : chain) animation->nodes.push_back(node_transform(index));
+        animation->gltfClipDuration = clipDuration_;
+        if (const auto it = tracks_.find({chain.back(), "weights"}); it != tracks_.end()) {
+            animation->gltfWeightsTrack = it->second;
+        } else if (!node.weights.empty()) {
+            // The node's own weights replace the mesh's: one key that holds for ever.
+            Track weights;
+            weights.width = int(mesh.targets.size());
+            weights.interpolation = Interpolation::Step;
+            weights.times = {0.0f};
+            weights.values =
+                default_weights(node.weights, mesh.targets.size(), "node " + std::to_string(chain.back()) + " weights");
+            animation->gltfWeightsTrack = std::move(weights);
+        }
+        return animation;
     }
 
     // Reads the accessor of `semantic` (POSITION, ..., "indices") as up to four doubles per element
@@ -395,12 +578,24 @@ private:
     std::vector<glm::dvec4> read(int index, const std::string& semantic, const std::string& where) const
     {
         const std::string what = where + " " + semantic;
+        const tinygltf::Accessor& acc = accessor_at(index, what);
+        const std::string accessor = what + ": accessor " + std::to_string(index);
+        if (acc.sparse.isSparse) fail(accessor + " is sparse; sparse accessors are supported for morph targets only");
+        check_format(acc, semantic, accessor);
+        return read_dense(acc, accessor, what);
+    }
+
+    const tinygltf::Accessor& accessor_at(int index, const std::string& what) const
+    {
         if (index < 0 || size_t(index) >= model_.accessors.size())
             fail(what + ": accessor " + std::to_string(index) + " does not exist");
-        const tinygltf::Accessor& acc = model_.accessors[size_t(index)];
-        const std::string accessor = what + ": accessor " + std::to_string(index);
-        if (acc.sparse.isSparse) fail(accessor + " is sparse; sparse accessors are not supported");
-        check_format(acc, semantic, accessor);
+        return model_.accessors[size_t(index)];
+    }
+
+    // The elements of an accessor of a checked format, as read() returns them (sparse ignored).
+    std::vector<glm::dvec4> read_dense(const tinygltf::Accessor& acc, const std::string& accessor,
+                                       const std::string& what) const
+    {
         if (acc.count == 0) return {};
         const size_t start = checked_start(acc, accessor);
         const tinygltf::BufferView& view = model_.bufferViews[size_t(acc.bufferView)];
@@ -431,8 +626,129 @@ private:
         if (std::find(allowed.begin(), allowed.end(), acc.componentType) == allowed.end())
             fail(accessor + ": componentType " + std::to_string(acc.componentType) + " is not allowed for " + semantic +
                  " (expected " + rule.expected + ")");
-        if (semantic == "TEXCOORD_0" && acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !acc.normalized)
-            fail(accessor + ": integer TEXCOORD_0 must be normalized");
+        const bool normalizedOnly =
+            semantic == "TEXCOORD_0" || semantic == "rotation output" || semantic == "weights output";
+        if (normalizedOnly && acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !acc.normalized)
+            fail(accessor + ": integer " + semantic + " must be normalized");
+    }
+
+    // A morph target's POSITION or NORMAL offsets: a float VEC3 accessor of one element per
+    // vertex, which may be sparse (tinygltf reads the sparse fields but does not apply them; that
+    // is done here), on a bufferView or, without one, on zeros. Empty when the target has none.
+    std::vector<glm::vec3> read_target(const std::map<std::string, int>& target, const std::string& semantic,
+                                       size_t vertices, const std::string& where)
+    {
+        const auto it = target.find(semantic);
+        if (it == target.end()) return {};
+        const std::string what = where + " " + semantic;
+        const tinygltf::Accessor& acc = accessor_at(it->second, what);
+        const std::string accessor = what + ": accessor " + std::to_string(it->second);
+        check_format(acc, semantic, accessor);
+        if (acc.count != vertices)
+            fail(accessor + " has " + std::to_string(acc.count) + " elements, but the primitive has " +
+                 std::to_string(vertices) + " vertices");
+        if (acc.bufferView < 0 && !acc.sparse.isSparse)
+            fail(accessor + " has no bufferView and is not sparse (all-zero accessors are not supported)");
+        if (acc.bufferView < 0 && (unbackedOffsets_ += acc.count) > kMaxUnbackedOffsets)
+            fail(accessor + ": sparse accessors without a bufferView add up to more than " +
+                 std::to_string(kMaxUnbackedOffsets) + " morph-target offsets, more than the file holds data for");
+        std::vector<glm::dvec4> values =
+            acc.bufferView < 0 ? std::vector<glm::dvec4>(acc.count, glm::dvec4(0.0)) : read_dense(acc, accessor, what);
+        if (acc.sparse.isSparse) apply_sparse(acc, values, accessor, what);
+        if (semantic == "POSITION") check_coordinates(values, what);
+        std::vector<glm::vec3> out;
+        out.reserve(values.size());
+        for (const glm::dvec4& v : values) out.emplace_back(v);
+        return out;
+    }
+
+    // Writes a sparse accessor's values over `out` at its indices (glTF 2.0, 3.6.2.3): the indices
+    // an unsigned integer accessor, strictly increasing and below the accessor's count, the values
+    // one element of the accessor's type each.
+    void apply_sparse(const tinygltf::Accessor& acc, std::vector<glm::dvec4>& out, const std::string& accessor,
+                      const std::string& what) const
+    {
+        const auto& sparse = acc.sparse;
+        if (sparse.count < 1 || size_t(sparse.count) > acc.count)
+            fail(accessor + ": sparse count " + std::to_string(sparse.count) + " is not in [1, " +
+                 std::to_string(acc.count) + "]");
+        if (sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0)
+            fail(accessor + ": sparse indices or values have a negative byteOffset");
+        tinygltf::Accessor indices;
+        indices.bufferView = sparse.indices.bufferView;
+        indices.byteOffset = size_t(sparse.indices.byteOffset);
+        indices.componentType = sparse.indices.componentType;
+        indices.type = TINYGLTF_TYPE_SCALAR;
+        indices.count = size_t(sparse.count);
+        tinygltf::Accessor values = acc;
+        values.bufferView = sparse.values.bufferView;
+        values.byteOffset = size_t(sparse.values.byteOffset);
+        values.count = size_t(sparse.count);
+        check_format(indices, "indices", accessor + " sparse indices");
+        const auto at = read_dense(indices, accessor + " sparse indices", what + " sparse indices");
+        const auto replacements = read_dense(values, accessor + " sparse values", what + " sparse values");
+        for (size_t i = 0; i < at.size(); ++i) {
+            if (at[i].x >= double(acc.count) || (i > 0 && at[i].x <= at[i - 1].x))
+                fail(accessor + ": sparse index " + std::to_string(uint64_t(at[i].x)) + " at element " +
+                     std::to_string(i) + " is out of range or not above the one before it (count " +
+                     std::to_string(acc.count) + ")");
+            out[size_t(at[i].x)] = replacements[i];
+        }
+    }
+
+    // The morph targets of primitive `p`, with the mesh's default weights (mesh.weights, else 0)
+    // and names (extras.targetNames, else "target<k>").
+    void read_targets(const tinygltf::Mesh& gltfMesh, size_t p, MeshData& mesh, const std::string& meshWhere)
+    {
+        const auto& targets = gltfMesh.primitives[p].targets;
+        const size_t count = gltfMesh.primitives[0].targets.size();
+        if (targets.size() != count)
+            fail(meshWhere + " primitive " + std::to_string(p) + " has " + std::to_string(targets.size()) +
+                 " morph targets, primitive 0 has " + std::to_string(count) + " (they must all have the same)");
+        const std::vector<std::string> names = target_names(gltfMesh, meshWhere);
+        for (size_t k = 0; k < count; ++k) {
+            const std::string where = meshWhere + " primitive " + std::to_string(p) + " target " + std::to_string(k);
+            const size_t n = mesh.vertices.size();
+            MorphTarget target{names[k], read_target(targets[k], "POSITION", n, where),
+                               read_target(targets[k], "NORMAL", n, where)};
+            if (target.positions.empty()) target.positions.assign(n, glm::vec3(0.0f));
+            mesh.targets.push_back(std::move(target));
+        }
+        mesh.defaultWeights = default_weights(gltfMesh.weights, count, meshWhere + " weights");
+    }
+
+    std::vector<std::string> target_names(const tinygltf::Mesh& gltfMesh, const std::string& meshWhere) const
+    {
+        const size_t count = gltfMesh.primitives[0].targets.size();
+        std::vector<std::string> names;
+        for (size_t k = 0; k < count; ++k) names.push_back("target" + std::to_string(k));
+        if (!gltfMesh.extras.IsObject() || !gltfMesh.extras.Has("targetNames")) return names;
+        const tinygltf::Value& given = gltfMesh.extras.Get("targetNames");
+        if (!given.IsArray() || given.ArrayLen() != count)
+            fail(meshWhere + " extras.targetNames: expected an array of " + std::to_string(count) +
+                 " names (one per morph target)");
+        for (size_t k = 0; k < count; ++k) {
+            if (!given.Get(int(k)).IsString())
+                fail(meshWhere + " extras.targetNames[" + std::to_string(k) + "] is not a string");
+            names[k] = given.Get(int(k)).Get<std::string>();
+        }
+        return names;
+    }
+
+    // `given` (mesh.weights or node.weights) as one float per target; zeros when it is empty.
+    std::vector<float> default_weights(const std::vector<double>& given, size_t count, const std::string& what) const
+    {
+        if (given.empty()) return std::vector<float>(count, 0.0f);
+        if (given.size() != count)
+            fail(what + ": " + std::to_string(given.size()) + " values for " + std::to_string(count) +
+                 " morph targets");
+        std::vector<float> out;
+        for (double w : given) {
+            if (!std::isfinite(w) || std::abs(w) > kMaxCoordinate)
+                fail(what + ": " + std::to_string(w) + " is not a finite weight of magnitude at most 1e6");
+            out.push_back(float(w));
+        }
+        return out;
     }
 
     // The byte offset of the accessor's first element in its buffer, once every element is known
@@ -599,7 +915,11 @@ private:
     std::vector<Object> objects_;
     std::map<std::pair<int, int>, std::shared_ptr<MeshData>> meshes_;
     std::map<std::pair<int, bool>, std::shared_ptr<ImageData>> images_;
-    int skipped_ = 0;  // empty primitives left out
+    int skipped_ = 0;             // empty primitives left out
+    size_t unbackedOffsets_ = 0;  // morph-target offsets read from sparse accessors without a bufferView
+    bool animated_ = false;       // the file has an animation
+    std::map<std::pair<int, std::string>, Track> tracks_;  // the first animation's, by node and path
+    double clipDuration_ = 0.0;
 };
 
 }  // namespace

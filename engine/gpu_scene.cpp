@@ -103,7 +103,7 @@ ImageData solid(const std::string& name, glm::vec4 value)
 
 }  // namespace
 
-GpuScene::GpuScene(Context& context, const Scene& scene) : context_(context), scene_(scene)
+GpuScene::GpuScene(Context& context, const Scene& scene) : context_(context), scene_(scene), deformer_(context)
 {
     for (int kind = 0; kind <= static_cast<int>(SamplerKind::ShadowCompare); ++kind)
         samplers_.push_back(create_sampler(context, static_cast<SamplerKind>(kind)));
@@ -116,53 +116,118 @@ GpuScene::GpuScene(Context& context, const Scene& scene) : context_(context), sc
     create_dummy_depth();
 
     const VkDeviceSize alignment = context.properties().limits.minUniformBufferOffsetAlignment;
-    const VkDeviceSize stride = (sizeof(ObjectUniforms) + alignment - 1) / alignment * alignment;
-    objectBuffer_ = Buffer(context, std::max<VkDeviceSize>(1, scene.objects.size()) * stride,
+    objectStride_ = (sizeof(ObjectUniforms) + alignment - 1) / alignment * alignment;
+    objectBuffer_ = Buffer(context, std::max<VkDeviceSize>(1, scene.objects.size()) * objectStride_,
                            VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
     frameBuffer_ = Buffer(context, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
 
-    glm::vec3 lo(1e30f), hi(-1e30f);
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& object = scene.objects[i];
         auto found = meshOf_.find(object.mesh.get());
-        if (found == meshOf_.end()) {
-            auto mesh = std::make_unique<GpuMesh>();
-            const MeshData& data = *object.mesh;
-            if (data.vertices.empty() || data.indices.empty())  // loaders leave empty primitives out
-                throw std::logic_error("GpuScene: object '" + object.name + "' has an empty mesh");
-            mesh->vertices =
-                Buffer(context, data.vertices.size() * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, true);
-            mesh->vertices.write(data.vertices.data(), data.vertices.size() * sizeof(Vertex));
-            mesh->indices =
-                Buffer(context, data.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, true);
-            mesh->indices.write(data.indices.data(), data.indices.size() * sizeof(uint32_t));
-            mesh->indexCount = static_cast<uint32_t>(data.indices.size());
-            found = meshOf_.emplace(object.mesh.get(), mesh.get()).first;
-            meshes_.push_back(std::move(mesh));
-        }
-        ObjectUniforms u{};
-        u.model = object.transform;
-        u.normalMatrix = glm::mat4(glm::inverseTranspose(glm::mat3(object.transform)));
-        u.baseColor = object.material.baseColor;
-        u.roughness = object.material.roughness;
-        u.specularF0 = object.material.specular;
-        u.displacementCount = uint32_t(object.material.displacementTextures.size());
-        u.hasNormalMap = object.material.normalTexture ? 1u : 0u;
-        const uint32_t offset = static_cast<uint32_t>(i * stride);
-        objectBuffer_.write(&u, sizeof u, offset);
+        if (found == meshOf_.end()) found = meshOf_.emplace(object.mesh.get(), upload_mesh(*object.mesh)).first;
+        write_object_uniforms(i, object.transform);
 
         GpuObject gpu;
         gpu.object = &object;
         gpu.mesh = found->second;
-        gpu.uniformOffset = offset;
-        gpu.materialSet = create_material_set(object, offset, sampler(SamplerKind::TrilinearAnisoRepeat));
-        gpu.isotropicMaterialSet = create_material_set(object, offset, sampler(SamplerKind::LinearRepeat));
-        gpu.bounds = world_bounding_sphere(object);
+        gpu.uniformOffset = static_cast<uint32_t>(i * objectStride_);
+        gpu.materialSet = create_material_set(object, gpu.uniformOffset, sampler(SamplerKind::TrilinearAnisoRepeat));
+        gpu.isotropicMaterialSet = create_material_set(object, gpu.uniformOffset, sampler(SamplerKind::LinearRepeat));
+        if (gpu.mesh->targetCount > 0) add_deformation(gpu);
         objects_.push_back(gpu);
+    }
+    set_time(0.0);
+}
+
+GpuMesh* GpuScene::upload_mesh(const MeshData& data)
+{
+    if (data.vertices.empty() || data.indices.empty())  // loaders leave empty primitives out
+        throw std::logic_error("GpuScene: mesh '" + data.name + "' is empty");
+    auto mesh = std::make_unique<GpuMesh>();
+    constexpr VkBufferUsageFlags vertexUsage = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    mesh->vertices = Buffer(context_, data.vertices.size() * sizeof(Vertex), vertexUsage, true);
+    mesh->vertices.write(data.vertices.data(), data.vertices.size() * sizeof(Vertex));
+    mesh->indices = Buffer(context_, data.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, true);
+    mesh->indices.write(data.indices.data(), data.indices.size() * sizeof(uint32_t));
+    mesh->indexCount = static_cast<uint32_t>(data.indices.size());
+    mesh->vertexCount = static_cast<uint32_t>(data.vertices.size());
+    if (!data.targets.empty()) {
+        std::vector<glm::vec4> offsets;
+        offsets.reserve(data.targets.size() * data.vertices.size() * 3);
+        for (const MorphTarget& target : data.targets)
+            for (size_t v = 0; v < data.vertices.size(); ++v) {
+                offsets.emplace_back(target.positions[v], 0.0f);
+                offsets.emplace_back(target.normals.empty() ? glm::vec3(0.0f) : target.normals[v], 0.0f);
+                offsets.emplace_back(target.tangents.empty() ? glm::vec3(0.0f) : target.tangents[v], 0.0f);
+            }
+        mesh->targets = Buffer(context_, offsets.size() * sizeof(glm::vec4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+        mesh->targets.write(offsets.data(), offsets.size() * sizeof(glm::vec4));
+        mesh->targetCount = static_cast<uint32_t>(data.targets.size());
+    }
+    meshes_.push_back(std::move(mesh));
+    return meshes_.back().get();
+}
+
+void GpuScene::add_deformation(GpuObject& gpu)
+{
+    deformation_.push_back(std::make_unique<Buffer>(context_, gpu.mesh->targetCount * sizeof(float),
+                                                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true));
+    gpu.weights = deformation_.back().get();
+    deformation_.push_back(std::make_unique<Buffer>(
+        context_, gpu.mesh->vertices.size(),
+        VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+        false));
+    gpu.deformed = deformation_.back().get();
+}
+
+void GpuScene::write_object_uniforms(size_t index, const glm::mat4& transform)
+{
+    const Material& material = scene_.objects[index].material;
+    ObjectUniforms u{};
+    u.model = transform;
+    u.normalMatrix = glm::mat4(glm::inverseTranspose(glm::mat3(transform)));
+    u.baseColor = material.baseColor;
+    u.roughness = material.roughness;
+    u.specularF0 = material.specular;
+    u.displacementCount = uint32_t(material.displacementTextures.size());
+    u.hasNormalMap = material.normalTexture ? 1u : 0u;
+    objectBuffer_.write(&u, sizeof u, index * objectStride_);
+}
+
+void GpuScene::set_time(double t)
+{
+    time_ = t;
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (size_t i = 0; i < objects_.size(); ++i) {
+        GpuObject& gpu = objects_[i];
+        const ObjectPose pose = pose_at(*gpu.object, t);
+        if (gpu.object->animation) write_object_uniforms(i, pose.transform);
+        gpu.transform = pose.transform;
+        if (gpu.weights) {
+            std::vector<float> weights(gpu.mesh->targetCount, 0.0f);
+            std::copy_n(pose.weights.begin(), std::min(pose.weights.size(), weights.size()), weights.begin());
+            gpu.weights->write(weights.data(), weights.size() * sizeof(float));
+        }
+        gpu.bounds = posed_bounding_sphere(*gpu.object, pose);
         lo = glm::min(lo, gpu.bounds.center - glm::vec3(gpu.bounds.radius));
         hi = glm::max(hi, gpu.bounds.center + glm::vec3(gpu.bounds.radius));
     }
     if (!objects_.empty()) bounds_ = Sphere{(lo + hi) * 0.5f, glm::length(hi - lo) * 0.5f};
+}
+
+std::vector<BufferRef> GpuScene::declare_deformation(FrameGraph& graph) const
+{
+    std::vector<BufferRef> deformed;
+    for (const GpuObject& gpu : objects_) {
+        if (!gpu.deformed) continue;
+        const std::string name = "morph/" + gpu.object->name;
+        const BufferRef output = graph.import_buffer(name, gpu.deformed->get());
+        deformer_.declare(
+            graph, name,
+            DeformJob{gpu.mesh, gpu.weights->get(), VK_NULL_HANDLE, gpu.mesh->vertexCount, output, kMorphGroup});
+        deformed.push_back(output);
+    }
+    return deformed;
 }
 
 void GpuScene::create_layouts()
@@ -326,7 +391,7 @@ void GpuScene::draw(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayo
                     TextureFootprint footprint) const
 {
     const VkDeviceSize offset = 0;
-    const VkBuffer vertices = object.mesh->vertices.get();
+    const VkBuffer vertices = object.vertex_buffer();
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
     vkCmdBindIndexBuffer(cmd, object.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
     bind_material(cmd, object, layout, footprint);

@@ -12,6 +12,7 @@
 #include "glsl/common/frame_shared.h"
 #include "context.h"
 #include "frame_graph.h"
+#include "morph_deformer.h"
 #include "pipeline.h"
 #include "resources.h"
 #include "scene.h"
@@ -19,9 +20,14 @@
 namespace medusa {
 
 struct GpuMesh {
-    Buffer vertices;
+    Buffer vertices;  // the rest vertices (also a storage buffer: the morph pass reads them)
     Buffer indices;
     uint32_t indexCount = 0;
+    uint32_t vertexCount = 0;
+    // Morph targets: offsets of target k, vertex v at [k * vertexCount + v], each a vec4 position,
+    // normal and tangent (glsl/common/deform_shared.h). Empty when the mesh has none.
+    Buffer targets;
+    uint32_t targetCount = 0;
 };
 
 // How a pass's pixels map onto an object's textures. Screen: anything (perspective, grazing
@@ -41,7 +47,13 @@ struct GpuObject {
     {
         return footprint == TextureFootprint::Isotropic ? isotropicMaterialSet : materialSet;
     }
-    Sphere bounds;
+    glm::mat4 transform{1.0f};  // at the scene's time (GpuScene::set_time)
+    Sphere bounds;              // at the scene's time
+    // Objects whose mesh has morph targets: this frame's weights (host-written) and the vertices
+    // the morph pass writes from them, which every pass draws instead of the mesh's.
+    Buffer* weights = nullptr;
+    const Buffer* deformed = nullptr;
+    VkBuffer vertex_buffer() const { return deformed ? deformed->get() : mesh->vertices.get(); }
 };
 
 using FrameUniforms = glsl::FrameUniforms;
@@ -60,6 +72,16 @@ public:
     const std::vector<GpuObject>& objects() const { return objects_; }
     std::vector<const GpuObject*> objects_of(const std::string& materialType) const;
     Sphere bounds() const { return bounds_; }
+
+    // Poses every object at sequence time t (engine/animation.h): its uniforms (transform), bounds
+    // and morph weights. Call before the frame that shows time t is recorded, after the previous
+    // frame's GPU work has finished (the uniforms are shared).
+    void set_time(double t);
+    double time() const { return time_; }
+    // Declares the morph pass of every object with targets ("morph/<object>") and returns the
+    // deformed vertex buffers, which every pass that draws meshes declares as vertex input.
+    std::vector<BufferRef> declare_deformation(FrameGraph& graph) const;
+    const MorphDeformer& deformer() const { return deformer_; }
 
     VkDescriptorSetLayout frame_layout() const { return frameLayout_; }
     VkDescriptorSetLayout material_layout() const { return materialLayout_; }
@@ -89,6 +111,9 @@ private:
     void create_dummy_depth();
     VkDescriptorSet create_material_set(const Object& object, uint32_t uniformOffset, VkSampler filtered);
     const Image& texture_for(const ImageData* data, VkFormat format, const Image& fallback);
+    GpuMesh* upload_mesh(const MeshData& data);
+    void add_deformation(GpuObject& gpu);
+    void write_object_uniforms(size_t index, const glm::mat4& transform);
 
     Context& context_;
     const Scene& scene_;
@@ -106,7 +131,11 @@ private:
     Buffer objectBuffer_;
     Buffer frameBuffer_;
     std::vector<GpuObject> objects_;
+    std::vector<std::unique_ptr<Buffer>> deformation_;  // weights and deformed vertices of objects with targets
+    VkDeviceSize objectStride_ = 0;
     Sphere bounds_;
+    double time_ = 0.0;
+    MorphDeformer deformer_;
 };
 
 }  // namespace medusa

@@ -45,6 +45,24 @@ Access access_for(Use use, bool loaded)
     return {};
 }
 
+Access access_for(BufferUsage usage)
+{
+    switch (usage) {
+    case BufferUsage::VertexInput:
+        return {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT,
+                VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT, false};
+    case BufferUsage::StorageRead:
+        return {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT,
+                false};
+    case BufferUsage::StorageWrite:
+        return {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                true};
+    case BufferUsage::TransferSrc:
+        return {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, false};
+    }
+    return {};
+}
+
 bool is_write(Use use)
 {
     return access_for(use).write;
@@ -83,7 +101,6 @@ std::optional<Barrier> transition(ImageState& state, const Access& next, bool di
         // a layout change need the last write made available first.
         b.srcStages = state.writeStages | state.readStages;
         b.srcAccess = state.writeAccess;
-        if (!touched && !layoutChange) return std::nullopt;
         if (next.write) {
             // Not even the writer's own stage sees the write: a later dispatch or draw reading it
             // needs a barrier of its own (separate commands are not ordered).
@@ -101,6 +118,9 @@ std::optional<Barrier> transition(ImageState& state, const Access& next, bool di
             state.visibleAccess = next.access;
         }
         state.layout = next.layout;
+        // The first access of memory nothing touched yet needs no barrier (the state is recorded
+        // all the same, so that the next access gets its barrier).
+        if (!touched && !layoutChange) return std::nullopt;
         return b;
     }
 

@@ -28,6 +28,14 @@ enum class Use {
 
 enum class LoadOp { Clear, Load, DontCare };
 
+// How a pass uses a buffer the graph tracks (vertex data written on the GPU, e.g. morphed meshes).
+enum class BufferUsage {
+    VertexInput,   // read as vertex attributes
+    StorageRead,   // read by a compute shader
+    StorageWrite,  // written by a compute shader
+    TransferSrc,   // copied from (readbacks)
+};
+
 struct Access {
     VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
     VkPipelineStageFlags2 stages = VK_PIPELINE_STAGE_2_NONE;
@@ -38,6 +46,8 @@ struct Access {
 // `loaded` says whether an attachment's previous contents are read (LoadOp::Load).
 Access access_for(Use use, bool loaded = false);
 bool is_write(Use use);
+// The same for a buffer: layout is always UNDEFINED, so transition() never changes one.
+Access access_for(BufferUsage usage);
 const char* use_name(Use use);
 
 // What the scheduler knows about one physical image between passes.

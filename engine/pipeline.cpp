@@ -222,6 +222,11 @@ VkDescriptorSetLayoutBinding storage_image_binding(uint32_t binding, VkShaderSta
     return {binding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, stages, nullptr};
 }
 
+VkDescriptorSetLayoutBinding storage_buffer_binding(uint32_t binding, VkShaderStageFlags stages)
+{
+    return {binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr};
+}
+
 DescriptorWriter& DescriptorWriter::image(uint32_t binding, VkImageView view, VkSampler sampler, VkImageLayout layout)
 {
     images_.push_back({sampler, view, layout});
@@ -246,6 +251,14 @@ DescriptorWriter& DescriptorWriter::buffer(uint32_t binding, VkBuffer buffer, Vk
     return *this;
 }
 
+DescriptorWriter& DescriptorWriter::storage_buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset,
+                                                   VkDeviceSize range)
+{
+    buffers_.push_back({buffer, offset, range});
+    pending_.push_back({binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, buffers_.size() - 1});
+    return *this;
+}
+
 void DescriptorWriter::update(VkDevice device)
 {
     std::vector<VkWriteDescriptorSet> writes;
@@ -255,7 +268,8 @@ void DescriptorWriter::update(VkDevice device)
         w.dstBinding = p.binding;
         w.descriptorCount = 1;
         w.descriptorType = p.type;
-        if (p.type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER || p.type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC)
+        if (p.type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER || p.type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC ||
+            p.type == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER)
             w.pBufferInfo = &buffers_[p.index];
         else
             w.pImageInfo = &images_[p.index];

@@ -63,6 +63,8 @@ VkDescriptorSetLayoutBinding sampler_binding(uint32_t binding,
 VkDescriptorSetLayoutBinding uniform_binding(uint32_t binding, VkShaderStageFlags stages, bool dynamic = false);
 VkDescriptorSetLayoutBinding storage_image_binding(uint32_t binding,
                                                    VkShaderStageFlags stages = VK_SHADER_STAGE_COMPUTE_BIT);
+VkDescriptorSetLayoutBinding storage_buffer_binding(uint32_t binding,
+                                                    VkShaderStageFlags stages = VK_SHADER_STAGE_COMPUTE_BIT);
 
 // Collects descriptor writes for one set and applies them in one vkUpdateDescriptorSets.
 class DescriptorWriter {
@@ -74,6 +76,8 @@ public:
     DescriptorWriter& storage_image(uint32_t binding, VkImageView view);
     DescriptorWriter& buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize range,
                              bool dynamic = false);
+    DescriptorWriter& storage_buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset = 0,
+                                     VkDeviceSize range = VK_WHOLE_SIZE);
     void update(VkDevice device);
 
 private:

@@ -94,25 +94,73 @@ glm::vec3 unit_or_zero(glm::vec3 v)
     return len > 0.0f && std::isfinite(len) ? v / len : glm::vec3(0.0f);
 }
 
-// Drops vertices no triangle uses (the extra copies at collapsed poles and tips).
+template <typename T>
+std::vector<T> gathered(const std::vector<T>& values, const std::vector<uint32_t>& from)
+{
+    if (values.empty()) return {};
+    std::vector<T> out;
+    out.reserve(from.size());
+    for (uint32_t i : from) out.push_back(values[i]);
+    return out;
+}
+
+// Drops vertices no triangle uses (the extra copies at collapsed poles and tips), and their
+// morph-target offsets with them.
 void remove_unused_vertices(MeshData& mesh)
 {
     std::vector<uint32_t> remap(mesh.vertices.size(), UINT32_MAX);
-    std::vector<Vertex> kept;
+    std::vector<uint32_t> kept;  // old index of each kept vertex, in the new order
     for (uint32_t& i : mesh.indices) {
         if (remap[i] == UINT32_MAX) {
             remap[i] = uint32_t(kept.size());
-            kept.push_back(mesh.vertices[i]);
+            kept.push_back(i);
         }
         i = remap[i];
     }
-    mesh.vertices = std::move(kept);
+    mesh.vertices = gathered(mesh.vertices, kept);
+    for (MorphTarget& target : mesh.targets) {
+        target.positions = gathered(target.positions, kept);
+        target.normals = gathered(target.normals, kept);
+    }
+}
+
+// The offsets that take `rest`'s vertices to `shape`'s: both built by the same add_patch calls,
+// so that vertex i of one is vertex i of the other.
+MorphTarget morph_target(const char* name, const MeshData& rest, const MeshData& shape)
+{
+    MorphTarget target{name, {}, {}};
+    for (size_t i = 0; i < rest.vertices.size(); ++i) {
+        target.positions.push_back(shape.vertices[i].position - rest.vertices[i].position);
+        target.normals.push_back(shape.vertices[i].normal - rest.vertices[i].normal);
+    }
+    return target;
+}
+
+// Each target's tangent offsets: the tangents of the mesh at the target's full weight, generated
+// like the rest mesh's, minus those. The snake's diffraction follows its tangent closely, so the
+// moving wave must turn the tangents with the body.
+void add_target_tangents(MeshData& mesh)
+{
+    for (MorphTarget& target : mesh.targets) {
+        MeshData shape;
+        shape.vertices = mesh.vertices;
+        shape.indices = mesh.indices;
+        for (size_t i = 0; i < shape.vertices.size(); ++i) {
+            shape.vertices[i].position += target.positions[i];
+            shape.vertices[i].normal = glm::normalize(shape.vertices[i].normal + target.normals[i]);
+        }
+        compute_tangents(shape);
+        target.tangents.resize(mesh.vertices.size());
+        for (size_t i = 0; i < shape.vertices.size(); ++i)
+            target.tangents[i] = glm::vec3(shape.vertices[i].tangent) - glm::vec3(mesh.vertices[i].tangent);
+    }
 }
 
 std::shared_ptr<MeshData> finish_mesh(std::shared_ptr<MeshData> mesh)
 {
     remove_unused_vertices(*mesh);
     compute_tangents(*mesh);
+    add_target_tangents(*mesh);
     return mesh;
 }
 
@@ -187,6 +235,71 @@ glm::dvec3 shoulders_surface(double u, double v)
     return {a * std::sin(phi), y, b * std::cos(phi) - 0.012};
 }
 
+// The bust's blend shapes. Each moves the head surface by an offset that is exactly zero outside
+// its region (smoothstep and bump weights, not Gaussians), so the crown and the back of the head
+// never move; the shoulders do not move either.
+
+// 1 at t = 0, falling smoothly to exactly 0 at |t| >= radius.
+double bump(double t, double radius)
+{
+    return 1.0 - smoothstep(0.0, radius, std::abs(t));
+}
+
+// jawOpen: the lower face turns down about a hinge in front of the ears, by up to kJawAngle; the
+// weight blends from the upper lip (0) to the lower lip (1), the line rising towards the hinge on
+// the sides of the face so that the cheeks stretch rather than tear.
+constexpr double kJawAngle = 0.12;  // radians: about 12 mm at the lower lip, 13 mm at the chin
+const glm::dvec3 kJawHinge(0.0, kHeadCenterY - 0.010, 0.018);
+
+double jaw_weight(const glm::dvec3& d)
+{
+    const double side = smoothstep(0.3, 0.9, std::abs(d.x));
+    const double line = -0.45 + 0.30 * side, width = 0.03 + 0.12 * side;
+    return smoothstep(line + width, line - width, d.y) * smoothstep(-0.35, 0.2, d.z);
+}
+
+glm::dvec3 jaw_open_surface(double u, double v)
+{
+    const glm::dvec3 p = head_surface(u, v);
+    const double w = jaw_weight(sphere_direction(u, v));
+    if (w == 0.0) return p;
+    const double a = kJawAngle * w;  // turning the front (+Z) down (-Y) about the X axis
+    const glm::dvec3 r = p - kJawHinge;
+    return kJawHinge + glm::dvec3(r.x, r.y * std::cos(a) - r.z * std::sin(a), r.z * std::cos(a) + r.y * std::sin(a));
+}
+
+// smile: the mouth corners go up, back and a little apart (about 4.5 mm), the cheeks above them
+// bulge outwards by up to 2.5 mm.
+glm::dvec3 smile_surface(double u, double v)
+{
+    const glm::dvec3 d = sphere_direction(u, v);
+    const double front = smoothstep(-0.1, 0.6, d.z), ax = std::abs(d.x);
+    const double corner = bump(ax - 0.28, 0.16) * bump(d.y + 0.45, 0.12) * front;
+    const double cheek = bump(ax - 0.42, 0.2) * bump(d.y + 0.28, 0.16) * front;
+    const glm::dvec3 offset = corner * glm::dvec3(std::copysign(0.0015, d.x), 0.0035, -0.0025) + cheek * 0.0025 * d;
+    return head_surface(u, v) + offset;
+}
+
+// browRaise: the skin of the brow slides up over the skull by about 5 mm (the brow ridge's bulge
+// with it), less towards the top of the forehead and the eyelids.
+glm::dvec3 brow_raise_surface(double u, double v)
+{
+    const glm::dvec3 d = sphere_direction(u, v);
+    const double w = smoothstep(-0.12, 0.1, d.y) * (1.0 - smoothstep(0.15, 0.75, d.y)) *
+                     (1.0 - smoothstep(0.45, 0.8, std::abs(d.x))) * smoothstep(0.2, 0.6, d.z);
+    return head_surface(u, v - 0.014 * w);  // v runs down from the crown
+}
+
+const Chart kHeadChart{{0.01, 0.01}, {0.98, 0.66}};
+const Chart kShouldersChart{{0.01, 0.70}, {0.98, 0.29}};
+
+// Two UV charts with a gap between them: the head above, neck and shoulders below.
+void add_bust_patches(MeshData& mesh, const Surface& head, int segments, int rings)
+{
+    add_patch(mesh, head, segments, rings, kHeadChart);
+    add_patch(mesh, shoulders_surface, segments, std::max(2, rings / 3), kShouldersChart);
+}
+
 std::shared_ptr<MeshData> make_bust(Params& p)
 {
     int segments = p.integer("segments", 128, 8, 2048);
@@ -194,9 +307,15 @@ std::shared_ptr<MeshData> make_bust(Params& p)
     p.finish();
     auto mesh = std::make_shared<MeshData>();
     mesh->name = "bust";
-    // Two UV charts with a gap between them: the head above, neck and shoulders below.
-    add_patch(*mesh, head_surface, segments, rings, {{0.01, 0.01}, {0.98, 0.66}});
-    add_patch(*mesh, shoulders_surface, segments, std::max(2, rings / 3), {{0.01, 0.70}, {0.98, 0.29}});
+    add_bust_patches(*mesh, head_surface, segments, rings);
+    const std::pair<const char*, Surface> shapes[] = {
+        {"jawOpen", jaw_open_surface}, {"smile", smile_surface}, {"browRaise", brow_raise_surface}};
+    for (const auto& [name, head] : shapes) {
+        MeshData shape;
+        add_bust_patches(shape, head, segments, rings);
+        mesh->targets.push_back(morph_target(name, *mesh, shape));
+    }
+    mesh->defaultWeights.assign(mesh->targets.size(), 0.0f);
     return finish_mesh(mesh);
 }
 
@@ -205,12 +324,14 @@ std::shared_ptr<MeshData> make_bust(Params& p)
 struct SnakePath {
     std::string shape;
     double length, radius, waves, amplitude, coilRadius, rise;
+    bool quarter = false;  // the wave a quarter period on: cos in place of sin
 
     // Centreline at parameter s in [0, 1] (not arclength), before scaling.
     glm::dvec3 raw(double s) const
     {
         double y = radius + rise * (1.0 - s) * (1.0 - s);  // the head (s = 0) raised, the tail on the floor
-        double wave = amplitude * std::sin(2.0 * kPi * waves * s);
+        const double phase = 2.0 * kPi * waves * s;
+        double wave = amplitude * (quarter ? std::cos(phase) : std::sin(phase));
         if (shape == "helix") {
             double r = coilRadius + wave;
             double angle = s * length / coilRadius;
@@ -246,6 +367,52 @@ private:
     std::vector<double> s_, len_;
 };
 
+// The body around `path`'s centreline. u maps to the path parameter through `table`, the rest
+// path's arclength, so that bodies with other waves built with the same table have corresponding
+// vertices; head shape and taper follow u alone.
+Surface snake_body(const SnakePath& path, const ArclengthTable& table)
+{
+    return [&path, &table](double u, double v) {
+        auto centre = [&](double s) { return path.raw(s); };
+        const double R = path.radius;
+        double s = table.param(u);
+        double ds = 1e-4;
+        glm::dvec3 t = glm::normalize(centre(std::min(s + ds, 1.0)) - centre(std::max(s - ds, 0.0)));
+        glm::dvec3 side = glm::normalize(glm::cross(t, glm::dvec3(0.0, 1.0, 0.0)));
+        glm::dvec3 up = glm::cross(side, t);
+        double x = u * table.total();  // distance from the head tip
+        double headShape = gauss(x - 2.5 * R, 1.3 * R);
+        double k = 1.0 + 0.22 * headShape;
+        double cap = 1.6 * R;
+        if (x < cap) k *= std::sqrt(std::max(0.0, 1.0 - (1.0 - x / cap) * (1.0 - x / cap)));
+        k *= std::pow(1.0 - smoothstep(0.45, 1.0, u), 0.8);      // tapered tail, a point at u = 1
+        double flat = 1.0 - 0.25 * gauss(x - 2.5 * R, 2.0 * R);  // flatter head
+        double alpha = 2.0 * kPi * v + kPi;                      // the seam runs along the belly
+        return centre(s) + R * k * (std::cos(alpha) * flat * up + std::sin(alpha) * side);
+    };
+}
+
+// The slither: `mesh` (the body with its wave at phase 0) becomes the body without a wave, and
+// targets 0 and 1 take it to the wave at phase 0 and a quarter period on. Weights cos(w t) and
+// -sin(w t) then give the wave sin(k s) cos(w t) - cos(k s) sin(w t) = sin(k s - w t), k = 2 pi
+// waves: with w > 0 its crests move towards larger s, from the head (s = 0) to the tail, as a
+// slithering snake's do. The blend is exact for the centreline; the body's cross-sections, which
+// turn with it, are blended linearly between the two shapes.
+void add_travelling_wave(MeshData& mesh, const SnakePath& path, const ArclengthTable& table, int segments, int sides,
+                         double slither)
+{
+    SnakePath straight = path, quarter = path;
+    straight.amplitude = 0.0;
+    quarter.quarter = true;
+    MeshData base, shifted;
+    add_patch(base, snake_body(straight, table), segments, sides, {});
+    add_patch(shifted, snake_body(quarter, table), segments, sides, {});
+    mesh.targets = {morph_target("wavePhase0", base, mesh), morph_target("waveQuarter", base, shifted)};
+    mesh.vertices = std::move(base.vertices);  // the indices stay the wavy body's
+    mesh.defaultWeights = {1.0f, 0.0f};
+    mesh.waveAngularSpeed = float(2.0 * kPi * path.waves / path.length * slither);
+}
+
 std::shared_ptr<MeshData> make_snake(Params& p)
 {
     SnakePath path;
@@ -256,33 +423,17 @@ std::shared_ptr<MeshData> make_snake(Params& p)
     path.amplitude = p.number("amplitude", path.shape == "helix" ? 0.02 : 0.08, 0.0, 100.0);
     path.coilRadius = p.number("coilRadius", 0.25, 1e-3, 100.0);
     path.rise = p.number("rise", 0.0, 0.0, 100.0);
+    double slither = p.number("slither", 0.0, 0.0, 100.0);  // metres per second
     int segments = p.integer("segments", 256, 4, 16384);
     int sides = p.integer("sides", 24, 3, 1024);
     p.finish();
 
-    auto centre = [&](double s) { return path.raw(s); };
-    ArclengthTable table(centre);
-    const double total = table.total(), R = path.radius;
-
-    Surface f = [&](double u, double v) {
-        double s = table.param(u);
-        double ds = 1e-4;
-        glm::dvec3 t = glm::normalize(centre(std::min(s + ds, 1.0)) - centre(std::max(s - ds, 0.0)));
-        glm::dvec3 side = glm::normalize(glm::cross(t, glm::dvec3(0.0, 1.0, 0.0)));
-        glm::dvec3 up = glm::cross(side, t);
-        double x = u * total;  // distance from the head tip
-        double headShape = gauss(x - 2.5 * R, 1.3 * R);
-        double k = 1.0 + 0.22 * headShape;
-        double cap = 1.6 * R;
-        if (x < cap) k *= std::sqrt(std::max(0.0, 1.0 - (1.0 - x / cap) * (1.0 - x / cap)));
-        k *= std::pow(1.0 - smoothstep(0.45, 1.0, u), 0.8);      // tapered tail, a point at u = 1
-        double flat = 1.0 - 0.25 * gauss(x - 2.5 * R, 2.0 * R);  // flatter head
-        double alpha = 2.0 * kPi * v + kPi;                      // the seam runs along the belly
-        return centre(s) + R * k * (std::cos(alpha) * flat * up + std::sin(alpha) * side);
-    };
+    ArclengthTable table([&](double s) { return path.raw(s); });
     auto mesh = std::make_shared<MeshData>();
     mesh->name = "snake";
-    add_patch(*mesh, f, segments, sides, {});
+    add_patch(*mesh, snake_body(path, table), segments, sides, {});
+    if (slither > 0.0 && path.amplitude > 0.0 && path.waves > 0.0)
+        add_travelling_wave(*mesh, path, table, segments, sides, slither);
     return finish_mesh(mesh);
 }
 

@@ -21,6 +21,7 @@ Renderer::~Renderer() = default;
 
 void Renderer::build_frame(FrameGraph& graph, const FrameRequest& request)
 {
+    scene_.set_time(request.time);
     scene_.write_frame(make_frame_uniforms(scene_, request.camera, request.width, request.height));
 
     ImageDesc shadowDesc;
@@ -46,6 +47,10 @@ void Renderer::build_frame(FrameGraph& graph, const FrameRequest& request)
     frame.depth = graph.create(multisampled ? "depth/msaa" : "depth", depthDesc);
     frame.output = request.output;
     frame.options = request.options;
+    frame.time = request.time;
+    const size_t firstMorph = graph.passes().size();
+    frame.geometry = scene_.declare_deformation(graph);
+    label_passes(graph, firstMorph, frame_info());
 
     declare(graph, frame, false);
     if (multisampled) {

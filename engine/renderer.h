@@ -22,6 +22,7 @@ struct FrameRequest {
     ImageRef output;        // the display image, in the renderer's output format
     OptionValues options;   // every technique's options
     std::string showImage;  // the demo's viewer: show this graph image instead of the frame ("" = none)
+    double time = 0.0;      // sequence time: where every animated object is (GpuScene::set_time)
 };
 
 struct TechniqueReport {

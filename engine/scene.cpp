@@ -36,6 +36,10 @@ constexpr double kMaxRadiance = 1e6;  // colours and intensities
 const Range kCoordinates{-kMaxCoordinate, kMaxCoordinate};
 const Range kColors{0.0, kMaxRadiance};
 const Range kIntensities{0.0, kMaxRadiance};
+const Range kDegrees{-kMaxDegrees, kMaxDegrees};
+constexpr double kMaxSequenceSeconds = 1e5;  // the sequence's length and every key time
+const Range kKeyTimes{0.0, kMaxSequenceSeconds};
+const Range kMorphWeights{-10.0, 10.0};
 
 std::string join(const std::string& path, const std::string& key)
 {
@@ -55,6 +59,14 @@ std::string in_quotes(const std::string& text)
     return out;
 }
 
+// Seconds as a message shows them: 4, 2.5, 120000.
+std::string seconds(double value)
+{
+    std::ostringstream out;
+    out << value;
+    return out.str();
+}
+
 std::string list(const std::vector<std::string>& items)
 {
     std::string out;
@@ -71,6 +83,11 @@ std::shared_ptr<MeshData> mirrored(const MeshData& mesh)
     for (size_t i = 0; i + 2 < out->indices.size(); i += 3) std::swap(out->indices[i + 1], out->indices[i + 2]);
     for (Vertex& v : out->vertices) v.tangent.w = -v.tangent.w;
     return out;
+}
+
+std::vector<float> as_floats(const glm::vec3& v)
+{
+    return {v.x, v.y, v.z};
 }
 
 bool mirrors(const glm::mat4& transform)
@@ -129,7 +146,7 @@ public:
         Scene scene;
         scene.file = file_;
         const json root = parse_json(text);
-        keys(root, "", {"shots", "lights", "environment", "objects", "exposure"});
+        keys(root, "", {"shots", "sequence", "lights", "environment", "objects", "exposure"});
         const json& shots = array(root, "shots", "", true);
         if (shots.empty()) fail("shots", "needs at least one shot");
         std::set<std::string> names;
@@ -138,6 +155,7 @@ public:
             if (!names.insert(scene.shots.back().name).second)
                 fail(at("shots", i) + ".name", "duplicate shot name " + in_quotes(scene.shots.back().name));
         }
+        if (root.contains("sequence")) scene.sequence = sequence(root["sequence"], "sequence", scene.shots);
         const json& lights = array(root, "lights", "", false);
         for (size_t i = 0; i < lights.size(); ++i) scene.lights.push_back(light(lights[i], at("lights", i)));
         if (root.contains("environment")) scene.environment = environment(root["environment"], "environment");
@@ -231,11 +249,15 @@ private:
                   Range range) const
     {
         const json* v = find(j, key, path, !fallback);
-        if (!v) return *fallback;
-        if (!v->is_number()) fail(join(path, key), std::string("expected a number, got ") + v->type_name());
-        if (!range.contains(v->get<double>()))
-            fail(join(path, key), "expected a number in " + range.describe() + ", got " + abbreviated(*v));
-        return v->get<double>();
+        return v ? number_value(*v, join(path, key), range) : *fallback;
+    }
+
+    double number_value(const json& v, const std::string& path, Range range) const
+    {
+        if (!v.is_number()) fail(path, std::string("expected a number, got ") + v.type_name());
+        if (!range.contains(v.get<double>()))
+            fail(path, "expected a number in " + range.describe() + ", got " + abbreviated(v));
+        return v.get<double>();
     }
 
     // An array of 3 finite numbers, each in `range`.
@@ -243,11 +265,15 @@ private:
                    Range range) const
     {
         const json* v = find(j, key, path, !fallback);
-        if (!v) return *fallback;
+        return v ? vec3_value(*v, join(path, key), range) : *fallback;
+    }
+
+    glm::vec3 vec3_value(const json& v, const std::string& path, Range range) const
+    {
         const auto inRange = [&](const json& e) { return e.is_number() && range.contains(e.get<double>()); };
-        if (!v->is_array() || v->size() != 3 || !std::all_of(v->begin(), v->end(), inRange))
-            fail(join(path, key), "expected an array of 3 numbers in " + range.describe() + ", got " + abbreviated(*v));
-        return glm::vec3((*v)[0].get<float>(), (*v)[1].get<float>(), (*v)[2].get<float>());
+        if (!v.is_array() || v.size() != 3 || !std::all_of(v.begin(), v.end(), inRange))
+            fail(path, "expected an array of 3 numbers in " + range.describe() + ", got " + abbreviated(v));
+        return glm::vec3(v[0].get<float>(), v[1].get<float>(), v[2].get<float>());
     }
 
     glm::vec3 direction(const json& j, const std::string& key, const std::string& path,
@@ -314,15 +340,28 @@ private:
 
     Shot shot(const json& j, const std::string& path) const
     {
-        std::vector<std::string> allowed = {"name", "position", "target", "fov"};
-        for (const Option* option : schema_.shotOptions) allowed.push_back(option->shotKey);
-        keys(j, path, allowed);
+        keys(j, path, with_shot_options({"name", "position", "target", "fov"}));
         Shot s;
         s.name = string(j, "name", path);
         s.position = vec3(j, "position", path, std::nullopt, kCoordinates);
         s.target = vec3(j, "target", path, std::nullopt, kCoordinates);
         if (glm::length(s.target - s.position) < 1e-6f) fail(join(path, "target"), "must differ from position");
         s.fovYDegrees = float(number(j, "fov", path, 40.0, Range{1e-3, 179.0}));
+        s.options = shot_options(j, path);
+        return s;
+    }
+
+    // `keys` and the keys of the options a shot may set (SceneSchema::shotOptions).
+    std::vector<std::string> with_shot_options(std::vector<std::string> keys) const
+    {
+        for (const Option* option : schema_.shotOptions) keys.push_back(option->shotKey);
+        return keys;
+    }
+
+    // The shot options `j` sets, each checked by its option.
+    json shot_options(const json& j, const std::string& path) const
+    {
+        json options = json::object();
         for (const Option* option : schema_.shotOptions) {
             if (!j.contains(option->shotKey)) continue;
             const std::string key = join(path, option->shotKey);
@@ -331,9 +370,120 @@ private:
             } catch (const InputError& e) {
                 fail("", e.what());
             }
-            s.options[option->shotKey] = j[option->shotKey];
+            options[option->shotKey] = j[option->shotKey];
         }
+        return options;
+    }
+
+    // --- the sequence ------------------------------------------------------------------------
+
+    Sequence sequence(const json& j, const std::string& path, const std::vector<Shot>& stills) const
+    {
+        keys(j, path, {"shots"});
+        const std::string shotsPath = join(path, "shots");
+        const json& shots = array(j, "shots", path, true);
+        if (shots.empty()) fail(shotsPath, "needs at least one shot");
+        Sequence out;
+        std::set<std::string> names;
+        for (size_t i = 0; i < shots.size(); ++i) {
+            const std::string shotPath = at(shotsPath, i);
+            const SequenceShot* previous = out.empty() ? nullptr : &out.shots.back();
+            SequenceShot shot = sequence_shot(shots[i], shotPath, stills, previous);
+            out.shots.push_back(std::move(shot));
+            if (!names.insert(out.shots.back().name).second)
+                fail(shotPath + ".name", "duplicate sequence shot name " + in_quotes(out.shots.back().name));
+            if (out.duration() > kMaxSequenceSeconds)
+                fail(shotPath + ".duration", "the sequence would last " + seconds(out.duration()) +
+                                                 " s, more than the limit of " + seconds(kMaxSequenceSeconds) + " s");
+        }
+        return out;
+    }
+
+    SequenceShot sequence_shot(const json& j, const std::string& path, const std::vector<Shot>& stills,
+                               const SequenceShot* previous) const
+    {
+        keys(j, path, with_shot_options({"name", "start", "duration", "keys"}));
+        SequenceShot s;
+        s.name = string(j, "name", path);
+        s.start = previous ? previous->start + previous->duration : 0.0;
+        if (j.contains("start")) check_start(number(j, "start", path, std::nullopt, kKeyTimes), s, previous, path);
+        s.duration = duration(j, path);
+        s.keys = camera_keys(j, path, s.duration, stills);
+        s.options = shot_options(j, path);
         return s;
+    }
+
+    // A shot's "start", when given, must be where the previous one ends (0 for the first).
+    void check_start(double start, const SequenceShot& shot, const SequenceShot* previous,
+                     const std::string& path) const
+    {
+        if (std::abs(start - shot.start) <= 1e-6 * std::max(1.0, shot.start)) return;
+        const std::string key = join(path, "start");
+        if (!previous) fail(key, "the first shot starts at 0, got " + seconds(start));
+        const std::string ends = " (which ends at " + seconds(shot.start) + ")";
+        if (start < shot.start) fail(key, "overlaps shot " + in_quotes(previous->name) + ends);
+        fail(key, "leaves a gap after shot " + in_quotes(previous->name) + ends);
+    }
+
+    double duration(const json& j, const std::string& path) const
+    {
+        const double d = number(j, "duration", path, std::nullopt, Range{});
+        if (!(d > 0.0)) fail(join(path, "duration"), "negative or zero duration: " + abbreviated(j["duration"]));
+        if (d > kMaxSequenceSeconds)
+            fail(join(path, "duration"), "expected at most " + seconds(kMaxSequenceSeconds) + " s, got " + seconds(d));
+        return d;
+    }
+
+    std::vector<CameraKey> camera_keys(const json& j, const std::string& path, double duration,
+                                       const std::vector<Shot>& stills) const
+    {
+        const std::string keysPath = join(path, "keys");
+        const json& list = array(j, "keys", path, true);
+        if (list.empty()) fail(keysPath, "needs at least one key");
+        std::vector<CameraKey> keys;
+        for (size_t i = 0; i < list.size(); ++i) {
+            keys.push_back(camera_key(list[i], at(keysPath, i), duration, stills));
+            if (i > 0 && !(keys[i].time > keys[i - 1].time))
+                fail(at(keysPath, i) + ".time", "key times must increase strictly: " + seconds(keys[i].time) +
+                                                    " after " + seconds(keys[i - 1].time));
+        }
+        return keys;
+    }
+
+    // {"time": t, "shot": still shot name} or {"time": t, "position": p, "target": q, "fov": f}.
+    CameraKey camera_key(const json& j, const std::string& path, double duration, const std::vector<Shot>& stills) const
+    {
+        keys(j, path, {"time", "shot", "position", "target", "fov"});
+        CameraKey key;
+        key.time = number(j, "time", path, std::nullopt, kKeyTimes);
+        if (key.time > duration)
+            fail(join(path, "time"),
+                 "key time " + seconds(key.time) + " is past the end of the shot (duration " + seconds(duration) + ")");
+        if (j.contains("shot")) {
+            if (j.contains("position") || j.contains("target") || j.contains("fov"))
+                fail(path, "give either 'shot' or 'position' and 'target' (with an optional 'fov'), not both");
+            const Shot& still = still_shot(j, path, stills);
+            key.position = still.position;
+            key.target = still.target;
+            key.fovYDegrees = still.fovYDegrees;
+            return key;
+        }
+        key.position = vec3(j, "position", path, std::nullopt, kCoordinates);
+        key.target = vec3(j, "target", path, std::nullopt, kCoordinates);
+        if (glm::length(key.target - key.position) < 1e-6f) fail(join(path, "target"), "must differ from position");
+        key.fovYDegrees = float(number(j, "fov", path, 40.0, Range{1e-3, 179.0}));
+        return key;
+    }
+
+    const Shot& still_shot(const json& j, const std::string& path, const std::vector<Shot>& stills) const
+    {
+        const std::string name = string(j, "shot", path);
+        std::vector<std::string> names;
+        for (const Shot& still : stills) {
+            if (still.name == name) return still;
+            names.push_back(in_quotes(still.name));
+        }
+        fail(join(path, "shot"), "unknown still shot " + in_quotes(name) + " (shots: " + list(names) + ")");
     }
 
     Light light(const json& j, const std::string& path) const
@@ -387,10 +537,11 @@ private:
 
     std::vector<Object> object(const json& j, const std::string& path)
     {
-        keys(j, path, {"name", "mesh", "transform", "castsShadow", "material"});
+        keys(j, path, {"name", "mesh", "transform", "castsShadow", "material", "animation"});
         const std::string name = string(j, "name", path);
-        const glm::mat4 transform =
-            j.contains("transform") ? parse_transform(j["transform"], join(path, "transform")) : glm::mat4(1.0f);
+        const ObjectAnimation rest =
+            j.contains("transform") ? parse_transform(j["transform"], join(path, "transform")) : ObjectAnimation{};
+        const glm::mat4 transform = rest.scene_matrix(0.0);
         const bool castsShadow = boolean(j, "castsShadow", path, true);
         const std::string meshPath = join(path, "mesh");
         const json& mesh = *find(j, "mesh", path, true);
@@ -429,7 +580,123 @@ private:
                 o.material = material(j["material"], join(path, "material"), o.material, mesh.contains("gltf"));
             validate_material(o);
         }
+        animate(objects, j, path, rest);
         return objects;
+    }
+
+    // --- animation ---------------------------------------------------------------------------
+
+    // Puts the scene's rest transform `rest` and the object's "animation" keys in front of each
+    // object's glTF node chain and clip (if it has one). An object with neither keys nor a glTF
+    // animation keeps no animation.
+    void animate(std::vector<Object>& objects, const json& j, const std::string& path,
+                 const ObjectAnimation& rest) const
+    {
+        const std::string animationPath = join(path, "animation");
+        const json* animated = find(j, "animation", path, false);
+        ObjectAnimation scene = rest;
+        if (animated) scene_tracks(*animated, animationPath, scene);
+        for (Object& o : objects) {
+            if (!animated && !o.animation) continue;
+            auto animation = std::make_shared<ObjectAnimation>(o.animation ? *o.animation : ObjectAnimation{});
+            animation->translation = scene.translation;
+            animation->rotationDegrees = scene.rotationDegrees;
+            animation->scale = scene.scale;
+            animation->translationTrack = scene.translationTrack;
+            animation->rotationTrack = scene.rotationTrack;
+            animation->scaleTrack = scene.scaleTrack;
+            if (animated && animated->contains("weights"))
+                animation->weightsTrack = weights_track((*animated)["weights"], join(animationPath, "weights"), o);
+            o.animation = std::move(animation);
+        }
+    }
+
+    void scene_tracks(const json& j, const std::string& path, ObjectAnimation& animation) const
+    {
+        keys(j, path, {"translation", "rotation", "scale", "weights"});
+        const auto vec3_key = [this](Range range) {
+            return [this, range](const json& v, const std::string& p) { return as_floats(vec3_value(v, p, range)); };
+        };
+        if (j.contains("translation"))
+            animation.translationTrack = track(j["translation"], join(path, "translation"), 3, vec3_key(kCoordinates));
+        if (j.contains("rotation"))
+            animation.rotationTrack = track(j["rotation"], join(path, "rotation"), 3, vec3_key(kDegrees));
+        if (!j.contains("scale")) return;
+        if (glm::any(glm::lessThan(animation.scale, glm::vec3(0.0f))))
+            fail(join(path, "scale"), "cannot animate the scale of a mirroring transform (a negative scale factor)");
+        animation.scaleTrack = track(j["scale"], join(path, "scale"), 3, [this](const json& v, const std::string& p) {
+            return as_floats(scale_value(v, p, Range{kMinScale, kMaxScale}));
+        });
+    }
+
+    using KeyValue = std::function<std::vector<float>(const json& value, const std::string& path)>;
+
+    // {"keys": [[time, value], ...], "interpolation": "linear" | "smooth" | "step"}, each value
+    // `width` floats read by `value`.
+    Track track(const json& j, const std::string& path, int width, const KeyValue& value) const
+    {
+        keys(j, path, {"keys", "interpolation"});
+        Track track;
+        track.width = width;
+        track.interpolation = interpolation(j, path);
+        const std::string keysPath = join(path, "keys");
+        const json& list = array(j, "keys", path, true);
+        if (list.empty()) fail(keysPath, "needs at least one key");
+        for (size_t i = 0; i < list.size(); ++i) {
+            const std::string keyPath = at(keysPath, i);
+            if (!list[i].is_array() || list[i].size() != 2)
+                fail(keyPath, "expected [time, value], got " + abbreviated(list[i]));
+            const float time = float(number_value(list[i][0], keyPath + "[0]", kKeyTimes));
+            if (i > 0 && !(time > track.times.back()))
+                fail(keyPath + "[0]", "key times must increase strictly: " + abbreviated(list[i][0]) + " after " +
+                                          abbreviated(list[i - 1][0]));
+            track.times.push_back(time);
+            const std::vector<float> v = value(list[i][1], keyPath + "[1]");
+            track.values.insert(track.values.end(), v.begin(), v.end());
+        }
+        return track;
+    }
+
+    Interpolation interpolation(const json& j, const std::string& path) const
+    {
+        if (!j.contains("interpolation")) return Interpolation::Linear;
+        const std::string name = choice(j, "interpolation", path, "interpolation", {"linear", "smooth", "step"});
+        return name == "smooth" ? Interpolation::Smooth : name == "step" ? Interpolation::Step : Interpolation::Linear;
+    }
+
+    // Keys of {"targetName": weight, ...}: one value per morph target of the object's mesh, the
+    // mesh's default weight for a target a key leaves out.
+    Track weights_track(const json& j, const std::string& path, const Object& object) const
+    {
+        if (!object.mesh || object.mesh->targets.empty())
+            fail(path, "mesh has no morph targets (object " + in_quotes(object.name) + ")");
+        const MeshData& mesh = *object.mesh;
+        std::vector<float> defaults(mesh.targets.size(), 0.0f);
+        std::copy_n(mesh.defaultWeights.begin(), std::min(defaults.size(), mesh.defaultWeights.size()),
+                    defaults.begin());
+        const auto value = [&](const json& v, const std::string& p) {
+            if (!v.is_object())
+                fail(p, std::string("expected an object of morph target weights, got ") + v.type_name());
+            std::vector<float> weights = defaults;
+            for (const auto& [name, weight] : v.items()) {
+                const std::string key = join(p, shortened(name));
+                weights[target_index(mesh, name, key, object.name)] = float(number_value(weight, key, kMorphWeights));
+            }
+            return weights;
+        };
+        return track(j, path, int(defaults.size()), value);
+    }
+
+    size_t target_index(const MeshData& mesh, const std::string& name, const std::string& path,
+                        const std::string& objectName) const
+    {
+        std::vector<std::string> names;
+        for (size_t k = 0; k < mesh.targets.size(); ++k) {
+            if (mesh.targets[k].name == name) return k;
+            names.push_back(in_quotes(mesh.targets[k].name));
+        }
+        fail(path, "unknown morph target " + in_quotes(name) + " (the mesh of " + in_quotes(objectName) +
+                       " has: " + list(names) + ")");
     }
 
     // The technique's reader of the object's material parameters (its errors name this file).
@@ -440,29 +707,25 @@ private:
                 material.validate(ParamReader(file_.string(), object));
     }
 
-    // T * Rz * Ry * Rx * S: scaled, rotated about X, then Y, then Z (degrees), then translated.
-    glm::mat4 parse_transform(const json& j, const std::string& path) const
+    // The rest values of T * Rz * Ry * Rx * S (ObjectAnimation::scene_matrix): scaled, rotated
+    // about X, then Y, then Z (degrees), then translated. Negative scale factors mirror.
+    ObjectAnimation parse_transform(const json& j, const std::string& path) const
     {
         keys(j, path, {"translation", "rotation", "scale"});
-        const glm::vec3 t = vec3(j, "translation", path, glm::vec3(0.0f), kCoordinates);
-        const glm::vec3 r = glm::radians(vec3(j, "rotation", path, glm::vec3(0.0f), Range{-kMaxDegrees, kMaxDegrees}));
-        const glm::vec3 s = j.contains("scale") ? scale(j, path) : glm::vec3(1.0f);
-        glm::mat4 m = glm::translate(glm::mat4(1.0f), t);
-        m = glm::rotate(m, r.z, glm::vec3(0, 0, 1));
-        m = glm::rotate(m, r.y, glm::vec3(0, 1, 0));
-        m = glm::rotate(m, r.x, glm::vec3(1, 0, 0));
-        return glm::scale(m, s);
+        ObjectAnimation rest;
+        rest.translation = vec3(j, "translation", path, glm::vec3(0.0f), kCoordinates);
+        rest.rotationDegrees = vec3(j, "rotation", path, glm::vec3(0.0f), kDegrees);
+        if (j.contains("scale"))
+            rest.scale = scale_value(j["scale"], join(path, "scale"), Range{-kMaxScale, kMaxScale});
+        return rest;
     }
 
-    // A number or [sx, sy, sz], each with a magnitude in [kMinScale, kMaxScale] (negative mirrors).
-    glm::vec3 scale(const json& j, const std::string& path) const
+    // A number or [sx, sy, sz] in `range`, each with a magnitude of at least kMinScale.
+    glm::vec3 scale_value(const json& v, const std::string& path, Range range) const
     {
-        const Range range{-kMaxScale, kMaxScale};
-        const glm::vec3 s = j["scale"].is_number() ? glm::vec3(float(number(j, "scale", path, std::nullopt, range)))
-                                                   : vec3(j, "scale", path, std::nullopt, range);
+        const glm::vec3 s = v.is_number() ? glm::vec3(float(number_value(v, path, range))) : vec3_value(v, path, range);
         if (glm::any(glm::lessThan(glm::abs(s), glm::vec3(float(kMinScale)))))
-            fail(join(path, "scale"),
-                 "expected magnitudes in [1e-06, 1e+06] (not zero), got " + abbreviated(j["scale"]));
+            fail(path, "expected magnitudes in [1e-06, 1e+06] (not zero), got " + abbreviated(v));
         return s;
     }
 
@@ -652,15 +915,40 @@ size_t find_shot(const Scene& scene, const std::string& nameOrIndex)
                      "; or an index 0.." + std::to_string(scene.shots.empty() ? 0 : scene.shots.size() - 1) + ")");
 }
 
+namespace {
+
+// The sphere around the mesh's rest bounds, their half-diagonal grown by `grow`, under `transform`.
+Sphere bounding_sphere(const MeshData* mesh, const glm::mat4& transform, float grow)
+{
+    if (!mesh) return {glm::vec3(transform[3]), 0.0f};
+    const glm::vec3 centre = 0.5f * (mesh->boundsMin + mesh->boundsMax);
+    const float halfDiagonal = 0.5f * glm::length(mesh->boundsMax - mesh->boundsMin) + grow;
+    const float scale = std::max({glm::length(glm::vec3(transform[0])), glm::length(glm::vec3(transform[1])),
+                                  glm::length(glm::vec3(transform[2]))});
+    return {glm::vec3(transform * glm::vec4(centre, 1.0f)), halfDiagonal * scale};
+}
+
+float largest_offset(const MorphTarget& target)
+{
+    float largest = 0.0f;
+    for (const glm::vec3& offset : target.positions) largest = std::max(largest, glm::length(offset));
+    return largest;
+}
+
+}  // namespace
+
 Sphere world_bounding_sphere(const Object& object)
 {
-    if (!object.mesh) return {glm::vec3(object.transform[3]), 0.0f};
-    const glm::vec3 centre = 0.5f * (object.mesh->boundsMin + object.mesh->boundsMax);
-    const float halfDiagonal = 0.5f * glm::length(object.mesh->boundsMax - object.mesh->boundsMin);
-    const float scale =
-        std::max({glm::length(glm::vec3(object.transform[0])), glm::length(glm::vec3(object.transform[1])),
-                  glm::length(glm::vec3(object.transform[2]))});
-    return {glm::vec3(object.transform * glm::vec4(centre, 1.0f)), halfDiagonal * scale};
+    return bounding_sphere(object.mesh.get(), object.transform, 0.0f);
+}
+
+Sphere posed_bounding_sphere(const Object& object, const ObjectPose& pose)
+{
+    float grow = 0.0f;
+    if (object.mesh)
+        for (size_t k = 0; k < std::min(pose.weights.size(), object.mesh->targets.size()); ++k)
+            if (pose.weights[k] != 0.0f) grow += std::abs(pose.weights[k]) * largest_offset(object.mesh->targets[k]);
+    return bounding_sphere(object.mesh.get(), pose.transform, grow);
 }
 
 }  // namespace medusa

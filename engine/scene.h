@@ -15,6 +15,9 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "animation.h"
+#include "timeline.h"
+
 namespace medusa {
 
 // Thrown for every problem with an input file; what() names the file and the line or key.
@@ -29,12 +32,28 @@ struct Vertex {
     glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // xyz tangent, w = bitangent sign
 };
 
+// A blend shape: per-vertex offsets added in proportion to the target's weight.
+struct MorphTarget {
+    std::string name;                  // glTF: the mesh's extras.targetNames, else "target<i>"
+    std::vector<glm::vec3> positions;  // one offset per vertex
+    std::vector<glm::vec3> normals;    // one offset per vertex, or empty (normals do not change)
+    std::vector<glm::vec3> tangents;   // one offset per vertex, or empty (generated meshes: from the shape's own tangents)
+};
+
 struct MeshData {
     std::string name;
     std::vector<Vertex> vertices;
     std::vector<uint32_t> indices;  // triangle list
-    glm::vec3 boundsMin{0.0f};
+    glm::vec3 boundsMin{0.0f};      // of the rest vertices
     glm::vec3 boundsMax{0.0f};
+    std::vector<MorphTarget> targets;
+    std::vector<float> defaultWeights;  // one per target (glTF mesh.weights; 0 when absent)
+    // A travelling wave (the snake's slither) carried by targets 0 and 1, which hold the wave at
+    // phase 0 and a quarter period on: weights cos(w t) and -sin(w t) move it along the body.
+    // 0: the targets are not a wave. Such a mesh's vertices (and rest bounds) are the body without
+    // its wave: only with its default weights {1, 0} is it the resting snake, so it is always
+    // drawn morphed (posed_bounding_sphere holds it).
+    float waveAngularSpeed = 0.0f;  // radians per second
 };
 
 // Linear float pixels, row-major, top row first. `channels` is 1..4.
@@ -72,6 +91,9 @@ struct Object {
     glm::mat4 transform{1.0f};
     Material material;
     bool castsShadow = true;
+    // How the object moves over the sequence (scene keys, glTF animation); null: it stays at rest
+    // (`transform`, the mesh's default weights, and its travelling wave if the mesh has one).
+    std::shared_ptr<const ObjectAnimation> animation;
 };
 
 struct Shot {
@@ -119,6 +141,7 @@ struct Scene {
     Environment environment;
     std::vector<Object> objects;
     float exposure = 1.0f;  // scale on scene radiance before the tonemap curve
+    Sequence sequence;      // the timeline (may be empty: the scene is only its still shots)
 };
 
 class ParamReader;
@@ -157,5 +180,8 @@ struct Sphere {
     float radius = 0.0f;
 };
 Sphere world_bounding_sphere(const Object& object);
+// The same for the object in `pose`: its transform, and the mesh's rest bounds grown by
+// sum_k |weight_k| * (target k's largest offset), so that it holds the deformed mesh.
+Sphere posed_bounding_sphere(const Object& object, const ObjectPose& pose);
 
 }  // namespace medusa

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "morph_deformer.h"
 #include "msaa.h"
 
 namespace medusa {
@@ -22,7 +23,7 @@ const TechniqueInfo& frame_info()
     static const TechniqueInfo info{
         .name = "frame",
         .options = {&msaa_option()},
-        .benchGroups = {{kMsaaResolveGroup, "MSAA resolve"}},
+        .benchGroups = {{kMsaaResolveGroup, "MSAA resolve"}, {kMorphGroup, "morph targets"}},
     };
     return info;
 }

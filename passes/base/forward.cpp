@@ -30,10 +30,9 @@ public:
 
     void declare(FrameGraph& graph, const FrameView& frame) override
     {
-        graph.add_pass("forward")
-            .color(frame.hdr, LoadOp::Clear)
-            .depth(frame.depth, LoadOp::Clear, 1.0f)
-            .sample(frame.shadowMap)
+        PassBuilder pass = graph.add_pass("forward");
+        pass.color(frame.hdr, LoadOp::Clear).depth(frame.depth, LoadOp::Clear, 1.0f).sample(frame.shadowMap);
+        read_geometry(pass, frame)
             .record(ForwardDraw{pipeline_.get(frame.samples), layout_, frame.scene, frame.shadowMap}, record_forward);
     }
 

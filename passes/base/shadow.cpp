@@ -39,9 +39,9 @@ public:
 
     void declare(FrameGraph& graph, const FrameView& frame) override
     {
-        graph.add_pass("shadow")
-            .depth(frame.shadowMap, LoadOp::Clear, 1.0f)
-            .record(ShadowDraw{pipeline_, layout_, frame.scene}, record_shadow);
+        PassBuilder pass = graph.add_pass("shadow");
+        pass.depth(frame.shadowMap, LoadOp::Clear, 1.0f);
+        read_geometry(pass, frame).record(ShadowDraw{pipeline_, layout_, frame.scene}, record_shadow);
     }
 
 private:

@@ -52,6 +52,14 @@ void record_crystals(PassContext& ctx, const CrystalDraw& draw)
     }
 }
 
+// The sphere fitted at rest, carried along by the object's transform at the frame's time.
+Sphere posed_sphere(const GpuObject& object, const Sphere& rest)
+{
+    const glm::mat4 move = object.transform * glm::inverse(object.object->transform);
+    const float scale = std::cbrt(std::abs(glm::determinant(glm::mat3(move))));
+    return {glm::vec3(move * glm::vec4(rest.center, 1.0f)), rest.radius * scale};
+}
+
 class CrystalPass final : public Technique {
 public:
     explicit CrystalPass(const TechniqueSetup& setup) : scene_(setup.scene)
@@ -71,8 +79,10 @@ public:
     {
         if (items_.empty()) return;
         const bool exact = frame.options.choice(fresnel_option()) == 1;
+        std::vector<CrystalItem> posed = items_;
+        for (CrystalItem& item : posed) item.sphere = posed_sphere(*item.object, item.sphere);
         add_scene_pass(graph, frame, "crystal")
-            .record(CrystalDraw{pipeline_.get(frame.samples), layout_, &scene_, frame.shadowMap, exact, items_},
+            .record(CrystalDraw{pipeline_.get(frame.samples), layout_, &scene_, frame.shadowMap, exact, posed},
                     record_crystals);
     }
 
@@ -138,7 +148,8 @@ VolumeArea volume_and_area(const Object& object, glm::vec3 centre)
 
 Sphere crystal_sphere(const GpuObject& object, const CrystalParams& params, CrystalFit fit)
 {
-    Sphere s{object.bounds.center, 0.0f};
+    const Sphere rest = world_bounding_sphere(*object.object);
+    Sphere s{rest.center, 0.0f};
     if (params.sphereRadius) {
         s.radius = *params.sphereRadius;
         return s;
@@ -154,7 +165,7 @@ Sphere crystal_sphere(const GpuObject& object, const CrystalParams& params, Crys
     const glm::mat4& model = object.object->transform;
     for (const Vertex& v : object.object->mesh->vertices)
         s.radius = std::max(s.radius, glm::length(glm::vec3(model * glm::vec4(v.position, 1.0f)) - s.center));
-    if (s.radius <= 0.0f) s.radius = object.bounds.radius;
+    if (s.radius <= 0.0f) s.radius = rest.radius;
     return s;
 }
 

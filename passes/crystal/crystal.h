@@ -25,7 +25,8 @@ struct CrystalParams {
 CrystalParams read_crystal_params(const ParamReader& reader);
 
 // How the sphere the internal segments are traced against is fitted to the crystal's mesh. Its
-// centre is GpuObject::bounds' centre; "sphereRadius" overrides the radius.
+// centre is the centre of the object's bounds at rest; "sphereRadius" overrides the radius. The
+// sphere is fitted at rest (Object::transform) and moves with the object.
 enum class CrystalFit {
     FarthestVertex,  // the smallest sphere about the centre that holds every vertex
     EqualVolume,     // the sphere of the mesh's volume

@@ -25,6 +25,8 @@ struct SeamGutter {
     std::vector<Vertex> vertices;
     // ... and where it lands in texture space, in UV units (outside [0, 1] beside the square's edge).
     std::vector<glm::vec2> texspace;
+    // ... and the mesh vertex each copy vertex is (for morph targets: the copies move with the mesh).
+    std::vector<uint32_t> source;
     size_t seamEdges = 0;   // edges cut in UV that have a far side (each edge counted once)
     float overflow = 0.0f;  // how far the copies reach outside [0, 1]^2, in UV units
 };

@@ -65,6 +65,10 @@ public:
 
     // Test and documentation switches.
     void set_texture_size(uint32_t size) { size_ = size; }  // side of every texture-space target
+    float surface_border(size_t surface) const
+    {
+        return borders_.at(surface);
+    }  // texture-space border of skin object `surface`
     void set_kernel(KernelKind kind) { kernel_ = kind; }
 
 private:

@@ -1,5 +1,7 @@
 #include "skin_lighting_pass.h"
 
+#include <optional>
+
 #include "skin_profile.h"
 
 namespace medusa {
@@ -14,7 +16,8 @@ struct LightingDraw {
 void draw_gutter(PassContext& ctx, const LightingDraw& draw)
 {
     draw.surface.scene->bind_material(ctx.cmd, *draw.surface.object, draw.surface.layout, draw.surface.footprint);
-    const VkBuffer buffers[] = {draw.gutter->vertices.get(), draw.gutter->texspace.get()};
+    const Buffer& copies = draw.gutter->morphed() ? draw.gutter->deformed : draw.gutter->vertices;
+    const VkBuffer buffers[] = {copies.get(), draw.gutter->texspace.get()};
     const VkDeviceSize offsets[] = {0, 0};
     vkCmdBindVertexBuffers(ctx.cmd, 0, 2, buffers, offsets);
     vkCmdDraw(ctx.cmd, draw.gutter->vertexCount, 1, 0, 0);
@@ -42,7 +45,7 @@ Buffer vertex_buffer(Context& context, const std::vector<Vertex>& vertices)
 
 }  // namespace
 
-GutterMesh upload_gutter(Context& context, const SeamGutter& gutter)
+GutterMesh upload_gutter(Context& context, const SeamGutter& gutter, bool morphed)
 {
     GutterMesh mesh;
     mesh.vertexCount = uint32_t(gutter.vertices.size());
@@ -51,6 +54,15 @@ GutterMesh upload_gutter(Context& context, const SeamGutter& gutter)
     for (size_t i = 0; i < texspace.size(); ++i) texspace[i].uv = gutter.texspace[i];
     mesh.vertices = vertex_buffer(context, gutter.vertices);
     mesh.texspace = vertex_buffer(context, texspace);
+    if (morphed) {
+        mesh.source =
+            Buffer(context, gutter.source.size() * sizeof(uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+        mesh.source.write(gutter.source.data(), gutter.source.size() * sizeof(uint32_t));
+        mesh.deformed = Buffer(context, mesh.vertices.size(),
+                               VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                   VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                               false);
+    }
     return mesh;
 }
 
@@ -80,7 +92,16 @@ SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameVie
     out.irradiance = graph.create("skin/irradiance/" + surface, desc);
     desc.format = VK_FORMAT_R16G16_SFLOAT;
     out.stretch = graph.create("skin/stretch/" + surface, desc);
+    const bool morphedCopies = gutter && gutter->vertexCount > 0 && gutter->morphed() && object.weights;
+    std::optional<BufferRef> copies;
+    if (morphedCopies) {
+        copies = graph.import_buffer("skin/seam-copies/" + surface, gutter->deformed.get());
+        scene_.deformer().declare(graph, "skin-seam-morph/" + surface,
+                                  DeformJob{object.mesh, object.weights->get(), gutter->source.get(),
+                                            gutter->vertexCount, *copies, kSkinTextureSpaceGroup});
+    }
     PassBuilder pass = graph.add_pass("skin-light/" + surface);
+    if (copies) pass.vertex_input(*copies);
     pass.group(kSkinTextureSpaceGroup)
         .render_area(push.texels, push.texels)                  // skinDetailScale: the used sub-rectangle only
         .color(out.irradiance, LoadOp::Clear, glm::vec4(0.0f))  // alpha 0: not covered

@@ -12,13 +12,18 @@
 namespace medusa {
 
 // A surface's seam copies on the GPU: the far side's vertices (binding 0) and a second Vertex
-// stream whose uv is each copy's texture-space position (binding 1).
+// stream whose uv is each copy's texture-space position (binding 1). For a mesh with morph
+// targets, `deformed` is where the copies are gathered from the morphed mesh every frame (the
+// mesh vertex of each copy vertex is in `source`) and what is drawn.
 struct GutterMesh {
     Buffer vertices;
     Buffer texspace;
+    Buffer source;
+    Buffer deformed;
     uint32_t vertexCount = 0;
+    bool morphed() const { return deformed.get() != VK_NULL_HANDLE; }
 };
-GutterMesh upload_gutter(Context& context, const SeamGutter& gutter);
+GutterMesh upload_gutter(Context& context, const SeamGutter& gutter, bool morphed);
 
 class SkinLightingPass : SkinSurfacePass {
 public:

@@ -93,12 +93,12 @@ FacialMaps SkinShadowPass::add(FrameGraph& graph, const FrameView& frame, const 
     desc.format = kEntryFormat;
     out.entry = graph.create("skin/entry/" + surface, desc);
     FacialShadowDraw draw{pipeline_, layout_, frame.scene, &object, light.present, {light.viewProj}};
-    graph.add_pass("skin-shadow/" + surface)
-        .group(kSkinTextureSpaceGroup)
+    PassBuilder pass = graph.add_pass("skin-shadow/" + surface);
+    pass.group(kSkinTextureSpaceGroup)
         .render_area(texels, texels)  // skinDetailScale: the used sub-rectangle only
         .color(out.entry, LoadOp::Clear, glm::vec4(0.0f))
-        .depth(out.depth, LoadOp::Clear, 1.0f)
-        .record(draw, record_facial_shadow);
+        .depth(out.depth, LoadOp::Clear, 1.0f);
+    read_geometry(pass, frame).record(draw, record_facial_shadow);
     return out;
 }
 

@@ -33,6 +33,7 @@ void draw_skin_surface(PassContext& ctx, const SkinSurfaceDraw& draw, VkDescript
 void declare_skin_inputs(PassBuilder& pass, const FrameView& frame, const FacialMaps& facial)
 {
     pass.sample(frame.shadowMap).sample(facial.depth).sample(facial.entry);
+    read_geometry(pass, frame);
 }
 
 SkinSurfacePass::SkinSurfacePass(Context& context, const GpuScene& scene, const SkinShared& shared,

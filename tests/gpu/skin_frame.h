@@ -34,6 +34,7 @@ struct SkinFrame {
     std::unique_ptr<FrameGraph> graph;
     std::unique_ptr<Renderer> renderer;
     const TechniqueList techniques = {&shadow_technique(), &standard_technique(), &bump_technique(), &skin_technique()};
+    double time = 0.0;  // the sequence time frames are rendered at (animated objects)
 
     explicit SkinFrame(Scene s, uint32_t textureSize = kSkinTextureSize) : scene(std::move(s))
     {
@@ -52,6 +53,7 @@ struct SkinFrame {
         return run_frame(*graph, [&](FrameGraph& g) {
             FrameRequest request{camera, w, h, {}, OptionValues(all_options(techniques)), ""};
             request.options.set(msaa_option(), "1");
+            request.time = time;
             for (const auto& [option, value] : settings) request.options.set(*option, value);
             renderer->build_frame(g, request);
             std::vector<ImageRef> out{g.find("hdr"), g.find("depth")};

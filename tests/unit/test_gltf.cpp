@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <unistd.h>
 
 #include "image_io.h"
@@ -403,4 +404,183 @@ TEST_CASE("a buffer uri through a link out of the glTF's folder is refused")
     const fs::path file = write_text(dir.path / "sub" / "tri.gltf", d.dump());
     const std::string msg = message_of([&] { load_gltf(file); });
     CHECK(contains(msg, file.string() + ": uri 'link.bin' resolves outside the glTF's folder (through a link)"));
+}
+
+namespace {
+
+// The triangle (node 1, under a translated node 0) with one morph target that lifts vertex 1 by
+// 0.5 in z and moves vertex 2 by (0.1, 0.2, 0); mesh weights and target names given.
+GltfBuilder morphing_triangle()
+{
+    GltfBuilder b = triangle();
+    const int offsets = b.accessor(b.view(std::vector<float>{0, 0, 0, 0, 0, 0.5f, 0.1f, 0.2f, 0}), kFloat, 3, "VEC3");
+    const int normals = b.accessor(b.view(std::vector<float>{0, 0, 0, 0, -0.5f, 0, 0, 0, 0}), kFloat, 3, "VEC3");
+    json& mesh = b.doc["meshes"][0];
+    mesh["primitives"][0]["targets"] = json::array({{{"POSITION", offsets}, {"NORMAL", normals}}});
+    mesh["weights"] = {0.25};
+    mesh["extras"] = {{"targetNames", {"lift"}}};
+    b.doc["nodes"] = json::array({{{"translation", {1, 0, 0}}, {"children", {1}}}, {{"mesh", 0}}});
+    return b;
+}
+
+// Animation 0: the weight of node 1's target 0 -> 1 -> 0 over 0, 1, 2 s (LINEAR); node 1's
+// translation in two STEP keys at 0 and 3 s.
+void add_animation(GltfBuilder& b)
+{
+    const int times = b.accessor(b.view(std::vector<float>{0, 1, 2}), kFloat, 3, "SCALAR");
+    const int weights = b.accessor(b.view(std::vector<float>{0, 1, 0}), kFloat, 3, "SCALAR");
+    const int stepTimes = b.accessor(b.view(std::vector<float>{0, 3}), kFloat, 2, "SCALAR");
+    const int moves = b.accessor(b.view(std::vector<float>{0, 0, 0, 0, 2, 0}), kFloat, 2, "VEC3");
+    b.doc["animations"] = json::array({{{"channels",
+                                         {{{"sampler", 0}, {"target", {{"node", 1}, {"path", "weights"}}}},
+                                          {{"sampler", 1}, {"target", {{"node", 1}, {"path", "translation"}}}}}},
+                                        {"samplers",
+                                         {{{"input", times}, {"output", weights}},
+                                          {{"input", stepTimes}, {"output", moves}, {"interpolation", "STEP"}}}}}});
+}
+
+}  // namespace
+
+TEST_CASE("glTF morph targets: offsets, mesh weights and target names; base + weight * offset moves the vertices")
+{
+    TempDir dir("morph");
+    auto objects = load_gltf(write_text(dir.path / "morph.gltf", morphing_triangle().gltf()));
+    REQUIRE(objects.size() == 1);
+    const MeshData& mesh = *objects[0].mesh;
+    REQUIRE(mesh.targets.size() == 1);
+    const MorphTarget& target = mesh.targets[0];
+    CHECK(target.name == "lift");
+    CHECK(target.positions == std::vector<glm::vec3>{{0, 0, 0}, {0, 0, 0.5f}, {0.1f, 0.2f, 0}});
+    CHECK(target.normals == std::vector<glm::vec3>{{0, 0, 0}, {0, -0.5f, 0}, {0, 0, 0}});
+    CHECK(mesh.defaultWeights == std::vector<float>{0.25f});
+    CHECK(mesh.vertices[1].position == glm::vec3(1, 0, 0));  // the rest vertices are the file's
+    // The deformed mesh at the default weight: each vertex moved by a quarter of its offset.
+    std::vector<glm::vec3> moved;
+    for (size_t i = 0; i < mesh.vertices.size(); ++i)
+        moved.push_back(mesh.vertices[i].position + mesh.defaultWeights[0] * target.positions[i]);
+    CHECK(moved[0] == glm::vec3(0, 0, 0));
+    CHECK(moved[1] == glm::vec3(1, 0, 0.125f));
+    CHECK(glm::length(moved[2] - glm::vec3(0.025f, 1.05f, 0)) < 1e-6f);
+    // Targets alone give the object an animation (the node chain, no clip); the rest transform
+    // stays the node's world matrix.
+    REQUIRE(objects[0].animation);
+    CHECK(objects[0].animation->nodes.size() == 2);
+    CHECK(objects[0].animation->gltfClipDuration == 0.0);
+    CHECK_FALSE(objects[0].animation->gltfWeightsTrack);
+    CHECK(objects[0].transform == glm::translate(glm::mat4(1.0f), glm::vec3(1, 0, 0)));
+
+    // Without names and weights: "target0" and weight 0.
+    GltfBuilder plain = morphing_triangle();
+    plain.doc["meshes"][0].erase("weights");
+    plain.doc["meshes"][0].erase("extras");
+    objects = load_gltf(write_text(dir.path / "plain.gltf", plain.gltf()));
+    CHECK(objects[0].mesh->targets[0].name == "target0");
+    CHECK(objects[0].mesh->defaultWeights == std::vector<float>{0.0f});
+    // A file without targets or animations: no animation.
+    CHECK_FALSE(load_gltf(write_text(dir.path / "tri.gltf", triangle().gltf()))[0].animation);
+}
+
+TEST_CASE("glTF sparse morph target: the listed offsets over zeros")
+{
+    TempDir dir("sparse");
+    GltfBuilder b = triangle();
+    const int indices = b.view(std::vector<uint16_t>{2, 0});
+    const int values = b.view(std::vector<float>{0, 0, 1});
+    b.doc["accessors"].push_back({{"componentType", kFloat},
+                                  {"count", 3},
+                                  {"type", "VEC3"},
+                                  {"sparse",
+                                   {{"count", 1},
+                                    {"indices", {{"bufferView", indices}, {"componentType", kUShort}}},
+                                    {"values", {{"bufferView", values}}}}}});
+    b.doc["meshes"][0]["primitives"][0]["targets"] = json::array({{{"POSITION", 4}}});
+    auto objects = load_gltf(write_text(dir.path / "sparse.gltf", b.gltf()));
+    const MorphTarget& target = objects[0].mesh->targets.at(0);
+    CHECK(target.positions == std::vector<glm::vec3>{{0, 0, 0}, {0, 0, 0}, {0, 0, 1}});
+    CHECK(target.normals.empty());
+}
+
+TEST_CASE("glTF animation 0: weights and translation channels become tracks on the node chain")
+{
+    TempDir dir("animation");
+    GltfBuilder b = morphing_triangle();
+    add_animation(b);
+    auto objects = load_gltf(write_text(dir.path / "anim.gltf", b.gltf()));
+    REQUIRE(objects.size() == 1);
+    REQUIRE(objects[0].animation);
+    const ObjectAnimation& animation = *objects[0].animation;
+    CHECK(animation.gltfClipDuration == 3.0);  // the latest key of any channel
+    REQUIRE(animation.nodes.size() == 2);      // root, then the mesh's node
+    CHECK(animation.nodes[0].translation == glm::vec3(1, 0, 0));
+    CHECK_FALSE(animation.nodes[0].translationTrack);
+    const NodeTransform& node = animation.nodes[1];
+    REQUIRE(node.translationTrack);
+    CHECK(node.translationTrack->times == std::vector<float>{0, 3});
+    CHECK(node.translationTrack->values == std::vector<float>{0, 0, 0, 0, 2, 0});
+    CHECK(node.translationTrack->width == 3);
+    CHECK(node.translationTrack->interpolation == Interpolation::Step);
+    CHECK_FALSE(node.rotationTrack);
+    REQUIRE(animation.gltfWeightsTrack);
+    CHECK(animation.gltfWeightsTrack->times == std::vector<float>{0, 1, 2});
+    CHECK(animation.gltfWeightsTrack->values == std::vector<float>{0, 1, 0});
+    CHECK(animation.gltfWeightsTrack->width == 1);
+    CHECK(animation.gltfWeightsTrack->interpolation == Interpolation::Linear);
+    CHECK(objects[0].transform == glm::translate(glm::mat4(1.0f), glm::vec3(1, 0, 0)));  // at rest
+    // Posed halfway up the weight ramp: weight 0.5, the translation's first key still holding.
+    const ObjectPose pose = pose_at(objects[0], 0.5);
+    REQUIRE(pose.weights.size() == 1);
+    CHECK(pose.weights[0] == doctest::Approx(0.5f));
+    CHECK(glm::vec3(pose.transform[3]) == glm::vec3(1, 0, 0));
+    CHECK(glm::vec3(pose_at(objects[0], 3.5).transform[3]) == glm::vec3(1, 0, 0));  // the clip loops
+
+    // A rotation channel: width 4, quaternion (xyzw), keys normalized.
+    const int times = b.accessor(b.view(std::vector<float>{0, 1}), kFloat, 2, "SCALAR");
+    const int turns = b.accessor(b.view(std::vector<float>{0, 0, 0, 2, 0, 0, 1, 1}), kFloat, 2, "VEC4");
+    b.doc["animations"][0]["samplers"].push_back({{"input", times}, {"output", turns}});
+    b.doc["animations"][0]["channels"].push_back({{"sampler", 2}, {"target", {{"node", 0}, {"path", "rotation"}}}});
+    objects = load_gltf(write_text(dir.path / "turn.gltf", b.gltf()));
+    const std::optional<Track>& rotation = objects[0].animation->nodes[0].rotationTrack;
+    REQUIRE(rotation);
+    CHECK(rotation->width == 4);
+    CHECK(rotation->quaternion);
+    CHECK(rotation->values[3] == 1.0f);
+    CHECK(rotation->values[6] == doctest::Approx(std::sqrt(0.5f)));
+}
+
+TEST_CASE("glTF morph target and animation errors name the file, the mesh or channel and the problem")
+{
+    TempDir dir("morph-errors");
+    auto message = [&](const GltfBuilder& b, const std::string& name) {
+        const fs::path file = write_text(dir.path / name, b.gltf());
+        const std::string msg = message_of([&] { load_gltf(file); });
+        CHECK(contains(msg, file.string() + ": "));
+        return msg;
+    };
+    GltfBuilder b = morphing_triangle();
+    b.doc["accessors"][4]["count"] = 2;  // the target's POSITION offsets: 2 of 3 vertices
+    CHECK(contains(message(b, "count.gltf"),
+                   "mesh 'tri' primitive 0 target 0 POSITION: accessor 4 has 2 elements, but the primitive has 3 "
+                   "vertices"));
+
+    b = morphing_triangle();
+    b.doc["meshes"][0]["extras"]["targetNames"] = {"a", "b"};
+    CHECK(contains(message(b, "names.gltf"), "mesh 'tri' extras.targetNames: expected an array of 1 names"));
+
+    b = morphing_triangle();
+    add_animation(b);
+    const int backwards = b.accessor(b.view(std::vector<float>{0, 2, 1}), kFloat, 3, "SCALAR");
+    b.doc["animations"][0]["samplers"][0]["input"] = backwards;
+    CHECK(contains(message(b, "backwards.gltf"),
+                   "animation 0 channel 0 (node 1 weights) sampler 0 input: key times are not strictly increasing "
+                   "(key 2 at 1.000000 s, key 1 at 2.000000 s)"));
+
+    b = morphing_triangle();
+    add_animation(b);
+    b.doc["nodes"][1]["matrix"] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    CHECK(contains(message(b, "matrix.gltf"), "animation 0 channel 1 (node 1 translation): the node gives a matrix"));
+
+    b = morphing_triangle();
+    add_animation(b);
+    b.doc["animations"][0]["samplers"][1]["interpolation"] = "CUBICSPLINE";  // needs 3 elements per key
+    CHECK(contains(message(b, "cubic.gltf"), "sampler 1 output: 2 elements for 2 keys (expected 6)"));
 }

@@ -114,3 +114,19 @@ TEST_CASE("barriers: a storage write then a storage read in the same stage and l
     CHECK(read->newLayout == VK_IMAGE_LAYOUT_GENERAL);
     CHECK_FALSE(transition(s, access_for(Use::StorageRead), false));  // now visible
 }
+
+TEST_CASE("graph plan: a buffer's first write needs no barrier, but the read after it does")
+{
+    ImageState state;
+    CHECK_FALSE(transition(state, access_for(BufferUsage::StorageWrite), false).has_value());
+    const std::optional<Barrier> read = transition(state, access_for(BufferUsage::VertexInput), false);
+    REQUIRE(read.has_value());
+    CHECK(read->srcStages == VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
+    CHECK(read->srcAccess == VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    CHECK(read->dstStages == VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT);
+    CHECK(read->oldLayout == read->newLayout);
+    // The next frame's write waits for that read (write after read).
+    const std::optional<Barrier> rewrite = transition(state, access_for(BufferUsage::StorageWrite), false);
+    REQUIRE(rewrite.has_value());
+    CHECK((rewrite->srcStages & VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT) != 0);
+}

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <string>
 
@@ -182,6 +183,166 @@ TEST_CASE("snake: closed, outward, u along the body, tangent along the body")
     check_well_formed(*helix);
     CHECK(signed_volume(*helix) > 0.0);
     CHECK(helix->boundsMax.x == doctest::Approx(0.35f).epsilon(0.05));
+}
+
+namespace {
+
+// The largest offset of `target` over the vertices for which `in(position, uv)` holds.
+template <typename Region>
+float largest_offset(const MeshData& mesh, const MorphTarget& target, Region in)
+{
+    float largest = 0.0f;
+    for (size_t i = 0; i < mesh.vertices.size(); ++i)
+        if (in(mesh.vertices[i].position, mesh.vertices[i].uv))
+            largest = std::max(largest, glm::length(target.positions[i]));
+    return largest;
+}
+
+// Whether every triangle keeps its orientation with the target at full weight.
+bool no_triangle_flips(const MeshData& mesh, const MorphTarget& target)
+{
+    for (size_t t = 0; t < mesh.indices.size(); t += 3) {
+        glm::vec3 rest[3], moved[3];
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t i = mesh.indices[t + size_t(k)];
+            rest[k] = mesh.vertices[i].position;
+            moved[k] = rest[k] + target.positions[i];  // base + 1 * offset
+        }
+        if (glm::dot(glm::cross(rest[1] - rest[0], rest[2] - rest[0]),
+                     glm::cross(moved[1] - moved[0], moved[2] - moved[0])) <= 0.0f)
+            return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+TEST_CASE("bust: jawOpen, smile and browRaise move the mouth, cheeks and brow by millimetres, never the crown")
+{
+    auto mesh = generate_mesh("bust", json::object(), "test");
+    REQUIRE(mesh->targets.size() == 3);
+    CHECK(mesh->defaultWeights == std::vector<float>{0, 0, 0});
+    for (const MorphTarget& target : mesh->targets) {
+        INFO("target " << target.name);
+        REQUIRE(target.positions.size() == mesh->vertices.size());
+        REQUIRE(target.normals.size() == mesh->vertices.size());
+        // The crown and back of the head, and the whole neck and shoulders chart, stay exactly put.
+        size_t moved = 0;
+        for (size_t i = 0; i < mesh->vertices.size(); ++i) {
+            const Vertex& v = mesh->vertices[i];
+            const bool crown = v.position.y > 0.40f && v.position.z < 0.0f;
+            if ((crown || v.uv.y >= 0.70f) && target.positions[i] != glm::vec3(0.0f)) ++moved;
+        }
+        CHECK(moved == 0);
+        CHECK(no_triangle_flips(*mesh, target));
+        CHECK(largest_offset(*mesh, target, [](glm::vec3, glm::vec2) { return true; }) < 0.015f);
+    }
+    const MorphTarget &jaw = mesh->targets[0], &smile = mesh->targets[1], &brow = mesh->targets[2];
+    CHECK(jaw.name == "jawOpen");
+    CHECK(smile.name == "smile");
+    CHECK(brow.name == "browRaise");
+    auto front = [](glm::vec3 p, float x0, float x1, float y0, float y1) {
+        return std::abs(p.x) >= x0 && std::abs(p.x) <= x1 && p.y >= y0 && p.y <= y1 && p.z > 0.06f;
+    };
+    // jawOpen: every vertex of the lower lip and chin on the midline goes down by 5 mm or more;
+    // the upper lip, nose and everything above stay.
+    size_t lowerFace = 0, stuck = 0;
+    for (size_t i = 0; i < mesh->vertices.size(); ++i) {
+        const glm::vec3 p = mesh->vertices[i].position;
+        if (!front(p, 0.0f, 0.002f, 0.245f, 0.278f) || mesh->vertices[i].uv.y >= 0.70f) continue;
+        ++lowerFace;
+        if (glm::length(jaw.positions[i]) < 0.005f || jaw.positions[i].y > -0.004f) ++stuck;
+    }
+    CHECK(lowerFace > 3);
+    CHECK(stuck == 0);
+    CHECK(largest_offset(*mesh, jaw, [&](glm::vec3 p, glm::vec2) { return front(p, 0.0f, 0.03f, 0.30f, 1.0f); }) ==
+          0.0f);
+    // smile: the mouth corners move by a few mm; the midline does not move.
+    const float corners = largest_offset(
+        *mesh, smile, [&](glm::vec3 p, glm::vec2 uv) { return front(p, 0.01f, 0.035f, 0.27f, 0.30f) && uv.y < 0.70f; });
+    CHECK(corners > 0.002f);
+    CHECK(corners < 0.006f);
+    CHECK(largest_offset(*mesh, smile, [&](glm::vec3 p, glm::vec2) { return std::abs(p.x) < 0.002f; }) == 0.0f);
+    // browRaise: the brow goes up 4-7 mm; the mouth and chin stay.
+    float browUp = 0.0f;
+    for (size_t i = 0; i < mesh->vertices.size(); ++i)
+        if (front(mesh->vertices[i].position, 0.0f, 0.04f, 0.34f, 0.36f) && mesh->vertices[i].uv.y < 0.70f)
+            browUp = std::max(browUp, brow.positions[i].y);
+    CHECK(browUp > 0.004f);
+    CHECK(browUp < 0.007f);
+    CHECK(largest_offset(*mesh, brow, [&](glm::vec3 p, glm::vec2) { return p.y < 0.30f; }) == 0.0f);
+}
+
+TEST_CASE("snake slither: base + wavePhase0 is the snake without slither, waveQuarter the wave a quarter on")
+{
+    const double waves = 2.0, length = 1.2, amplitude = 0.08, slither = 0.5;
+    auto mesh = generate_mesh("snake", {{"slither", slither}}, "test");
+    auto still = generate_mesh("snake", json::object(), "test");
+    check_well_formed(*mesh);
+    REQUIRE(mesh->targets.size() == 2);
+    CHECK(mesh->targets[0].name == "wavePhase0");
+    CHECK(mesh->targets[1].name == "waveQuarter");
+    CHECK(mesh->defaultWeights == std::vector<float>{1, 0});
+    CHECK(mesh->waveAngularSpeed == doctest::Approx(2.0 * 3.14159265358979 * waves / length * slither));
+    REQUIRE(mesh->vertices.size() == still->vertices.size());
+    CHECK(mesh->indices == still->indices);
+    const MorphTarget &phase0 = mesh->targets[0], &quarter = mesh->targets[1];
+    // At the default weights {1, 0}: today's snake, vertex for vertex.
+    float position = 0.0f, normal = 0.0f;
+    for (size_t i = 0; i < mesh->vertices.size(); ++i) {
+        const Vertex &v = mesh->vertices[i], &w = still->vertices[i];
+        CHECK(v.uv == w.uv);
+        position = std::max(position, glm::length(v.position + 1.0f * phase0.positions[i] - w.position));
+        normal = std::max(normal, glm::length(v.normal + 1.0f * phase0.normals[i] - w.normal));
+    }
+    CHECK(position < 1e-6f);
+    CHECK(normal < 1e-5f);
+    // Each ring's centre (the mean of its vertices) is the centreline: the targets move it sideways
+    // (z) by A sin(phi) and A cos(phi), phi growing from the head (u = 0) to the tail.
+    std::map<float, std::pair<glm::dvec3, glm::dvec3>> rings;
+    std::map<float, int> counts;
+    for (size_t i = 0; i < mesh->vertices.size(); ++i) {
+        const glm::vec2 uv = mesh->vertices[i].uv;
+        if (uv.y == 1.0f || uv.x < 0.01f || uv.x > 0.99f) continue;  // the seam's copy, the tips
+        rings[uv.x].first += glm::dvec3(phase0.positions[i]);
+        rings[uv.x].second += glm::dvec3(quarter.positions[i]);
+        ++counts[uv.x];
+    }
+    const double kTwoPi = 2.0 * 3.14159265358979;
+    double previous = 0.0, travelled = 0.0;
+    size_t off = 0;
+    for (auto& [u, sums] : rings) {
+        const glm::dvec3 c0 = sums.first / double(counts[u]), c1 = sums.second / double(counts[u]);
+        if (std::abs(std::hypot(c0.z, c1.z) - amplitude) > 1e-5 || std::abs(c0.x) + std::abs(c1.x) > 1e-5 ||
+            std::abs(c0.y) + std::abs(c1.y) > 1e-5)
+            ++off;
+        const double phi = std::atan2(c0.z, c1.z);  // A sin(phi), A cos(phi)
+        const double step = std::remainder(phi - previous, kTwoPi);
+        if (u != rings.begin()->first) {
+            if (step <= 0.0) ++off;
+            travelled += step;
+        }
+        previous = phi;
+    }
+    CHECK(rings.size() > 200);
+    CHECK(off == 0);
+    CHECK(travelled > 1.5 * kTwoPi);  // about 2 waves along the body
+
+    // The helix too; no wave without slither, amplitude or waves.
+    auto helix = generate_mesh("snake", {{"path", "helix"}, {"rise", 0.1}, {"slither", 0.3}}, "test");
+    auto helixStill = generate_mesh("snake", {{"path", "helix"}, {"rise", 0.1}}, "test");
+    REQUIRE(helix->targets.size() == 2);
+    position = 0.0f;
+    for (size_t i = 0; i < helix->vertices.size(); ++i)
+        position = std::max(position, glm::length(helix->vertices[i].position + helix->targets[0].positions[i] -
+                                                  helixStill->vertices[i].position));
+    CHECK(position < 1e-6f);
+    CHECK(still->targets.empty());
+    CHECK(still->waveAngularSpeed == 0.0f);
+    CHECK(generate_mesh("snake", {{"slither", 1.0}, {"amplitude", 0.0}}, "test")->targets.empty());
+    CHECK(generate_mesh("snake", {{"slither", 1.0}, {"waves", 0.0}}, "test")->targets.empty());
+    const std::string msg = message_of([] { generate_mesh("snake", {{"slither", 200}}, "s.json: objects[1].mesh"); });
+    CHECK(contains(msg, "s.json: objects[1].mesh.params.slither: expected a number in [0, 100], got 200"));
 }
 
 TEST_CASE("crystal: faceted, convex and outward")

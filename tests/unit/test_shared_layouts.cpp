@@ -44,7 +44,11 @@ void check_block(const std::string& shader, const std::string& blockName, size_t
     }
 }
 
-#define AT(prefix, type, field) Expected{prefix "." #field, offsetof(glsl::type, field)}
+#define AT(prefix, type, field)                                                                                        \
+    Expected                                                                                                           \
+    {                                                                                                                  \
+        prefix "." #field, offsetof(glsl::type, field)                                                                 \
+    }
 
 }  // namespace
 
