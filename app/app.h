@@ -24,6 +24,7 @@ enum ExitCode { kOk = 0, kError = 1, kUsage = 2, kValidation = 3 };
 struct CommonOptions {
     std::string scene = default_scene_file();  // scenes/medusa.json (install_paths.h)
     std::string shot = "0";
+    bool shotGiven = false;  // --shot was given (with --time: that still shot's camera, the sequence's animation)
     std::string device;
     bool validation = false;
     // --time: render the sequence at this time (its camera and shot options) instead of a still shot.

@@ -53,8 +53,10 @@ ShotRow measure_shot(Headless& headless, const SequenceShot& shot, int frames, b
         frameMs.push_back(asSet.frameMs);
         texMs.push_back(asSet.textureSpaceMs);
         row.detailScale = asSet.detailScale;
-        if (forceOne) headless.options.set(detail_scale_option(), "1");
+        const OptionValues asSetOptions = headless.options;
+        if (forceOne) headless.options.set(detail_scale_option(), "1");  // explicit: until restored
         const TimedFrame one = timed_frame(headless);
+        headless.options = asSetOptions;
         frameOne.push_back(one.frameMs);
         texOne.push_back(one.textureSpaceMs);
     }
@@ -93,11 +95,8 @@ int run_bench_sequence(const CommonOptions& common, uint32_t width, uint32_t hei
     std::printf("%-16s %-22s %10s %12s %12s %12s %9s\n", "shot", "skinDetailScale", "frame ms", "tex-space ms",
                 "frame ms @1", "tex ms @1", "saved");
     nlohmann::json shots = nlohmann::json::array();
-    for (const SequenceShot& shot : headless.scene().sequence.shots) {
-        const OptionValues before = headless.options;
+    for (const SequenceShot& shot : headless.scene().sequence.shots)
         shots.push_back(print_row(measure_shot(headless, shot, frames, forceOne)));
-        headless.options = before;
-    }
     if (!json.empty()) {
         const nlohmann::json out = {{"device", headless.context().device_name()},
                                     {"width", width},

@@ -1,9 +1,13 @@
 // medusa demo: a GLFW window with a swapchain, mouse orbit/zoom/pan, keys for shots, and the
 // Dear ImGui overlay (demo_overlay.h). Input, overlay and frame are separate steps of one loop.
 // R (or the overlay's button) reloads every shader from disk: see reload_shaders().
+// A scene with a sequence plays it (Playback): the sequence's camera and the playing shot's
+// options at a time that follows the wall clock; keys and the overlay pause, step and seek.
 #include <chrono>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
+#include <optional>
 
 #include "app.h"
 #include "demo_overlay.h"
@@ -22,14 +26,15 @@ namespace {
 struct Orbit {
     glm::vec3 target{0.0f};
     float yaw = 0.0f, pitch = 0.0f, distance = 5.0f, fov = 40.0f;
-    void from(const Shot& shot)
+    void from(const Shot& shot) { from(Camera::from_shot(shot)); }
+    void from(const Camera& camera)
     {
-        target = shot.target;
-        const glm::vec3 d = shot.position - shot.target;
+        target = camera.target;
+        const glm::vec3 d = camera.position - camera.target;
         distance = glm::length(d);
         yaw = std::atan2(d.x, d.z);
         pitch = std::asin(glm::clamp(d.y / std::max(distance, 1e-4f), -1.0f, 1.0f));
-        fov = shot.fovYDegrees;
+        fov = camera.fovYDegrees;
     }
     Camera camera() const
     {
@@ -47,6 +52,41 @@ struct Orbit {
 constexpr float kOrbitPerPixel = 0.005f;
 constexpr float kPanPerPixel = 0.0015f;
 constexpr float kZoomPerStep = 0.9f;
+// Left/Right step the sequence by one frame of a 24 fps film.
+constexpr double kStepSeconds = 1.0 / 24.0;
+
+// printf to stdout, flushed: the tests read the log while the demo runs (tests/cli/demo_sequence.sh).
+__attribute__((format(printf, 1, 2))) void say(const char* format, ...)
+{
+    va_list args;
+    va_start(args, format);
+    std::vprintf(format, args);
+    va_end(args);
+    std::fflush(stdout);
+}
+
+// The sequence's clock at its start: --time (checked), else 0; no sequence: still shots at time 0.
+// --shot given: the demo starts on that still shot's (free) camera, the sequence playing.
+Playback start_playback(const Scene& scene, const CommonOptions& common)
+{
+    if (common.time) check_sequence_time(scene, *common.time, "--time");
+    Playback playback;
+    playback.duration = scene.sequence.duration();
+    playback.time = common.time.value_or(0.0);
+    playback.sequenceCamera = !scene.sequence.empty() && !common.shotGiven;
+    return playback;
+}
+
+// The shot's skinDetailScale as the scene sets it, or "auto".
+std::string shot_detail_scale(const nlohmann::json& shotOptions)
+{
+    const auto value = shotOptions.find("skinDetailScale");
+    if (value == shotOptions.end()) return "auto";
+    if (!value->is_number()) return value->is_string() ? value->get<std::string>() : value->dump();
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", value->get<double>());
+    return text;
+}
 
 void record_overlay(PassContext& ctx, const int&)
 {
@@ -66,9 +106,10 @@ ContextOptions demo_context_options(const CommonOptions& common)
 class Demo {
 public:
     Demo(const CommonOptions& common, const std::string& screenshot)
-        : scene_(load_registered_scene(common.scene)), shot_(find_shot(scene_, common.shot)),
-          options_(frame_options(common, scene_.shots[shot_])), screenshotFile_(screenshot),
-          context_(demo_context_options(common)), surface_(context_, window_), swapchain_(context_, surface_.get())
+        : scene_(load_registered_scene(common.scene)), playback_(start_playback(scene_, common)),
+          shot_(find_shot(scene_, common.shot)), options_(frame_options(common, scene_.shots[shot_])),
+          screenshotFile_(screenshot), context_(demo_context_options(common)), surface_(context_, window_),
+          swapchain_(context_, surface_.get())
     {
         swapchain_.create({1280, 720});
         gpuScene_ = std::make_unique<GpuScene>(context_, scene_);
@@ -93,13 +134,19 @@ public:
     // Renders until the window closes, or `frames` frames when that is not 0.
     void run(int frames)
     {
+        if (!scene_.sequence.empty())
+            say("medusa: playing sequence (%zu shots, %.1f s)\n", scene_.sequence.shots.size(), playback_.duration);
         for (int frame = 0; !glfwWindowShouldClose(window_.get()) && (frames == 0 || frame < frames);) {
             glfwPollEvents();
             if (!window_visible()) continue;
             overlay_->begin_frame();
+            advance_clock();
             read_input();
             build_overlay();
             if (overlayState_.reloadRequested) reload_shaders();
+            if (overlayState_.sequenceCameraRequested) follow_sequence_camera();
+            print_pause_change();
+            follow_playing_shot();
             if (render(frames > 0 && frame == frames - 1)) ++frame;
         }
         VK_CHECK(vkDeviceWaitIdle(context_.device()));
@@ -126,8 +173,17 @@ private:
         return true;
     }
 
+    // Sequence time follows the wall clock between frames (on a slow device it skips frames), with
+    // --frames too.
+    void advance_clock()
+    {
+        const auto now = std::chrono::steady_clock::now();
+        if (lastFrameStart_) playback_.advance(std::chrono::duration<double>(now - *lastFrameStart_).count());
+        lastFrameStart_ = now;
+    }
+
     // Orbit (left drag), pan (right drag), zoom (wheel), shots (keys 1-9, N, P), R reloads the
-    // shaders, Esc or Q quits.
+    // shaders, Esc or Q quits; with a sequence also Space, Left, Right, Home and C.
     void read_input()
     {
         glm::dvec2 cursor;
@@ -148,10 +204,74 @@ private:
         if (key == GLFW_KEY_P) select_shot((shot_ + shots - 1) % shots);
         if (key == GLFW_KEY_R) reload_shaders();
         if (key == GLFW_KEY_ESCAPE || key == GLFW_KEY_Q) glfwSetWindowShouldClose(window_.get(), GLFW_TRUE);
+        if (!scene_.sequence.empty()) apply_sequence_key(key);
+    }
+
+    // Space plays/pauses, Left/Right step one frame back/forward (and pause), Home goes to the
+    // start, C returns to the sequence's camera.
+    void apply_sequence_key(int key)
+    {
+        if (key == GLFW_KEY_SPACE) playback_.playing = !playback_.playing;
+        if (key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT) {
+            playback_.seek(playback_.time + (key == GLFW_KEY_LEFT ? -kStepSeconds : kStepSeconds));
+            say("medusa: step to t = %.3f s\n", playback_.time);
+        }
+        if (key == GLFW_KEY_HOME) {
+            playback_.time = 0.0;
+            say("medusa: back to t = 0\n");
+        }
+        if (key == GLFW_KEY_C) follow_sequence_camera();
+    }
+
+    void print_pause_change()
+    {
+        if (scene_.sequence.empty() || playback_.playing == printedPlaying_) return;
+        printedPlaying_ = playback_.playing;
+        say("medusa: %s at t = %.3f s\n", playback_.playing ? "playing" : "paused", playback_.time);
+    }
+
+    // The playing shot's options whenever it changes, unless a still shot's are in use.
+    void follow_playing_shot()
+    {
+        if (scene_.sequence.empty()) return;
+        const size_t shot = shot_at(scene_.sequence, playback_.time);
+        if (shot == playingShot_) return;
+        playingShot_ = shot;
+        if (!stillShotOptions_) options_.set_from_shot(scene_.sequence.shots[shot].options);
+        say("medusa: shot %s (%zu) at t = %.3f s\n", scene_.sequence.shots[shot].name.c_str(), shot, playback_.time);
+    }
+
+    void use_sequence_camera(bool on)
+    {
+        if (playback_.sequenceCamera == on) return;
+        playback_.sequenceCamera = on;
+        say("medusa: %s camera at t = %.3f s\n", on ? "the sequence's" : "free", playback_.time);
+    }
+
+    // Back from the free camera (C or the overlay's button) to the sequence's camera and options.
+    void follow_sequence_camera()
+    {
+        overlayState_.sequenceCameraRequested = false;
+        if (scene_.sequence.empty()) return;
+        use_sequence_camera(true);
+        stillShotOptions_ = false;
+        options_.set_from_shot(scene_.sequence.shots[shot_at(scene_.sequence, playback_.time)].options);
+    }
+
+    // A drag or the wheel leaves the sequence's camera; the orbit starts where that camera is.
+    void free_camera(glm::vec2 delta)
+    {
+        const bool drag = glfwGetMouseButton(window_.get(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS ||
+                          glfwGetMouseButton(window_.get(), GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+        const bool moves = (drag && delta != glm::vec2(0.0f)) || overlay_->mouse_wheel() != 0.0f;
+        if (!playback_.sequenceCamera || !moves) return;
+        orbit_.from(sequence_view(scene_, playback_.time).camera);
+        use_sequence_camera(false);
     }
 
     void move_camera(glm::vec2 delta)
     {
+        free_camera(delta);
         if (glfwGetMouseButton(window_.get(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
             orbit_.yaw -= delta.x * kOrbitPerPixel;
             orbit_.pitch = glm::clamp(orbit_.pitch + delta.y * kOrbitPerPixel, -1.5f, 1.5f);
@@ -171,6 +291,8 @@ private:
         shot_ = shot;
         orbit_.from(scene_.shots[shot]);
         options_.set_from_shot(scene_.shots[shot].options);
+        use_sequence_camera(false);
+        stillShotOptions_ = true;
     }
 
     // A new renderer compiles every shader from disk; on a compile error the old one stays and the
@@ -192,7 +314,23 @@ private:
     {
         overlayState_.shotLabel = "shot " + std::to_string(shot_) + ": " + scene_.shots[shot_].name;
         overlayState_.options = &options_;
+        if (!scene_.sequence.empty()) sequence_labels();
+        if (playback_.sequenceCamera) overlayState_.shotLabel = "sequence shot " + overlayState_.sequence.shot;
         overlay_->build(overlayState_, context_.device_name());
+    }
+
+    void sequence_labels()
+    {
+        const size_t shot = shot_at(scene_.sequence, playback_.time);
+        const SequenceShot& playing = scene_.sequence.shots[shot];
+        overlayState_.playback = &playback_;
+        overlayState_.sequence.shot = std::to_string(shot) + ": " + playing.name;
+        overlayState_.sequence.detailScale = shot_detail_scale(playing.options);
+    }
+
+    Camera frame_camera() const
+    {
+        return playback_.sequenceCamera ? sequence_view(scene_, playback_.time).camera : orbit_.camera();
     }
 
     // One frame into the next swapchain image; false when the image could not be acquired (the
@@ -245,7 +383,7 @@ private:
         import.discard = true;
         import.waitStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;  // the acquire semaphore's wait
         import.finalUse = Use::Present;
-        FrameRequest request{orbit_.camera(), desc.width, desc.height, {}, options_, shown_image_name()};
+        FrameRequest request{frame_camera(), desc.width, desc.height, {}, options_, shown_image_name(), playback_.time};
         request.output =
             graph_->import("swapchain", swapchain_.images[imageIndex], swapchain_.views[imageIndex], desc, import);
         renderer_->build_frame(*graph_, request);
@@ -306,6 +444,11 @@ private:
     }
 
     Scene scene_;
+    Playback playback_;
+    std::optional<size_t> playingShot_;  // the sequence shot of the last frame
+    bool printedPlaying_ = true;
+    bool stillShotOptions_ = false;  // a still shot's options (keys 1-9, N, P) until C
+    std::optional<std::chrono::steady_clock::time_point> lastFrameStart_;
     size_t shot_;
     OptionValues options_;
     std::string supportedMsaa_;  // the last --msaa value the device had

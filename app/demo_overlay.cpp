@@ -60,6 +60,40 @@ constexpr float kItemWidth = 180.0f;
 constexpr const char* kHelp = "drag: orbit, right-drag: pan, wheel: zoom, 1-9: shots, N/P: next/previous shot, "
                               "R: reload shaders, Esc/Q: quit";
 
+constexpr const char* kSequenceHelp =
+    "Space: play/pause, Left/Right: one frame (1/24 s) back/forward, Home: start, C: back to the sequence's "
+    "camera (a shot key or a drag frees it)";
+
+// What the techniques report under `name` in the last frame, or "-".
+std::string report_value(const std::vector<TechniqueReport>& reports, const std::string& name)
+{
+    for (const TechniqueReport& report : reports)
+        for (const ReportLine& line : report.lines)
+            if (line.name == name) return line.value;
+    return "-";
+}
+
+// The scrubber (dragging it seeks, which pauses), play/pause, the time, the playing shot, its
+// skinDetailScale and the one the skin used, and whose camera it is.
+void sequence_widgets(OverlayState& state)
+{
+    Playback& playback = *state.playback;
+    if (ImGui::Button(playback.playing ? "pause (Space)" : "play (Space)")) playback.playing = !playback.playing;
+    ImGui::SameLine();
+    ImGui::Text("%.1f / %.1f s", playback.time, playback.duration);
+    float time = float(playback.time);
+    if (ImGui::SliderFloat("time", &time, 0.0f, float(playback.duration), "%.2f s")) playback.seek(time);
+    ImGui::Text("shot %s", state.sequence.shot.c_str());
+    ImGui::Text("skinDetailScale: shot %s, used %s", state.sequence.detailScale.c_str(),
+                report_value(state.reports, "skinDetailScale").c_str());
+    ImGui::Text("camera: %s", playback.sequenceCamera ? "the sequence's" : "free");
+    if (!playback.sequenceCamera) {
+        ImGui::SameLine();
+        if (ImGui::Button("sequence camera (C)")) state.sequenceCameraRequested = true;
+    }
+    ImGui::TextWrapped("%s", kSequenceHelp);
+}
+
 void option_widgets(OptionValues& values)
 {
     for (const Option* option : values.options()) {
@@ -165,6 +199,7 @@ void Overlay::build(OverlayState& state, const std::string& deviceName)
     reload_widgets(state);
     for (const TechniqueReport& report : state.reports)
         for (const ReportLine& line : report.lines) ImGui::Text("%s: %s", line.name.c_str(), line.value.c_str());
+    if (state.playback && ImGui::CollapsingHeader("Sequence", ImGuiTreeNodeFlags_DefaultOpen)) sequence_widgets(state);
     if (ImGui::CollapsingHeader("options", ImGuiTreeNodeFlags_DefaultOpen)) option_widgets(*state.options);
     std::vector<std::string> images = {"final frame"};
     images.insert(images.end(), state.imageNames.begin(), state.imageNames.end());

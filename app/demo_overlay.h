@@ -1,8 +1,11 @@
-// The demo's Dear ImGui overlay: the device, the shot, what the techniques report, a widget per
-// technique option (generated from the options' declarations), the image viewer, shader reload
-// and the frame's times (a plot of the last frames, each bench group a tree of its passes).
+// The demo's Dear ImGui overlay: the device, the shot, the sequence (scrubber, play/pause, the
+// playing shot), what the techniques report, a widget per technique option (generated from the
+// options' declarations), the image viewer, shader reload and the frame's times (a plot of the
+// last frames, each bench group a tree of its passes).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -13,9 +16,38 @@
 
 namespace medusa::app {
 
+// The demo's sequence clock. The demo only chooses the time: the frame at time t depends on t
+// alone (with the sequence's camera).
+struct Playback {
+    double time = 0.0;
+    double duration = 0.0;  // 0: the scene has no sequence (time stays 0)
+    bool playing = true;
+    bool sequenceCamera = true;  // false: the free orbit camera
+    // While playing: `seconds` later, looping at the end.
+    void advance(double seconds)
+    {
+        if (playing && duration > 0.0) time = std::fmod(time + seconds, duration);
+    }
+    // Pauses at t (clamped to the sequence).
+    void seek(double t)
+    {
+        playing = false;
+        time = std::clamp(t, 0.0, duration);
+    }
+};
+
+// What the overlay's Sequence section shows besides the clock.
+struct SequenceLabels {
+    std::string shot;         // the playing shot: "2: closeup"
+    std::string detailScale;  // the playing shot's skinDetailScale, or "auto"
+};
+
 // What the overlay shows and edits.
 struct OverlayState {
     std::string shotLabel;
+    Playback* playback = nullptr;  // edited by the scrubber (seeks) and the play button; null: no sequence
+    SequenceLabels sequence;
+    bool sequenceCameraRequested = false;  // set by the overlay's "sequence camera (C)" button
     OptionValues* options = nullptr;       // edited: a changed widget sets its option explicitly
     std::vector<std::string> imageNames;   // images of the last frame the viewer can show
     int shownImage = 0;                    // 0 = the final frame, else imageNames[shownImage - 1]

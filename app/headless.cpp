@@ -54,7 +54,10 @@ Headless::Headless(const CommonOptions& common, uint32_t width, uint32_t height)
     options = frame_options(common, shot);
     if (common.time) {
         check_sequence_time(scene_, *common.time, "--time");
-        set_sequence_time(*common.time);
+        if (common.shotGiven)
+            time = *common.time;
+        else
+            set_sequence_time(*common.time);
     }
 
     ContextOptions contextOptions;

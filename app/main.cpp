@@ -99,13 +99,19 @@ void add_common(CLI::App& command, CommonOptions& options)
 {
     command.add_option("--scene", options.scene, "scene file (.json) or a glTF file (.gltf/.glb)")
         ->check(non_empty_file_name());
-    CLI::Option* shot = command.add_option("--shot", options.shot, "shot name or index");
+    command.add_option_function<std::string>(
+        "--shot",
+        [&options](const std::string& shot) {
+            options.shot = shot;
+            options.shotGiven = true;
+        },
+        "shot name or index");
     command
         .add_option_function<double>(
             "--time", [&options](double t) { options.time = t; },
-            "render the scene's sequence at this time in seconds (its camera, shot options and animation)")
-        ->check(CLI::Range(0.0, 1e5))
-        ->excludes(shot);
+            "the scene's sequence at this time in seconds: its animation, and its camera and "
+            "shot options unless --shot is given")
+        ->check(CLI::Range(0.0, 1e5));
     command.add_option("--device", options.device, "use the Vulkan device whose name contains this");
     command
         .add_option_function<std::string>(
@@ -224,7 +230,9 @@ CLI::App* add_demo_command(CLI::App& cli, DemoArgs& args)
 {
     CLI::App* demo =
         cli.add_subcommand("demo", "open a window and render the scene interactively (drag: orbit, right drag: pan, "
-                                   "wheel: zoom, keys 1-9: shots, N/P: next/previous shot, Esc or Q: quit)");
+                                   "wheel: zoom, keys 1-9: shots, N/P: next/previous shot, Space: play/pause the "
+                                   "sequence, Left/Right: one frame back/forward, Home: start, C: the sequence's "
+                                   "camera, R: reload shaders, Esc or Q: quit)");
     add_common(*demo, args.common);
     demo->add_option("--frames", args.frames, "exit after this many frames (0: run until closed)")
         ->check(CLI::Range(0, 1000000));

@@ -37,7 +37,8 @@ struct MorphTarget {
     std::string name;                  // glTF: the mesh's extras.targetNames, else "target<i>"
     std::vector<glm::vec3> positions;  // one offset per vertex
     std::vector<glm::vec3> normals;    // one offset per vertex, or empty (normals do not change)
-    std::vector<glm::vec3> tangents;   // one offset per vertex, or empty (generated meshes: from the shape's own tangents)
+    std::vector<glm::vec3>
+        tangents;  // one offset per vertex, or empty (generated meshes: from the shape's own tangents)
 };
 
 struct MeshData {

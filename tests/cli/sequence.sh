@@ -28,7 +28,10 @@ expect_exit 1 "--time 99 is outside the sequence" "$WORK/late.png" -- \
     "$MEDUSA" render --time 99 --out "$WORK/late.png"
 expect_exit 1 "must be after --from" "$WORK/backwards" -- \
     "$MEDUSA" render --sequence "$WORK/backwards" --from 10 --to 5
-expect_exit 2 "excludes" "$WORK/both.png" -- "$MEDUSA" render --time 1 --shot wide --out "$WORK/both.png"
+# --shot with --time: that still shot's camera, the animation at that time (at 0 s the rest pose).
+"$MEDUSA" render "${size[@]}" --shot wide --time 0 --out "$WORK/wide-at-0.png" >/dev/null || fail "--shot --time exited $?"
+"$MEDUSA" render "${size[@]}" --out "$WORK/wide.png" >/dev/null || fail "render exited $?"
+image_matches "$WORK/wide-at-0.png" "$WORK/wide.png" 0 0 || fail "--shot wide --time 0 differs from the still shot"
 touch "$WORK/a-file"
 expect_exit 1 "is not a folder" - -- "$MEDUSA" render --sequence "$WORK/a-file"
 expect_exit 1 "--video needs ffmpeg, which is not on PATH" "$WORK/noffmpeg" -- \

@@ -1,5 +1,5 @@
 """Bad scene files: structure, numbers, keys, materials, cameras."""
-from corpus import Case, nested, scene, sphere
+from corpus import RENDER, Case, nested, scene, sphere
 
 SHOT = {"name": "a", "position": [0, 0, 3], "target": [0, 0, 0]}
 
@@ -41,7 +41,33 @@ def cases():
              {"scene.json": scene(shots=shot(position=list(range(1000000))))}),
         Case("unknown-skin-key", 1, r"objects\[0\]\.material\.mmPerUnitt",
              {"scene.json": scene([sphere(material={"type": "skin", "mmPerUnitt": 1000})])}),
-    ] + nesting_cases(deep) + number_cases() + integer_cases() + echo_cases() + key_cases()
+    ] + nesting_cases(deep) + number_cases() + integer_cases() + echo_cases() + key_cases() + sequence_cases()
+
+
+def sequence_cases():
+    def seq(*shots):
+        return {"shots": list(shots)}
+
+    def sshot(name, duration, **kw):
+        s = {"name": name, "duration": duration, "keys": [{"time": 0, "shot": "a"}]}
+        s.update(kw)
+        return s
+
+    bust = {"name": "b", "mesh": {"generator": "bust"}}
+    return [
+        Case("sequence-overlap", 1, r"sequence\.shots\[1\]\.start: overlaps shot 'one'",
+             {"scene.json": scene(sequence=seq(sshot("one", 4), sshot("two", 2, start=3)))}),
+        Case("sequence-negative-duration", 1, r"sequence\.shots\[0\]\.duration",
+             {"scene.json": scene(sequence=seq(sshot("one", -1)))}),
+        Case("sequence-unknown-still-shot", 1, r"sequence\.shots\[0\]\.keys\[0\].*'nope'",
+             {"scene.json": scene(sequence=seq({"name": "one", "duration": 2, "keys": [{"time": 0, "shot": "nope"}]}))}),
+        Case("animation-unknown-target", 1, r"objects\[0\]\.animation\.weights.*unknown morph target 'grin'",
+             {"scene.json": scene([dict(bust, animation={"weights": {"keys": [[0, {"grin": 1}]]}})])}),
+        Case("time-without-sequence", 1, r'scene\.json: --time needs a scene with a "sequence"',
+             {"scene.json": scene()}, args=RENDER + ["--time", "1"]),
+        Case("time-past-the-end", 1, r"--time 9 is outside the sequence \(0 to 4 s\)",
+             {"scene.json": scene(sequence=seq(sshot("one", 4)))}, args=RENDER + ["--time", "9"]),
+    ]
 
 
 DEEP = "nested deeper than 64 levels"
