@@ -79,11 +79,16 @@ void check_vertex(const Vertex& got, const Vertex& want)
     CHECK(got.tangent.w == want.tangent.w);
 }
 
-void record_buffer_copy(PassContext& ctx, const std::pair<BufferRef, VkBuffer>& copy)
+struct BufferCopy {
+    BufferRef from;
+    VkBuffer to;
+    VkDeviceSize bytes;
+};
+
+void record_buffer_copy(PassContext& ctx, const BufferCopy& copy)
 {
-    VkBufferCopy region{0, 0, VK_WHOLE_SIZE};
-    region.size = 4 * sizeof(Vertex);
-    vkCmdCopyBuffer(ctx.cmd, ctx.buffer(copy.first), copy.second, 1, &region);
+    const VkBufferCopy region{0, 0, copy.bytes};
+    vkCmdCopyBuffer(ctx.cmd, ctx.buffer(copy.from), copy.to, 1, &region);
 }
 
 }  // namespace
@@ -101,11 +106,40 @@ TEST_CASE("morph: the GPU writes each vertex as base + sum of weight x offset, n
         REQUIRE(deformed.size() == 1);
         graph.add_pass("test-readback")
             .transfer_src(deformed[0])
-            .record(std::pair<BufferRef, VkBuffer>{deformed[0], readback.get()}, record_buffer_copy);
+            .record(BufferCopy{deformed[0], readback.get(), readback.size()}, record_buffer_copy);
         gpu().submit_and_wait([&](VkCommandBuffer cmd) { graph.execute(cmd); });
     }
     const auto* got = static_cast<const Vertex*>(readback.mapped());
     for (size_t v = 0; v < 4; ++v) check_vertex(got[v], expected_vertex(*scene.objects[0].mesh, v));
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("morph: a glTF triangle with one target: the GPU moves each vertex by weight x offset")
+{
+    Scene scene;
+    scene.file = "morph-gltf-test";
+    scene.shots.push_back(Shot{});
+    scene.objects = load_gltf(std::string(MEDUSA_TEST_DATA_DIR) + "/morph_triangle.gltf");
+    REQUIRE(scene.objects.size() == 1);
+    const MeshData& mesh = *scene.objects[0].mesh;
+    REQUIRE(mesh.targets.size() == 1);
+    REQUIRE(mesh.defaultWeights == std::vector<float>{0.25f});
+    GpuScene gpuScene(gpu(), scene);
+    FrameGraph graph(gpu());
+    Buffer readback(gpu(), 3 * sizeof(Vertex), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+    graph.begin_frame();
+    const std::vector<BufferRef> deformed = gpuScene.declare_deformation(graph);
+    REQUIRE(deformed.size() == 1);
+    graph.add_pass("test-readback")
+        .transfer_src(deformed[0])
+        .record(BufferCopy{deformed[0], readback.get(), readback.size()}, record_buffer_copy);
+    gpu().submit_and_wait([&](VkCommandBuffer cmd) { graph.execute(cmd); });
+    const auto* got = static_cast<const Vertex*>(readback.mapped());
+    // The file's offsets: vertex 1 up 0.5 in z, vertex 2 by (0.1, 0.2, 0); a quarter of each.
+    CHECK(got[0].position == glm::vec3(0.0f, 0.0f, 0.0f));
+    CHECK(got[1].position.z == doctest::Approx(0.125f));
+    CHECK(glm::length(got[2].position - glm::vec3(0.025f, 1.05f, 0.0f)) < 1e-6f);
+    for (size_t v = 0; v < 3; ++v) check_vertex(got[v], expected_vertex(mesh, v));
     EXPECT_NO_VALIDATION();
 }
 
@@ -127,7 +161,7 @@ TEST_CASE("morph: a gather writes output vertex i as the deformed mesh vertex so
                                 DeformJob{object.mesh, object.weights->get(), sourceBuffer.get(), 4, out, "test"});
     graph.add_pass("test-readback")
         .transfer_src(out)
-        .record(std::pair<BufferRef, VkBuffer>{out, readback.get()}, record_buffer_copy);
+        .record(BufferCopy{out, readback.get(), readback.size()}, record_buffer_copy);
     gpu().submit_and_wait([&](VkCommandBuffer cmd) { graph.execute(cmd); });
     const auto* got = static_cast<const Vertex*>(readback.mapped());
     for (size_t i = 0; i < source.size(); ++i) check_vertex(got[i], expected_vertex(*scene.objects[0].mesh, source[i]));
