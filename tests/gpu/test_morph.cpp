@@ -91,6 +91,22 @@ void record_buffer_copy(PassContext& ctx, const BufferCopy& copy)
     vkCmdCopyBuffer(ctx.cmd, ctx.buffer(copy.from), copy.to, 1, &region);
 }
 
+// One frame of `gpuScene`'s morph passes; returns the first object's deformed vertices.
+std::vector<Vertex> morph_frame(GpuScene& gpuScene, FrameGraph& graph, size_t vertices)
+{
+    Buffer readback(gpu(), vertices * sizeof(Vertex), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+    graph.begin_frame();
+    gpuScene.set_time(0.0);
+    const std::vector<BufferRef> deformed = gpuScene.declare_deformation(graph);
+    REQUIRE(!deformed.empty());
+    graph.add_pass("test-readback")
+        .transfer_src(deformed[0])
+        .record(BufferCopy{deformed[0], readback.get(), readback.size()}, record_buffer_copy);
+    gpu().submit_and_wait([&](VkCommandBuffer cmd) { graph.execute(cmd); });
+    const auto* got = static_cast<const Vertex*>(readback.mapped());
+    return std::vector<Vertex>(got, got + vertices);
+}
+
 }  // namespace
 
 TEST_CASE("morph: the GPU writes each vertex as base + sum of weight x offset, normals renormalized")
@@ -98,18 +114,8 @@ TEST_CASE("morph: the GPU writes each vertex as base + sum of weight x offset, n
     const Scene scene = strip_scene();
     GpuScene gpuScene(gpu(), scene);
     FrameGraph graph(gpu());
-    Buffer readback(gpu(), 4 * sizeof(Vertex), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-    for (int frame = 0; frame < 2; ++frame) {  // the second frame's write follows the first's read
-        graph.begin_frame();
-        gpuScene.set_time(0.0);
-        const std::vector<BufferRef> deformed = gpuScene.declare_deformation(graph);
-        REQUIRE(deformed.size() == 1);
-        graph.add_pass("test-readback")
-            .transfer_src(deformed[0])
-            .record(BufferCopy{deformed[0], readback.get(), readback.size()}, record_buffer_copy);
-        gpu().submit_and_wait([&](VkCommandBuffer cmd) { graph.execute(cmd); });
-    }
-    const auto* got = static_cast<const Vertex*>(readback.mapped());
+    morph_frame(gpuScene, graph, 4);
+    const std::vector<Vertex> got = morph_frame(gpuScene, graph, 4);  // this write follows the last frame's read
     for (size_t v = 0; v < 4; ++v) check_vertex(got[v], expected_vertex(*scene.objects[0].mesh, v));
     EXPECT_NO_VALIDATION();
 }
@@ -126,15 +132,7 @@ TEST_CASE("morph: a glTF triangle with one target: the GPU moves each vertex by 
     REQUIRE(mesh.defaultWeights == std::vector<float>{0.25f});
     GpuScene gpuScene(gpu(), scene);
     FrameGraph graph(gpu());
-    Buffer readback(gpu(), 3 * sizeof(Vertex), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-    graph.begin_frame();
-    const std::vector<BufferRef> deformed = gpuScene.declare_deformation(graph);
-    REQUIRE(deformed.size() == 1);
-    graph.add_pass("test-readback")
-        .transfer_src(deformed[0])
-        .record(BufferCopy{deformed[0], readback.get(), readback.size()}, record_buffer_copy);
-    gpu().submit_and_wait([&](VkCommandBuffer cmd) { graph.execute(cmd); });
-    const auto* got = static_cast<const Vertex*>(readback.mapped());
+    const std::vector<Vertex> got = morph_frame(gpuScene, graph, 3);
     // The file's offsets: vertex 1 up 0.5 in z, vertex 2 by (0.1, 0.2, 0); a quarter of each.
     CHECK(got[0].position == glm::vec3(0.0f, 0.0f, 0.0f));
     CHECK(got[1].position.z == doctest::Approx(0.125f));
