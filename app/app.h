@@ -91,6 +91,14 @@ private:
 // Prints the validation count and turns it into the exit code (3) when any were reported.
 int finish(int code, bool validation);
 
+// The first folder of `path` (itself included) that does not exist yet; empty when all do.
+std::filesystem::path first_missing(const std::filesystem::path& path);
+// An output folder can be made: it is a folder already, or it is missing below an existing
+// folder. Nothing is created; the InputError names `option` ("--dump-passes").
+void check_folder_can_be_made(const std::filesystem::path& dir, const std::string& option);
+// Removes `made` (the first folder a run created) after a failed write; nothing when empty.
+void remove_made(const std::filesystem::path& made);
+
 int run_render(const CommonOptions& common, uint32_t width, uint32_t height, const std::string& out,
                const std::string& dumpDir);
 struct SequenceArgs {

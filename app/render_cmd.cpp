@@ -19,7 +19,8 @@ void check_output_folder(const fs::path& out)
     if (fs::is_directory(out, ec)) throw InputError(out.string() + ": --out names a folder, not an image file");
 }
 
-// The first folder of `path` (itself included) that does not exist yet; empty when all do.
+}  // namespace
+
 fs::path first_missing(const fs::path& path)
 {
     std::error_code ec;
@@ -31,28 +32,23 @@ fs::path first_missing(const fs::path& path)
     return missing;
 }
 
-// The dump folder can be made: it is a folder already, or it is missing below an existing folder.
-// Nothing is created here; the folder is made only when the frame's dumps are written.
-void check_dump_folder(const fs::path& dir)
+void check_folder_can_be_made(const fs::path& dir, const std::string& option)
 {
     std::error_code ec;
     if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-        throw InputError(dir.string() + ": --dump-passes is not a folder");
+        throw InputError(dir.string() + ": " + option + " is not a folder");
     const fs::path missing = first_missing(dir);
     const fs::path above = missing.empty() ? dir : missing.parent_path();
     if (!above.empty() && !fs::is_directory(above, ec))
-        throw InputError(dir.string() + ": --dump-passes folder cannot be made ('" + above.string() +
+        throw InputError(dir.string() + ": " + option + " folder cannot be made ('" + above.string() +
                          "' is not a folder)");
 }
 
-// Removes `made` (the first folder this run created) after a failed write; nothing when empty.
 void remove_made(const fs::path& made)
 {
     std::error_code ec;
     if (!made.empty()) fs::remove_all(made, ec);
 }
-
-}  // namespace
 
 int run_render(const CommonOptions& common, uint32_t width, uint32_t height, const std::string& out,
                const std::string& dumpDir)
@@ -60,7 +56,7 @@ int run_render(const CommonOptions& common, uint32_t width, uint32_t height, con
     const std::string ext = lower_extension(out);
     if (ext != ".png" && ext != ".exr") throw InputError(out + ": --out must end in .png or .exr");
     check_output_folder(out);  // fail before rendering, not after the dumps were written
-    if (!dumpDir.empty()) check_dump_folder(dumpDir);
+    if (!dumpDir.empty()) check_folder_can_be_made(dumpDir, "--dump-passes");
     Headless headless(common, width, height);
     const Headless::FrameResult frame = headless.render(!dumpDir.empty());
     const fs::path madeDumps = dumpDir.empty() ? fs::path() : first_missing(dumpDir);

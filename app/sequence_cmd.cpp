@@ -40,22 +40,6 @@ std::string frame_name(size_t index)
     return name;
 }
 
-// The folder the frames go into: an existing folder, or one to make below an existing folder.
-// Returns the folder this run must make ("" when it exists).
-fs::path check_sequence_folder(const fs::path& dir)
-{
-    std::error_code ec;
-    if (fs::exists(dir, ec)) {
-        if (!fs::is_directory(dir, ec)) throw InputError(dir.string() + ": --sequence is not a folder");
-        return {};
-    }
-    const fs::path above = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
-    if (!fs::is_directory(above, ec))
-        throw InputError(dir.string() + ": --sequence folder cannot be made ('" + above.string() +
-                         "' is not a folder)");
-    return dir;
-}
-
 void print_progress(size_t done, size_t total, double elapsedS)
 {
     const double left = done > 0 ? elapsedS / double(done) * double(total - done) : 0.0;
@@ -109,13 +93,14 @@ SequenceRange sequence_range(const Scene& scene, const SequenceArgs& args)
 }
 
 // Renders every frame; frame i shows t = from + i / fps. On any failure the frames written so
-// far (and a folder this run made) are removed.
-void write_frames(Headless& headless, const SequenceRange& range, const fs::path& dir, const fs::path& made)
+// far (and the folders this run made) are removed.
+void write_frames(Headless& headless, const SequenceRange& range, const fs::path& dir)
 {
     std::vector<fs::path> written;
+    const fs::path made = first_missing(dir);
     const auto start = std::chrono::steady_clock::now();
     try {
-        if (!made.empty()) fs::create_directory(made);
+        fs::create_directories(dir);
         for (size_t i = 0; i < range.frames; ++i) {
             headless.set_sequence_time(range.from + double(i) / range.fps);
             headless.render();
@@ -129,7 +114,7 @@ void write_frames(Headless& headless, const SequenceRange& range, const fs::path
     } catch (...) {
         std::error_code ec;
         for (const fs::path& file : written) fs::remove(file, ec);
-        if (!made.empty()) fs::remove_all(made, ec);
+        remove_made(made);
         throw;
     }
 }
@@ -141,10 +126,10 @@ int run_render_sequence(const CommonOptions& common, uint32_t width, uint32_t he
     const fs::path ffmpeg = args.video.empty() ? fs::path() : find_ffmpeg();
     if (!args.video.empty() && ffmpeg.empty())
         throw InputError(args.video + ": --video needs ffmpeg, which is not on PATH (Debian: apt-get install ffmpeg)");
-    const fs::path made = check_sequence_folder(args.dir);
+    check_folder_can_be_made(args.dir, "--sequence");
     Headless headless(common, width, height);
     const SequenceRange range = sequence_range(headless.scene(), args);
-    write_frames(headless, range, args.dir, made);
+    write_frames(headless, range, args.dir);
     std::printf("medusa: wrote %zu frames (%ux%u, %.6g fps, t = %.6g to %.6g s) to %s\n", range.frames, width, height,
                 range.fps, range.from, range.to, args.dir.c_str());
     if (!args.video.empty()) {

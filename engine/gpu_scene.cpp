@@ -163,6 +163,7 @@ GpuMesh* GpuScene::upload_mesh(const MeshData& data)
         mesh->targets = Buffer(context_, offsets.size() * sizeof(glm::vec4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
         mesh->targets.write(offsets.data(), offsets.size() * sizeof(glm::vec4));
         mesh->targetCount = static_cast<uint32_t>(data.targets.size());
+        mesh->largestOffsets = largest_offsets(data);
     }
     meshes_.push_back(std::move(mesh));
     return meshes_.back().get();
@@ -208,7 +209,7 @@ void GpuScene::set_time(double t)
             std::copy_n(pose.weights.begin(), std::min(pose.weights.size(), weights.size()), weights.begin());
             gpu.weights->write(weights.data(), weights.size() * sizeof(float));
         }
-        gpu.bounds = posed_bounding_sphere(*gpu.object, pose);
+        gpu.bounds = posed_bounding_sphere(*gpu.object, pose, gpu.mesh->largestOffsets);
         lo = glm::min(lo, gpu.bounds.center - glm::vec3(gpu.bounds.radius));
         hi = glm::max(hi, gpu.bounds.center + glm::vec3(gpu.bounds.radius));
     }

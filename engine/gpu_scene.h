@@ -28,6 +28,7 @@ struct GpuMesh {
     // normal and tangent (glsl/common/deform_shared.h). Empty when the mesh has none.
     Buffer targets;
     uint32_t targetCount = 0;
+    std::vector<float> largestOffsets;  // per target (largest_offsets()): how far the bounds grow
 };
 
 // How a pass's pixels map onto an object's textures. Screen: anything (perspective, grazing

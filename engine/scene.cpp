@@ -928,14 +928,17 @@ Sphere bounding_sphere(const MeshData* mesh, const glm::mat4& transform, float g
     return {glm::vec3(transform * glm::vec4(centre, 1.0f)), halfDiagonal * scale};
 }
 
-float largest_offset(const MorphTarget& target)
+}  // namespace
+
+std::vector<float> largest_offsets(const MeshData& mesh)
 {
-    float largest = 0.0f;
-    for (const glm::vec3& offset : target.positions) largest = std::max(largest, glm::length(offset));
+    std::vector<float> largest;
+    for (const MorphTarget& target : mesh.targets) {
+        largest.push_back(0.0f);
+        for (const glm::vec3& offset : target.positions) largest.back() = std::max(largest.back(), glm::length(offset));
+    }
     return largest;
 }
-
-}  // namespace
 
 Sphere world_bounding_sphere(const Object& object)
 {
@@ -944,10 +947,14 @@ Sphere world_bounding_sphere(const Object& object)
 
 Sphere posed_bounding_sphere(const Object& object, const ObjectPose& pose)
 {
+    return posed_bounding_sphere(object, pose, object.mesh ? largest_offsets(*object.mesh) : std::vector<float>{});
+}
+
+Sphere posed_bounding_sphere(const Object& object, const ObjectPose& pose, const std::vector<float>& largestOffsets)
+{
     float grow = 0.0f;
-    if (object.mesh)
-        for (size_t k = 0; k < std::min(pose.weights.size(), object.mesh->targets.size()); ++k)
-            if (pose.weights[k] != 0.0f) grow += std::abs(pose.weights[k]) * largest_offset(object.mesh->targets[k]);
+    for (size_t k = 0; k < std::min(pose.weights.size(), largestOffsets.size()); ++k)
+        grow += std::abs(pose.weights[k]) * largestOffsets[k];
     return bounding_sphere(object.mesh.get(), pose.transform, grow);
 }
 

@@ -184,5 +184,9 @@ Sphere world_bounding_sphere(const Object& object);
 // The same for the object in `pose`: its transform, and the mesh's rest bounds grown by
 // sum_k |weight_k| * (target k's largest offset), so that it holds the deformed mesh.
 Sphere posed_bounding_sphere(const Object& object, const ObjectPose& pose);
+// The same with the mesh's largest_offsets() computed beforehand (per frame, they do not change).
+Sphere posed_bounding_sphere(const Object& object, const ObjectPose& pose, const std::vector<float>& largestOffsets);
+// Each morph target's largest offset length, in the mesh's units.
+std::vector<float> largest_offsets(const MeshData& mesh);
 
 }  // namespace medusa
