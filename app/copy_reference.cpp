@@ -21,6 +21,7 @@ std::string format_name(VkFormat format)
     case VK_FORMAT_R16G16_SFLOAT: return "RG16F";
     case VK_FORMAT_R16G16B16A16_SFLOAT: return "RGBA16F";
     case VK_FORMAT_R32_SFLOAT: return "R32F";
+    case VK_FORMAT_R32_UINT: return "R32UI";
     case VK_FORMAT_R32G32_SFLOAT: return "RG32F";
     case VK_FORMAT_R32G32B32A32_SFLOAT: return "RGBA32F";
     case VK_FORMAT_D32_SFLOAT: return "D32";
@@ -37,10 +38,11 @@ bool is_depth(VkFormat format)
 }
 
 // Depth targets are timed against a copy into a one-channel float image of their size: a full-
-// screen depth write would measure the depth unit rather than the pass's shading.
+// screen depth write would measure the depth unit rather than the pass's shading. An integer
+// target (the skin's triangle ids) against the float format of its size: the copy shader is float.
 VkFormat copy_format(VkFormat format)
 {
-    return is_depth(format) ? VK_FORMAT_R32_SFLOAT : format;
+    return is_depth(format) || format == VK_FORMAT_R32_UINT ? VK_FORMAT_R32_SFLOAT : format;
 }
 
 struct CopyDraw {

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <mutex>
 
+#include "shader.h"
 #include "vk_check.h"
 
 namespace medusa {
@@ -65,6 +66,8 @@ Context::Context(const ContextOptions& options)
     pick_physical_device(options);
     create_device(options);
     allocator_ = std::make_unique<Allocator>(physical_, device_);
+    pipelineCache_ =
+        std::make_unique<PipelineCache>(device_, PipelineCache::file_for(shader_cache_directory(), properties_));
     VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     poolInfo.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
     poolInfo.queueFamilyIndex = queueFamily_;
@@ -77,6 +80,7 @@ Context::~Context()
 {
     if (device_) vkDeviceWaitIdle(device_);
     oneShotPool_.reset();
+    pipelineCache_.reset();
     allocator_.reset();
     if (device_) vkDestroyDevice(device_, nullptr);
     if (messenger_) {
@@ -212,6 +216,7 @@ void Context::create_device(const ContextOptions& options)
     require(have13.maintenance4, "maintenance4");
     require(have.features.samplerAnisotropy, "samplerAnisotropy");
     require(have.features.depthClamp, "depthClamp");
+    require(have.features.geometryShader, "geometryShader");  // gl_PrimitiveID in skin_triangles.frag
 
     VkPhysicalDeviceVulkan13Features want13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     want13.synchronization2 = VK_TRUE;
@@ -219,6 +224,7 @@ void Context::create_device(const ContextOptions& options)
     VkPhysicalDeviceFeatures2 want{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &want13};
     want.features.samplerAnisotropy = VK_TRUE;
     want.features.depthClamp = VK_TRUE;
+    want.features.geometryShader = VK_TRUE;
 
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

@@ -11,6 +11,7 @@
 
 #include "handle.h"
 #include "memory.h"
+#include "pipeline_cache.h"
 
 namespace medusa {
 
@@ -42,6 +43,8 @@ public:
     const VkPhysicalDeviceProperties& properties() const { return properties_; }
     std::string device_name() const { return properties_.deviceName; }
     Allocator& allocator() { return *allocator_; }
+    // Every pipeline is created with it; kept on disk between runs (pipeline_cache.h).
+    VkPipelineCache pipeline_cache() const { return pipelineCache_->get(); }
 
     // Records `record` into a fresh command buffer, submits it and waits for it.
     void submit_and_wait(const std::function<void(VkCommandBuffer)>& record);
@@ -64,6 +67,7 @@ private:
     VkQueue queue_ = VK_NULL_HANDLE;
     uint32_t queueFamily_ = 0;
     std::unique_ptr<Allocator> allocator_;
+    std::unique_ptr<PipelineCache> pipelineCache_;
     CommandPoolHandle oneShotPool_;
 };
 

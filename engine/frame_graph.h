@@ -113,7 +113,8 @@ public:
     PassBuilder& transfer_dst(ImageRef image);
     // Buffers: a read needs a write of the same buffer by an earlier pass of the frame.
     PassBuilder& vertex_input(BufferRef buffer);
-    PassBuilder& storage_read(BufferRef buffer);
+    PassBuilder& storage_read(BufferRef buffer);  // by a compute shader
+    PassBuilder& fragment_storage_read(BufferRef buffer);
     PassBuilder& storage_write(BufferRef buffer);
     PassBuilder& transfer_src(BufferRef buffer);
     // Renders only the top-left `width` x `height` of the attachments (clears included): the

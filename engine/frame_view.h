@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "camera.h"
@@ -30,8 +31,8 @@ struct FrameView {
     ImageRef output;      // the display image the frame ends in
     ImageRef shownImage;  // the demo's image viewer: show this image instead of hdr (may be invalid)
     OptionValues options;
-    double time = 0.0;                // sequence time of the frame (seconds)
-    std::vector<BufferRef> geometry;  // the morphed vertex buffers (GpuScene::declare_deformation)
+    double time = 0.0;                       // sequence time of the frame (seconds)
+    std::vector<DeformedGeometry> geometry;  // the morphed vertex buffers (GpuScene::declare_deformation)
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;  // of hdr and depth while the scene is drawn (--msaa)
 };
 
@@ -39,8 +40,16 @@ struct FrameView {
 // pass after the morph passes (and the next frame's morph passes after it).
 inline PassBuilder& read_geometry(PassBuilder& pass, const FrameView& frame)
 {
-    for (BufferRef buffer : frame.geometry) pass.vertex_input(buffer);
+    for (const DeformedGeometry& g : frame.geometry) pass.vertex_input(g.vertices);
     return pass;
+}
+
+// The graph's handle of `object`'s morphed vertices this frame; none when it has no morph targets.
+inline std::optional<BufferRef> deformed_vertices(const FrameView& frame, const GpuObject& object)
+{
+    for (const DeformedGeometry& g : frame.geometry)
+        if (g.object == &object) return g.vertices;
+    return std::nullopt;
 }
 
 // A pass that shades meshes into the frame's HDR target over the scene depth, lit with the key

@@ -147,7 +147,8 @@ GpuMesh* GpuScene::upload_mesh(const MeshData& data)
     constexpr VkBufferUsageFlags vertexUsage = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     mesh->vertices = Buffer(context_, data.vertices.size() * sizeof(Vertex), vertexUsage, true);
     mesh->vertices.write(data.vertices.data(), data.vertices.size() * sizeof(Vertex));
-    mesh->indices = Buffer(context_, data.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, true);
+    mesh->indices = Buffer(context_, data.indices.size() * sizeof(uint32_t),
+                           VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
     mesh->indices.write(data.indices.data(), data.indices.size() * sizeof(uint32_t));
     mesh->indexCount = static_cast<uint32_t>(data.indices.size());
     mesh->vertexCount = static_cast<uint32_t>(data.vertices.size());
@@ -216,9 +217,9 @@ void GpuScene::set_time(double t)
     if (!objects_.empty()) bounds_ = Sphere{(lo + hi) * 0.5f, glm::length(hi - lo) * 0.5f};
 }
 
-std::vector<BufferRef> GpuScene::declare_deformation(FrameGraph& graph) const
+std::vector<DeformedGeometry> GpuScene::declare_deformation(FrameGraph& graph) const
 {
-    std::vector<BufferRef> deformed;
+    std::vector<DeformedGeometry> deformed;
     for (const GpuObject& gpu : objects_) {
         if (!gpu.deformed) continue;
         const std::string name = "morph/" + gpu.object->name;
@@ -226,7 +227,7 @@ std::vector<BufferRef> GpuScene::declare_deformation(FrameGraph& graph) const
         deformer_.declare(
             graph, name,
             DeformJob{gpu.mesh, gpu.weights->get(), VK_NULL_HANDLE, gpu.mesh->vertexCount, output, kMorphGroup});
-        deformed.push_back(output);
+        deformed.push_back({&gpu, output});
     }
     return deformed;
 }

@@ -57,6 +57,12 @@ struct GpuObject {
     VkBuffer vertex_buffer() const { return deformed ? deformed->get() : mesh->vertices.get(); }
 };
 
+// An object's morphed vertices this frame, as the graph tracks them.
+struct DeformedGeometry {
+    const GpuObject* object;
+    BufferRef vertices;
+};
+
 using FrameUniforms = glsl::FrameUniforms;
 using ObjectUniforms = glsl::ObjectUniforms;
 static_assert(sizeof(glsl::GpuLight) == 48, "glsl/common/frame_shared.h: GpuLight layout");
@@ -81,7 +87,7 @@ public:
     double time() const { return time_; }
     // Declares the morph pass of every object with targets ("morph/<object>") and returns the
     // deformed vertex buffers, which every pass that draws meshes declares as vertex input.
-    std::vector<BufferRef> declare_deformation(FrameGraph& graph) const;
+    std::vector<DeformedGeometry> declare_deformation(FrameGraph& graph) const;
     const MorphDeformer& deformer() const { return deformer_; }
 
     VkDescriptorSetLayout frame_layout() const { return frameLayout_; }

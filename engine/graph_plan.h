@@ -30,10 +30,11 @@ enum class LoadOp { Clear, Load, DontCare };
 
 // How a pass uses a buffer the graph tracks (vertex data written on the GPU, e.g. morphed meshes).
 enum class BufferUsage {
-    VertexInput,   // read as vertex attributes
-    StorageRead,   // read by a compute shader
-    StorageWrite,  // written by a compute shader
-    TransferSrc,   // copied from (readbacks)
+    VertexInput,          // read as vertex attributes
+    StorageRead,          // read by a compute shader
+    FragmentStorageRead,  // read by a fragment shader as a storage buffer
+    StorageWrite,         // written by a compute shader
+    TransferSrc,          // copied from (readbacks)
 };
 
 struct Access {

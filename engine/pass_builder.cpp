@@ -113,6 +113,10 @@ PassBuilder& PassBuilder::storage_read(BufferRef buffer)
 {
     return add(buffer, BufferUsage::StorageRead);
 }
+PassBuilder& PassBuilder::fragment_storage_read(BufferRef buffer)
+{
+    return add(buffer, BufferUsage::FragmentStorageRead);
+}
 PassBuilder& PassBuilder::storage_write(BufferRef buffer)
 {
     return add(buffer, BufferUsage::StorageWrite);

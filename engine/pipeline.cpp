@@ -18,30 +18,26 @@ namespace {
 constexpr float kDepthBiasConstant = 1.5f;
 constexpr float kDepthBiasSlope = 2.0f;
 
-// The mesh layout of engine/scene.h's Vertex: position, normal, uv, tangent at locations 0-3, and
-// with secondUvStream the uv of binding 1 at location 4.
+// The mesh layout of engine/scene.h's Vertex: position, normal, uv, tangent at locations 0-3.
 struct VertexInput {
-    VkVertexInputBindingDescription bindings[2] = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX},
-                                                   {1, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
-    VkVertexInputAttributeDescription attributes[5] = {
+    VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
+    static constexpr VkVertexInputAttributeDescription kAll[4] = {
         {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
         {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
         {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)},
         {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, tangent)},
-        {4, 1, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)},
     };
+    VkVertexInputAttributeDescription attributes[4] = {};
     VkPipelineVertexInputStateCreateInfo state{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
 
     explicit VertexInput(const GraphicsPipelineDesc& desc)
     {
         if (!desc.meshVertices) return;
-        state.vertexBindingDescriptionCount = desc.secondUvStream ? 2 : 1;
-        state.pVertexBindingDescriptions = bindings;
-        state.vertexAttributeDescriptionCount = std::min<uint32_t>(desc.vertexAttributes, 4);
-        if (desc.secondUvStream) {
-            if (desc.vertexAttributes != 4) throw std::logic_error("secondUvStream needs the four Vertex attributes");
-            state.vertexAttributeDescriptionCount = 5;
-        }
+        state.vertexBindingDescriptionCount = 1;
+        state.pVertexBindingDescriptions = &binding;
+        for (uint32_t location = 0; location < 4; ++location)
+            if (desc.vertexAttributes & (1u << location))
+                attributes[state.vertexAttributeDescriptionCount++] = kAll[location];
         state.pVertexAttributeDescriptions = attributes;
     }
     VertexInput(const VertexInput&) = delete;  // `state` points into this object
@@ -117,7 +113,7 @@ PipelineHandle create_graphics_pipeline(Context& context, const GraphicsPipeline
     info.layout = desc.layout;
     info.renderPass = desc.renderPass;
     VkPipeline pipeline;
-    VK_CHECK(vkCreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    VK_CHECK(vkCreateGraphicsPipelines(context.device(), context.pipeline_cache(), 1, &info, nullptr, &pipeline));
     return PipelineHandle(context.device(), pipeline);
 }
 
@@ -167,7 +163,7 @@ PipelineHandle create_compute_pipeline(Context& context, const std::string& shad
         VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, cs, "main"};
     info.layout = layout;
     VkPipeline pipeline;
-    VK_CHECK(vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    VK_CHECK(vkCreateComputePipelines(context.device(), context.pipeline_cache(), 1, &info, nullptr, &pipeline));
     return PipelineHandle(context.device(), pipeline);
 }
 

@@ -11,15 +11,17 @@
 
 namespace medusa {
 
+constexpr uint32_t kVertexPosition = 1u << 0, kVertexNormal = 1u << 1, kVertexUv = 1u << 2, kVertexTangent = 1u << 3;
+constexpr uint32_t kAllVertexAttributes = kVertexPosition | kVertexNormal | kVertexUv | kVertexTangent;
+
 struct GraphicsPipelineDesc {
     std::string vertexShader;  // a path under the shader directory (glsl/), or an absolute path
     std::string fragmentShader;
     std::vector<std::string> defines;
-    bool meshVertices = true;       // false: no vertex input (full-screen triangle)
-    uint32_t vertexAttributes = 4;  // the first N of Vertex: position, normal, uv, tangent
-    // Binding 1, a second Vertex stream whose uv is read at location 4 (the skin lighting pass: where
-    // each vertex lands in texture space, its own uv or a seam copy's unfolded one).
-    bool secondUvStream = false;
+    bool meshVertices = true;  // false: no vertex input (full-screen triangle)
+    // Which of Vertex's attributes the vertex shader reads, bit i for location i: position, normal,
+    // uv, tangent (kVertexPosition...).
+    uint32_t vertexAttributes = kAllVertexAttributes;
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkRenderPass renderPass = VK_NULL_HANDLE;
     uint32_t colorAttachments = 1;

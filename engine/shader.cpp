@@ -97,14 +97,6 @@ uint64_t fnv1a(const std::string& text)
     return h;
 }
 
-std::filesystem::path cache_directory()
-{
-    if (const char* dir = std::getenv("MEDUSA_SHADER_CACHE")) return dir;
-    if (const char* xdg = std::getenv("XDG_CACHE_HOME")) return std::filesystem::path(xdg) / "medusa" / "spirv";
-    if (const char* home = std::getenv("HOME")) return std::filesystem::path(home) / ".cache" / "medusa" / "spirv";
-    return {};
-}
-
 bool read_cached(const std::filesystem::path& file, std::vector<uint32_t>& spirv)
 {
     std::ifstream in(file, std::ios::binary);
@@ -232,7 +224,7 @@ std::vector<uint32_t> compile_glsl(const std::string& name, const std::vector<st
     std::set<std::string> seen;
     std::string all = preamble;
     collect_sources(dir, file, seen, all);
-    const std::filesystem::path cacheDir = cache_directory();
+    const std::filesystem::path cacheDir = shader_cache_directory();
     std::filesystem::path cached;
     if (!cacheDir.empty()) {
         char key[17];
@@ -244,6 +236,14 @@ std::vector<uint32_t> compile_glsl(const std::string& name, const std::vector<st
     std::vector<uint32_t> spirv = compile_source(file, source, preamble, stage);
     if (!cached.empty()) write_cached(cached, spirv);
     return spirv;
+}
+
+std::filesystem::path shader_cache_directory()
+{
+    if (const char* dir = std::getenv("MEDUSA_SHADER_CACHE")) return dir;
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME")) return std::filesystem::path(xdg) / "medusa" / "spirv";
+    if (const char* home = std::getenv("HOME")) return std::filesystem::path(home) / ".cache" / "medusa" / "spirv";
+    return {};
 }
 
 ShaderModuleHandle load_shader(Context& context, const std::string& name, const std::vector<std::string>& defines)

@@ -23,6 +23,10 @@ struct ShaderError : InputError {
 // shared_types.h (install_paths.h). Throws ShaderError naming every place looked at.
 std::filesystem::path shader_directory();
 
+// Where compiled shaders are cached: MEDUSA_SHADER_CACHE, else $XDG_CACHE_HOME/medusa/spirv, else
+// ~/.cache/medusa/spirv; empty (no cache) without any of them. The pipeline cache lives there too.
+std::filesystem::path shader_cache_directory();
+
 // Compiles `name` (a path under the shader directory; the stage comes from .vert/.frag/.comp).
 // `defines` are "NAME" or "NAME=VALUE" lines added after #version.
 std::vector<uint32_t> compile_glsl(const std::string& name, const std::vector<std::string>& defines = {});

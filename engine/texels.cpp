@@ -55,6 +55,14 @@ ImageData decode_texels(const void* data, const ImageDesc& desc, const std::stri
         out.channels = 1;
         for (size_t i = 0; i < count; ++i) out.pixels.push_back(f32(i * 4));
         break;
+    case VK_FORMAT_R32_UINT:  // ids (the skin's triangles): exact as floats up to 2^24
+        out.channels = 1;
+        for (size_t i = 0; i < count; ++i) {
+            uint32_t u;
+            std::memcpy(&u, bytes + i * 4, 4);
+            out.pixels.push_back(static_cast<float>(u));
+        }
+        break;
     case VK_FORMAT_R32G32B32A32_SFLOAT:
         out.channels = 4;
         for (size_t i = 0; i < count * 4; ++i) out.pixels.push_back(f32(i * 4));

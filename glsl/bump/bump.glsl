@@ -3,6 +3,7 @@
 //
 // Dispatcher (what a material calls; call it in uniform control flow: it takes derivatives):
 //   vec3 bumped_normal(uint form, vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 worldTangent)
+//   vec3 bumped_normal_grad(...): the same with the derivatives of uv and worldPos given
 //     form: BUMP_SCREEN_SPACE / BUMP_SURFACE_GRADIENT / BUMP_NORMAL_MAP (bump_shared.h; pass it
 //     as a push constant). Reads set BUMP_SET (default 2; define it before the include to move
 //     it), filled per object by medusa::BumpSets (passes/bump/bump_sets.h): the world
@@ -11,6 +12,7 @@
 //     differences (or surface gradients, or slopes).
 // Building blocks (pure functions):
 //   vec2 bump_height_differences(sampler2D h, vec2 uv, vec2 duvdx, vec2 duvdy)
+//   vec2 bump_normal_slope(sampler2D slopeMap, vec2 uv, vec2 duvdx, vec2 duvdy)
 //   vec3 bump_screen_space(vec2 duvdx, vec2 duvdy, vec2 dH, vec2 uvWorld, vec3 N, vec3 T, vec3 B)
 //   vec3 bump_surface_gradient(vec3 dPdx, vec3 dPdy, vec2 dH, vec3 N)
 //   vec3 bump_normal_map(vec2 slope, vec3 N, vec3 T, vec3 B)
@@ -79,10 +81,11 @@ vec3 bump_normal_map(vec2 slope, vec3 N, vec3 T, vec3 B)
 
 // The slope map's tangent-space slopes per UV unit (passes/bump/bump_sets.cpp). A texel's u slope
 // belongs half a texel further along u, its v slope half a texel along v: two taps, shifted back.
-vec2 bump_normal_slope(sampler2D slopeMap, vec2 uv)
+vec2 bump_normal_slope(sampler2D slopeMap, vec2 uv, vec2 duvdx, vec2 duvdy)
 {
     vec2 half_texel = 0.5 / vec2(textureSize(slopeMap, 0));
-    return vec2(texture(slopeMap, uv - vec2(half_texel.x, 0.0)).r, texture(slopeMap, uv - vec2(0.0, half_texel.y)).g);
+    return vec2(textureGrad(slopeMap, uv - vec2(half_texel.x, 0.0), duvdx, duvdy).r,
+                textureGrad(slopeMap, uv - vec2(0.0, half_texel.y), duvdx, duvdy).g);
 }
 
 // A UV derivative fit to sample with: finite and at most one UV unit per pixel. A pixel's centre
@@ -94,20 +97,24 @@ vec2 bump_safe_gradient(vec2 g)
     return mix(clamp(g, vec2(-1.0), vec2(1.0)), vec2(0.0), bvec2(isnan(g.x), isnan(g.y)));
 }
 
-vec3 bumped_normal(uint form, vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 worldTangent)
+// bumped_normal with the derivatives of uv and worldPos per pixel along x and y given: the
+// texture-space lighting pass reconstructs them per triangle, having no quad of the triangle to
+// take them from. Any control flow.
+vec3 bumped_normal_grad(uint form, vec2 uv, vec2 duvdx, vec2 duvdy, vec3 dPdx, vec3 dPdy, vec3 worldNormal,
+                        vec4 worldTangent)
 {
     vec3 N = normalize(worldNormal);
     vec3 T = tangent_along(N, worldTangent.xyz);
     vec3 B = cross(N, T) * worldTangent.w;
     uint count = bump.mapCount;
     if (count == 0u) return N;
-    vec2 duvdx = bump_safe_gradient(dFdx(uv)), duvdy = bump_safe_gradient(dFdy(uv));
-    vec3 dPdx = dFdx(worldPos), dPdy = dFdy(worldPos);
+    duvdx = bump_safe_gradient(duvdx);
+    duvdy = bump_safe_gradient(duvdy);
     vec2 uvWorld = bump_local_uv_world(dPdx, dPdy, duvdx, duvdy);
     if (form == BUMP_NORMAL_MAP) {
         // Slopes per UV unit, to world slopes with this pixel's UV-to-world scale.
-        vec2 slope = bump_normal_slope(bumpNormal0, uv);
-        if (count > 1u) slope += bump_normal_slope(bumpNormal1, uv);
+        vec2 slope = bump_normal_slope(bumpNormal0, uv, duvdx, duvdy);
+        if (count > 1u) slope += bump_normal_slope(bumpNormal1, uv, duvdx, duvdy);
         return bump_normal_map(slope / uvWorld, N, T, B);
     }
 #ifdef BUMP_ISOTROPIC_FOOTPRINT
@@ -119,6 +126,11 @@ vec3 bumped_normal(uint form, vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 wor
 #endif
     if (form == BUMP_SURFACE_GRADIENT) return bump_surface_gradient(dPdx, dPdy, dH, N);
     return bump_screen_space(duvdx, duvdy, dH, uvWorld, N, T, B);
+}
+
+vec3 bumped_normal(uint form, vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 worldTangent)
+{
+    return bumped_normal_grad(form, uv, dFdx(uv), dFdy(uv), dFdx(worldPos), dFdy(worldPos), worldNormal, worldTangent);
 }
 
 #endif

@@ -53,8 +53,26 @@ void light_at(int i, vec3 p, out vec3 L, out vec3 radiance)
     radiance = light.color * cone / max(d * d, 1e-4);
 }
 
-// (2r+1)^2 PCF with the hardware (bilinear) comparison sampler; 1 = lit.
-float shadow_pcf(vec3 worldPos, vec3 N, int r)
+// The 3x3 box of bilinear comparison taps one texel apart, centred on `coord`, in four taps. Per
+// axis the nine taps weight the four texels around `coord` by (1 - f, 1, 1, f) / 3 (f: how far
+// `coord` lies past the texel centre below it), which two bilinear taps give exactly: one between
+// texels -1 and 0 (weight 2 - f), one between texels 1 and 2 (weight 1 + f). Taps are clamped to
+// [lo, hi], the texel centres of the region in use.
+float pcf_3x3(sampler2DShadow map, vec2 coord, float depth, float size, vec2 lo, vec2 hi)
+{
+    vec2 t = coord * size - 0.5;
+    vec2 base = floor(t), f = t - base;
+    vec2 wa = 2.0 - f, wb = 1.0 + f;
+    vec2 a = clamp((base - 0.5 + 1.0 / wa) / size, lo, hi);
+    vec2 b = clamp((base + 1.5 + f / wb) / size, lo, hi);
+    float sum = wa.x * wa.y * texture(map, vec3(a, depth)) + wb.x * wa.y * texture(map, vec3(b.x, a.y, depth)) +
+                wa.x * wb.y * texture(map, vec3(a.x, b.y, depth)) + wb.x * wb.y * texture(map, vec3(b, depth));
+    return sum / 9.0;
+}
+
+// Key-light shadow with the hardware (bilinear) comparison sampler, one tap or the 3x3 box
+// (`wide`); 1 = lit.
+float shadow_pcf(vec3 worldPos, vec3 N, bool wide)
 {
     if (frame.shadowPresent == 0u) return 1.0;
     vec3 offsetPos = worldPos + N * SHADOW_NORMAL_OFFSET;
@@ -62,15 +80,11 @@ float shadow_pcf(vec3 worldPos, vec3 N, int r)
     vec3 ndc = clip.xyz / clip.w;
     vec2 uv = ndc.xy * 0.5 + 0.5;
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || ndc.z > 1.0) return 1.0;
-    float texel = frame.shadowTexel;
-    float sum = 0.0;
-    for (int y = -r; y <= r; ++y)
-        for (int x = -r; x <= r; ++x)
-            sum += texture(shadowMap, vec3(uv + vec2(x, y) * texel, ndc.z));
-    return sum / float((2 * r + 1) * (2 * r + 1));
+    if (!wide) return texture(shadowMap, vec3(uv, ndc.z));
+    return pcf_3x3(shadowMap, uv, ndc.z, 1.0 / frame.shadowTexel, vec2(-1.0), vec2(2.0));
 }
 
-float shadow_at(vec3 worldPos, vec3 N) { return shadow_pcf(worldPos, N, 1); }
+float shadow_at(vec3 worldPos, vec3 N) { return shadow_pcf(worldPos, N, true); }
 
 float light_shadow(int i, vec3 worldPos, vec3 N)
 {

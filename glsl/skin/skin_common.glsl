@@ -58,19 +58,16 @@ bool facial_coord(vec3 worldPos, out vec2 coord, out float depth)
     return !(any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || ndc.z > 1.0);
 }
 
-// (2r+1)^2 PCF in the used sub-rectangle of the facial shadow map; 1 = lit.
-float facial_shadow(vec3 worldPos, vec3 N, int r)
+// The facial shadow in the used sub-rectangle of its map, one tap or the 3x3 box (`wide`); 1 = lit.
+float facial_shadow(vec3 worldPos, vec3 N, bool wide)
 {
     vec2 coord;
     float depth;
     if (skin.facialShadowPresent == 0u || !facial_coord(worldPos + N * skin.normalOffset, coord, depth)) return 1.0;
-    float texel = 1.0 / float(skin.targetSize);
-    vec2 lo = vec2(0.5 * texel), hi = vec2(skin.detailScale - 0.5 * texel);
-    float sum = 0.0;
-    for (int y = -r; y <= r; ++y)
-        for (int x = -r; x <= r; ++x)
-            sum += texture(facialShadow, vec3(clamp(coord + vec2(x, y) * texel, lo, hi), depth));
-    return sum / float((2 * r + 1) * (2 * r + 1));
+    float size = float(skin.targetSize);
+    vec2 lo = vec2(0.5 / size), hi = vec2(skin.detailScale - 0.5 / size);
+    if (!wide) return texture(facialShadow, vec3(clamp(coord, lo, hi), depth));
+    return pcf_3x3(facialShadow, coord, depth, size, lo, hi);
 }
 
 // Light through `thicknessMm` of skin: each Gaussian of the profile attenuates as exp(-d^2 / 2v).
@@ -108,25 +105,65 @@ vec3 facial_transmission(vec3 worldPos)
     return sum;
 }
 
-// `r` is the PCF radius in texels: the texture-space lighting pass uses 0 (one bilinear compare),
-// since the diffusion blur that follows filters the shadow edge anyway, and it is the most costly
-// part of that pass on lavapipe; the screen-space composite's specular uses 1.
-float skin_key_shadow(vec3 worldPos, vec3 N, int r)
+// `wide` picks the 3x3 box over one bilinear compare. The texture-space lighting pass takes one
+// compare, since the diffusion blur that follows filters the shadow edge anyway; the screen-space
+// composite's specular takes the box.
+float skin_key_shadow(vec3 worldPos, vec3 N, bool wide)
 {
-    return min(facial_shadow(worldPos, N, r), shadow_pcf(worldPos, N, r));
+    return min(facial_shadow(worldPos, N, wide), shadow_pcf(worldPos, N, wide));
+}
+
+// The light a skin point receives, times the share of the albedo applied before the blur: the
+// texture-space irradiance (alpha of the lighting targets aside). Ng: the interpolated normal; N:
+// the shading normal.
+vec3 skin_irradiance(vec3 worldPos, vec3 Ng, vec3 N, vec3 albedo)
+{
+    float m = skin.roughness, rhoS = skin.rhoS;
+    vec3 E = vec3(0.0);
+    for (int i = 0; i < int(frame.lightCount); ++i) {
+        vec3 L, radiance;
+        light_at(i, worldPos, L, radiance);
+        float NdotL = max(dot(N, L), 0.0);
+        float shadow = 1.0;
+        if (frame.lights[i].isKey != 0u) {
+            shadow = skin_key_shadow(worldPos, Ng, false);
+            // Light that entered where the key light meets the surface first (with that point's
+            // N.L), attenuated by the thickness it crossed to reach this shadowed point. Only a
+            // surface facing away from the light is reached from inside: one facing it lies in a
+            // cast shadow (the neck under the chin), and the depth difference there spans air.
+            float awayFromLight = smoothstep(0.0, 0.1, -dot(Ng, L));
+            float back = awayFromLight * (1.0 - shadow) * skin.translucency;
+            if (back > 0.0) E += radiance * back * facial_transmission(worldPos);
+        }
+        E += radiance * NdotL * shadow * (1.0 - rhoS * skin_rhod(NdotL, m));
+    }
+    E += PI * environment_diffuse(N);  // irradiance from the environment
+    return E * pow(albedo, vec3(skin.mixRatio));
+}
+
+vec3 skin_mapped_normal(vec3 N, vec4 worldTangent, vec3 mapped)
+{
+    vec3 T = tangent_along(N, worldTangent.xyz);
+    vec3 B = cross(N, T) * worldTangent.w;
+    vec3 t = mapped * 2.0 - 1.0;
+    return normalize(T * t.x + B * t.y + N * t.z);
 }
 
 // The material's normal map (if any), then the displacement maps through glsl/bump/bump.glsl.
 vec3 skin_normal(vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 worldTangent)
 {
     vec3 N = normalize(worldNormal);
-    if (object.hasNormalMap != 0u) {
-        vec3 T = tangent_along(N, worldTangent.xyz);
-        vec3 B = cross(N, T) * worldTangent.w;
-        vec3 t = texture(normalTexture, uv).xyz * 2.0 - 1.0;
-        N = normalize(T * t.x + B * t.y + N * t.z);
-    }
+    if (object.hasNormalMap != 0u) N = skin_mapped_normal(N, worldTangent, texture(normalTexture, uv).xyz);
     return bumped_normal(skin.bumpForm, uv, worldPos, N, worldTangent);
+}
+
+// skin_normal with the derivatives of uv and worldPos given (any control flow).
+vec3 skin_normal_grad(vec2 uv, vec2 duvdx, vec2 duvdy, vec3 dPdx, vec3 dPdy, vec3 worldNormal, vec4 worldTangent)
+{
+    vec3 N = normalize(worldNormal);
+    if (object.hasNormalMap != 0u)
+        N = skin_mapped_normal(N, worldTangent, textureGrad(normalTexture, uv, duvdx, duvdy).xyz);
+    return bumped_normal_grad(skin.bumpForm, uv, duvdx, duvdy, dPdx, dPdy, N, worldTangent);
 }
 
 #endif

@@ -83,7 +83,7 @@ void main()
         vec3 L, radiance;
         light_at(i, worldPos, L, radiance);
         float shadow = 1.0;
-        if (frame.lights[i].isKey != 0u) shadow = skin_key_shadow(worldPos, Ng, 1);
+        if (frame.lights[i].isKey != 0u) shadow = skin_key_shadow(worldPos, Ng, true);
         color += radiance * shadow * skin_specular(N, L, V, m, rhoS);
     }
     color += environment_radiance(reflect(-V, N), m) * rhoS * skin_rhod(NdotV, m);

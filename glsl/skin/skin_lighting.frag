@@ -1,59 +1,103 @@
 #version 460
 // Texture-space irradiance of a skin surface (rgb; alpha 1 marks covered texels, the seam mask)
 // and the stretch map: texture-space units per world unit along u and v.
-// Texture space: dFdx(uv) is one texel along u and dFdy(uv) one along v, an isotropic footprint.
-// With SKIN_SCREEN_SPACE (the screen method, skin_screen_light_pass): the same irradiance drawn
-// in screen space, and the view depth (world units) instead of the stretch.
-#ifndef SKIN_SCREEN_SPACE
+// A full-screen pass over the used texels, after skin_triangles.frag has recorded which triangle
+// covers each: a texel rebuilds its surface point from that triangle's three vertices as the
+// rasterizer would have interpolated them (texture space has w = 1, so plain barycentrics), and its
+// derivatives from the triangle's plane, which is what a quad of that triangle would have given.
+// Texture space: one pixel is one texel along u and one along v, an isotropic footprint.
 #define BUMP_ISOTROPIC_FOOTPRINT
-#endif
 #include "skin_common.glsl"
 
-layout(location = 0) in vec3 worldPos;
-layout(location = 1) in vec3 worldNormal;
-layout(location = 2) in vec2 uv;
-layout(location = 3) in vec4 worldTangent;
+struct PackedVertex {
+    float p[12];  // position xyz, normal xyz, uv, tangent xyzw (engine/scene.h, Vertex)
+};
+
+layout(set = SKIN_TRIANGLE_SET, binding = SKIN_TRIANGLE_BINDING_IDS) uniform usampler2D triangleIds;
+layout(std430, set = SKIN_TRIANGLE_SET, binding = SKIN_TRIANGLE_BINDING_VERTICES) readonly buffer MeshVertices {
+    PackedVertex meshVertices[];
+};
+layout(std430, set = SKIN_TRIANGLE_SET, binding = SKIN_TRIANGLE_BINDING_INDICES) readonly buffer MeshIndices {
+    uint meshIndices[];
+};
+layout(std430, set = SKIN_TRIANGLE_SET, binding = SKIN_TRIANGLE_BINDING_COPY_VERTICES) readonly buffer CopyVertices {
+    PackedVertex copyVertices[];
+};
+layout(std430, set = SKIN_TRIANGLE_SET, binding = SKIN_TRIANGLE_BINDING_COPY_TEXSPACE) readonly buffer CopyTexspace {
+    PackedVertex copyTexspace[];
+};
+
 layout(location = 0) out vec4 outIrradiance;
-#ifdef SKIN_SCREEN_SPACE
-layout(location = 1) out float outViewDepth;
-#else
 layout(location = 1) out vec2 outStretch;
-#endif
+
+// One corner of the triangle: its attributes as skin_texspace.vert and mesh.vert see them, in
+// world space, and where it lands in the target (pixels).
+struct Corner {
+    vec3 position, normal;
+    vec2 uv;
+    vec4 tangent;
+    vec2 pixel;
+};
+
+Corner corner(PackedVertex v, vec2 texspaceUV)
+{
+    Corner c;
+    c.position = (object.model * vec4(v.p[0], v.p[1], v.p[2], 1.0)).xyz;
+    c.normal = normalize(mat3(object.normalMatrix) * vec3(v.p[3], v.p[4], v.p[5]));
+    c.uv = vec2(v.p[6], v.p[7]);
+    c.tangent = vec4(normalize(mat3(object.model) * vec3(v.p[8], v.p[9], v.p[10])), v.p[11]);
+    c.pixel = skin_texspace(texspaceUV, skin.texspaceBorder) * float(skin.texels);
+    return c;
+}
+
+Corner triangle_corner(uint triangle, bool seamCopy, uint k)
+{
+    uint i = 3u * triangle + k;
+    if (seamCopy) return corner(copyVertices[i], vec2(copyTexspace[i].p[6], copyTexspace[i].p[7]));
+    PackedVertex v = meshVertices[meshIndices[i]];
+    return corner(v, vec2(v.p[6], v.p[7]));
+}
+
+// Barycentric weights of `p` in the triangle and their change per pixel along x and y.
+void barycentrics(Corner c0, Corner c1, Corner c2, vec2 p, out vec3 b, out vec3 dbdx, out vec3 dbdy)
+{
+    vec2 e1 = c1.pixel - c0.pixel, e2 = c2.pixel - c0.pixel, r = p - c0.pixel;
+    float area = e1.x * e2.y - e1.y * e2.x;
+    float inv = area != 0.0 ? 1.0 / area : 0.0;
+    float b1 = (r.x * e2.y - r.y * e2.x) * inv, b2 = (e1.x * r.y - e1.y * r.x) * inv;
+    b = vec3(1.0 - b1 - b2, b1, b2);
+    dbdx = vec3(e1.y - e2.y, e2.y, -e1.y) * inv;
+    dbdy = vec3(e2.x - e1.x, -e2.x, e1.x) * inv;
+}
 
 void main()
 {
-#ifdef SKIN_SCREEN_SPACE
-    outViewDepth = -(frame.view * vec4(worldPos, 1.0)).z;
-#else
+    uint id = texelFetch(triangleIds, ivec2(gl_FragCoord.xy), 0).r;
+    bool covered = id != 0u;
+    // An uncovered texel shades triangle 0 at its first corner (finite values throughout, uniform
+    // control flow) and writes zeros.
+    uint triangle = covered ? (id - 1u) >> 1 : 0u;
+    bool seamCopy = covered && (id - 1u & 1u) != 0u;
+    Corner c0 = triangle_corner(triangle, seamCopy, 0u);
+    Corner c1 = triangle_corner(triangle, seamCopy, 1u);
+    Corner c2 = triangle_corner(triangle, seamCopy, 2u);
+    vec3 b, dbdx, dbdy;
+    barycentrics(c0, c1, c2, covered ? gl_FragCoord.xy : c0.pixel, b, dbdx, dbdy);
+
+    mat3 positions = mat3(c0.position, c1.position, c2.position);
+    vec3 worldPos = positions * b, dPdx = positions * dbdx, dPdy = positions * dbdy;
+    mat3x2 uvs = mat3x2(c0.uv, c1.uv, c2.uv);
+    vec2 uv = uvs * b, duvdx = uvs * dbdx, duvdy = uvs * dbdy;
+    vec3 worldNormal = mat3(c0.normal, c1.normal, c2.normal) * b;
+    vec4 worldTangent = mat3x4(c0.tangent, c1.tangent, c2.tangent) * b;
+
     // One texel is 1 / texels of texture space, so |dP/dx| * texels is the world length of one unit.
-    vec3 dPdx = dFdx(worldPos), dPdy = dFdy(worldPos);
     float texels = float(skin.texels);
-    outStretch = vec2(1.0 / max(length(dPdx) * texels, 1e-20), 1.0 / max(length(dPdy) * texels, 1e-20));
-#endif
+    vec2 stretch = vec2(1.0 / max(length(dPdx) * texels, 1e-20), 1.0 / max(length(dPdy) * texels, 1e-20));
 
-    vec3 Ng = normalize(worldNormal);
-    vec3 N = skin_normal(uv, worldPos, worldNormal, worldTangent);
-    float m = skin.roughness, rhoS = skin.rhoS;
-    vec3 albedo = object.baseColor * texture(baseColorTexture, uv).rgb;
-
-    vec3 E = vec3(0.0);
-    for (int i = 0; i < int(frame.lightCount); ++i) {
-        vec3 L, radiance;
-        light_at(i, worldPos, L, radiance);
-        float NdotL = max(dot(N, L), 0.0);
-        float shadow = 1.0;
-        if (frame.lights[i].isKey != 0u) {
-            shadow = skin_key_shadow(worldPos, Ng, 0);
-            // Light that entered where the key light meets the surface first (with that point's
-            // N.L), attenuated by the thickness it crossed to reach this shadowed point. Only a
-            // surface facing away from the light is reached from inside: one facing it lies in a
-            // cast shadow (the neck under the chin), and the depth difference there spans air.
-            float awayFromLight = smoothstep(0.0, 0.1, -dot(Ng, L));
-            float back = awayFromLight * (1.0 - shadow) * skin.translucency;
-            if (back > 0.0) E += radiance * back * facial_transmission(worldPos);
-        }
-        E += radiance * NdotL * shadow * (1.0 - rhoS * skin_rhod(NdotL, m));
-    }
-    E += PI * environment_diffuse(N);  // irradiance from the environment
-    outIrradiance = vec4(E * pow(albedo, vec3(skin.mixRatio)), 1.0);
+    vec3 N = skin_normal_grad(uv, duvdx, duvdy, dPdx, dPdy, worldNormal, worldTangent);
+    vec3 albedo = object.baseColor * textureGrad(baseColorTexture, uv, duvdx, duvdy).rgb;
+    vec3 E = skin_irradiance(worldPos, normalize(worldNormal), N, albedo);
+    outIrradiance = covered ? vec4(E, 1.0) : vec4(0.0);
+    outStretch = covered ? stretch : vec2(0.0);
 }

@@ -20,14 +20,23 @@
 
 // Set 3 of the lighting and composite shaders (sets 0-2: frame, material, bump).
 #define SKIN_SET 3
-#define SKIN_BINDING_FACIAL_SHADOW 0  // compare sampler
-#define SKIN_BINDING_FACIAL_DEPTH 1   // the same map, raw depth
-#define SKIN_BINDING_FACIAL_ENTRY 2   // N.L where the key light enters the surface (skin_shadow.frag)
-#define SKIN_BINDING_BECKMANN 3       // P(N.H, m)
-#define SKIN_BINDING_RHOD 4           // rhodTex(cos, m)
-#define SKIN_BINDING_BLURRED 5        // composite: the six blurred irradiances at 5..10
+#define SKIN_BINDING_FACIAL_SHADOW 0   // compare sampler
+#define SKIN_BINDING_FACIAL_DEPTH 1    // the same map, raw depth
+#define SKIN_BINDING_FACIAL_ENTRY 2    // N.L where the key light enters the surface (skin_shadow.frag)
+#define SKIN_BINDING_BECKMANN 3        // P(N.H, m)
+#define SKIN_BINDING_RHOD 4            // rhodTex(cos, m)
+#define SKIN_BINDING_BLURRED 5         // composite: the six blurred irradiances at 5..10
 #define SKIN_BINDING_SCREEN_DIFFUSE 5  // screen method's composite: the blurred irradiance ...
 #define SKIN_BINDING_SCREEN_DEPTH 6    // ... and the view depth of the screen light pass
+
+// Set 4 of the texture-space lighting shader (skin_lighting.frag): which triangle covers each texel
+// (skin_triangles.frag) and the vertices the texel's surface point is rebuilt from.
+#define SKIN_TRIANGLE_SET 4
+#define SKIN_TRIANGLE_BINDING_IDS 0            // R32_UINT: 0 none, else (triangle << 1 | seam copy) + 1
+#define SKIN_TRIANGLE_BINDING_VERTICES 1       // the mesh's vertices at the frame's time (Vertex)
+#define SKIN_TRIANGLE_BINDING_INDICES 2        // the mesh's index buffer
+#define SKIN_TRIANGLE_BINDING_COPY_VERTICES 3  // the seam copies (Vertex, three per triangle)
+#define SKIN_TRIANGLE_BINDING_COPY_TEXSPACE 4  // where each copy vertex lands (Vertex, only uv)
 
 // Set 0 of the blur shader.
 #define SKIN_BLUR_BINDING_SOURCE 0
@@ -44,7 +53,8 @@ GPU_SHARED_BEGIN
 GPU_CONST float SKIN_F0 = 0.028;        // Schlick F0 of skin (index of refraction 1.4)
 GPU_CONST float SKIN_LUT_MIN_M = 0.05;  // the specular tables' lowest Beckmann roughness
 
-// Push constants of glsl/skin/skin_lighting.frag and skin_composite.frag, one set per surface.
+// Push constants of glsl/skin/skin_triangles.frag, skin_lighting.frag, skin_screen_light.frag and
+// skin_composite.frag, one set per surface.
 struct SkinPush {
     mat4 facialViewProj;  // the key light's matrix fitted to this skin surface
     float mmPerUnit;      // millimetres per world unit
@@ -91,7 +101,7 @@ struct SkinScreenBlurPush {
     float mmPerUnit;  // millimetres per world unit
     float invWidth;   // 1 / the frame's size in pixels
     float invHeight;
-    uint taps;        // kernel taps in use (odd)
+    uint taps;  // kernel taps in use (odd)
     uint pad0;
 };
 
@@ -107,7 +117,10 @@ const float SKIN_VARIANCES[SKIN_GAUSSIANS] = float[SKIN_GAUSSIANS](SKIN_PROFILE_
 const vec3 SKIN_WEIGHTS[SKIN_GAUSSIANS] = vec3[SKIN_GAUSSIANS](SKIN_PROFILE_WEIGHTS);
 // Where uv lands in texture space (0..1 of the used texels): inside a border kept for seam copies
 // beyond the UV square's edge (passes/skin/seam_gutter.h, texspace_of).
-vec2 skin_texspace(vec2 uv, float border) { return vec2(border) + uv * (1.0 - 2.0 * border); }
+vec2 skin_texspace(vec2 uv, float border)
+{
+    return vec2(border) + uv * (1.0 - 2.0 * border);
+}
 #endif
 
 #endif

@@ -30,7 +30,7 @@ public:
         desc.layout = layout_;
         desc.renderPass = setup.graph.compatible_render_pass({}, kDepthFormat);
         desc.colorAttachments = 0;
-        desc.vertexAttributes = 1;      // position only
+        desc.vertexAttributes = kVertexPosition;
         desc.cull = VK_CULL_MODE_NONE;  // the light's projection is not y-flipped, so winding flips
         desc.depthBias = true;
         desc.depthClamp = true;  // casters in front of the near plane still cast

@@ -55,10 +55,10 @@ ImageRef BumpProbePass::add(FrameGraph& graph, BumpForm form, uint32_t width, ui
     const ImageRef depth = graph.create("bump-probe-depth", desc);
     ProbeDraw draw{pipeline_, layout_, &scene_, bumpSets_.get(), objects_, {}};
     draw.push.bumpForm = uint32_t(form);
-    const std::vector<BufferRef> geometry = scene_.declare_deformation(graph);  // meshes at the scene's time
+    const std::vector<DeformedGeometry> geometry = scene_.declare_deformation(graph);  // meshes at the scene's time
     PassBuilder pass = graph.add_pass("bump-probe");
     pass.color(normals, LoadOp::Clear).depth(depth, LoadOp::Clear, 1.0f);
-    for (BufferRef buffer : geometry) pass.vertex_input(buffer);
+    for (const DeformedGeometry& g : geometry) pass.vertex_input(g.vertices);
     pass.record(draw, record_probe);
     return normals;
 }

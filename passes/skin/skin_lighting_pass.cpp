@@ -8,37 +8,75 @@ namespace medusa {
 
 namespace {
 
-struct LightingDraw {
-    SkinSurfaceDraw surface;
-    const GutterMesh* gutter;
+struct TriangleDraw {
+    VkPipeline pipeline;
+    VkPipelineLayout layout;
+    SkinPush push;
+    const GpuMesh* mesh;
+    const GutterMesh* gutter;  // may be null
 };
 
-void draw_gutter(PassContext& ctx, const LightingDraw& draw)
+void record_triangles(PassContext& ctx, const TriangleDraw& draw)
 {
-    draw.surface.scene->bind_material(ctx.cmd, *draw.surface.object, draw.surface.layout, draw.surface.footprint);
-    const Buffer& copies = draw.gutter->morphed() ? draw.gutter->deformed : draw.gutter->vertices;
-    const VkBuffer buffers[] = {copies.get(), draw.gutter->texspace.get()};
-    const VkDeviceSize offsets[] = {0, 0};
-    vkCmdBindVertexBuffers(ctx.cmd, 0, 2, buffers, offsets);
-    vkCmdDraw(ctx.cmd, draw.gutter->vertexCount, 1, 0, 0);
+    vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.pipeline);
+    vkCmdPushConstants(ctx.cmd, draw.layout, VK_SHADER_STAGE_ALL, 0, sizeof draw.push, &draw.push);
+    const VkDeviceSize offset = 0;
+    if (draw.gutter && draw.gutter->vertexCount > 0) {
+        const VkBuffer texspace = draw.gutter->texspace.get();
+        vkCmdBindVertexBuffers(ctx.cmd, 0, 1, &texspace, &offset);
+        vkCmdDraw(ctx.cmd, draw.gutter->vertexCount, 1, 0, 1);  // instance 1 marks the seam copies
+    }
+    // The rest vertices' uv: morph targets do not move texture space.
+    const VkBuffer own = draw.mesh->vertices.get();
+    vkCmdBindVertexBuffers(ctx.cmd, 0, 1, &own, &offset);
+    vkCmdBindIndexBuffer(ctx.cmd, draw.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(ctx.cmd, draw.mesh->indexCount, 1, 0, 0, 0);
+}
+
+struct LightingDraw {
+    SkinSurfaceDraw surface;
+    VkDescriptorSetLayout triangleSetLayout;
+    ImageRef triangles;
+    const GutterMesh* gutter;  // may be null
+};
+
+// Set 4: the triangle ids and the vertices they index. Without seam copies, the copies' bindings
+// hold the mesh's vertices, which no texel reads.
+VkDescriptorSet triangle_set(PassContext& ctx, const LightingDraw& draw)
+{
+    const GpuObject& object = *draw.surface.object;
+    VkBuffer copies = object.vertex_buffer(), copyTexspace = object.vertex_buffer();
+    if (draw.gutter && draw.gutter->vertexCount > 0) {
+        copies = (draw.gutter->morphed() && object.weights ? draw.gutter->deformed : draw.gutter->vertices).get();
+        copyTexspace = draw.gutter->texspace.get();
+    }
+    DescriptorWriter writer(ctx.allocate_set(draw.triangleSetLayout));
+    writer.image(SKIN_TRIANGLE_BINDING_IDS, ctx.view(draw.triangles), draw.surface.tables.nearest)
+        .storage_buffer(SKIN_TRIANGLE_BINDING_VERTICES, object.vertex_buffer())
+        .storage_buffer(SKIN_TRIANGLE_BINDING_INDICES, object.mesh->indices.get())
+        .storage_buffer(SKIN_TRIANGLE_BINDING_COPY_VERTICES, copies)
+        .storage_buffer(SKIN_TRIANGLE_BINDING_COPY_TEXSPACE, copyTexspace);
+    writer.update(ctx.context.device());
+    return writer.set();
 }
 
 void record_lighting(PassContext& ctx, const LightingDraw& draw)
 {
-    DescriptorWriter writer = skin_set_writer(ctx, draw.surface);
-    writer.update(ctx.context.device());
-    bind_skin_surface(ctx, draw.surface, writer.set());
-    if (draw.gutter && draw.gutter->vertexCount > 0) draw_gutter(ctx, draw);
-    // The mesh lands at its own uv: binding 1 is its vertex buffer again.
-    const VkBuffer own = draw.surface.object->mesh->vertices.get();
-    const VkDeviceSize offset = 0;
-    vkCmdBindVertexBuffers(ctx.cmd, 1, 1, &own, &offset);
-    draw.surface.scene->draw(ctx.cmd, *draw.surface.object, draw.surface.layout, draw.surface.footprint);
+    DescriptorWriter skinSet = skin_set_writer(ctx, draw.surface);
+    skinSet.update(ctx.context.device());
+    const VkDescriptorSet triangles = triangle_set(ctx, draw);
+    bind_skin_surface(ctx, draw.surface, skinSet.set());
+    draw.surface.scene->bind_material(ctx.cmd, *draw.surface.object, draw.surface.layout, draw.surface.footprint);
+    vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.surface.layout, SKIN_TRIANGLE_SET, 1,
+                            &triangles, 0, nullptr);
+    vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
 }
 
 Buffer vertex_buffer(Context& context, const std::vector<Vertex>& vertices)
 {
-    Buffer buffer(context, vertices.size() * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, true);
+    // Also read as storage: the lighting pass fetches a seam copy's corners.
+    Buffer buffer(context, vertices.size() * sizeof(Vertex),
+                  VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
     buffer.write(vertices.data(), vertices.size() * sizeof(Vertex));
     return buffer;
 }
@@ -69,16 +107,32 @@ GutterMesh upload_gutter(Context& context, const SeamGutter& gutter, bool morphe
 SkinLightingPass::SkinLightingPass(Context& context, FrameGraph& graph, const GpuScene& scene, const SkinShared& shared)
     : SkinSurfacePass(context, scene, shared, SKIN_BINDING_RHOD + 1)
 {
-    GraphicsPipelineDesc desc;
-    desc.vertexShader = "skin/skin_texspace.vert";
-    desc.fragmentShader = "skin/skin_lighting.frag";
-    desc.secondUvStream = true;  // where each vertex lands in texture space
-    desc.layout = layout_;
-    desc.renderPass = graph.compatible_render_pass({kHdrFormat, VK_FORMAT_R16G16_SFLOAT}, VK_FORMAT_UNDEFINED);
-    desc.colorAttachments = 2;
-    desc.depthTest = desc.depthWrite = false;
-    desc.cull = VK_CULL_MODE_NONE;  // UV charts may be mirrored
-    pipeline_ = create_graphics_pipeline(context, desc);
+    constexpr VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
+    triangleSetLayout_ =
+        create_set_layout(context, {sampler_binding(SKIN_TRIANGLE_BINDING_IDS),
+                                    storage_buffer_binding(SKIN_TRIANGLE_BINDING_VERTICES, fragment),
+                                    storage_buffer_binding(SKIN_TRIANGLE_BINDING_INDICES, fragment),
+                                    storage_buffer_binding(SKIN_TRIANGLE_BINDING_COPY_VERTICES, fragment),
+                                    storage_buffer_binding(SKIN_TRIANGLE_BINDING_COPY_TEXSPACE, fragment)});
+    lightingLayout_ = create_pipeline_layout(
+        context, {scene.frame_layout(), scene.material_layout(), shared.bump.layout(), setLayout_, triangleSetLayout_},
+        sizeof(SkinPush));
+
+    GraphicsPipelineDesc triangles;
+    triangles.vertexShader = "skin/skin_texspace.vert";
+    triangles.fragmentShader = "skin/skin_triangles.frag";
+    triangles.vertexAttributes = kVertexUv;  // where the vertex lands
+    triangles.layout = lightingLayout_;
+    triangles.renderPass = graph.compatible_render_pass({VK_FORMAT_R32_UINT}, VK_FORMAT_UNDEFINED);
+    triangles.depthTest = triangles.depthWrite = false;
+    triangles.cull = VK_CULL_MODE_NONE;  // UV charts may be mirrored
+    trianglePipeline_ = create_graphics_pipeline(context, triangles);
+
+    GraphicsPipelineDesc lighting = fullscreen_pipeline_desc(
+        "skin/skin_lighting.frag", lightingLayout_,
+        graph.compatible_render_pass({kHdrFormat, VK_FORMAT_R16G16_SFLOAT}, VK_FORMAT_UNDEFINED));
+    lighting.colorAttachments = 2;
+    lightingPipeline_ = create_graphics_pipeline(context, lighting);
 }
 
 SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
@@ -86,9 +140,17 @@ SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameVie
                                                const SkinPush& push, uint32_t size, const GutterMesh* gutter)
 {
     ImageDesc desc;
-    desc.format = kHdrFormat;
+    desc.format = VK_FORMAT_R32_UINT;
     desc.width = desc.height = size;
+    const ImageRef triangles = graph.create("skin/triangles/" + surface, desc);
+    graph.add_pass("skin-triangles/" + surface)
+        .group(kSkinTextureSpaceGroup)
+        .render_area(push.texels, push.texels)             // skinDetailScale: the used sub-rectangle only
+        .color(triangles, LoadOp::Clear, glm::vec4(0.0f))  // 0: no triangle
+        .record(TriangleDraw{trianglePipeline_, lightingLayout_, push, object.mesh, gutter}, record_triangles);
+
     Output out;
+    desc.format = kHdrFormat;
     out.irradiance = graph.create("skin/irradiance/" + surface, desc);
     desc.format = VK_FORMAT_R16G16_SFLOAT;
     out.stretch = graph.create("skin/stretch/" + surface, desc);
@@ -101,14 +163,18 @@ SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameVie
                                             gutter->vertexCount, *copies, kSkinTextureSpaceGroup});
     }
     PassBuilder pass = graph.add_pass("skin-light/" + surface);
-    if (copies) pass.vertex_input(*copies);
     pass.group(kSkinTextureSpaceGroup)
-        .render_area(push.texels, push.texels)                  // skinDetailScale: the used sub-rectangle only
+        .render_area(push.texels, push.texels)
         .color(out.irradiance, LoadOp::Clear, glm::vec4(0.0f))  // alpha 0: not covered
-        .color(out.stretch, LoadOp::Clear, glm::vec4(0.0f));
-    declare_skin_inputs(pass, frame, facial);
-    pass.record(LightingDraw{surface_draw(pipeline_, frame, object, facial, push, TextureFootprint::Isotropic), gutter},
-                record_lighting);
+        .color(out.stretch, LoadOp::Clear, glm::vec4(0.0f))
+        .sample(triangles);
+    declare_skin_maps(pass, frame, facial);
+    if (const std::optional<BufferRef> vertices = deformed_vertices(frame, object))
+        pass.fragment_storage_read(*vertices);
+    if (copies) pass.fragment_storage_read(*copies);
+    SkinSurfaceDraw draw = surface_draw(lightingPipeline_, frame, object, facial, push, TextureFootprint::Isotropic);
+    draw.layout = lightingLayout_;
+    pass.record(LightingDraw{draw, triangleSetLayout_, triangles, gutter}, record_lighting);
     return out;
 }
 

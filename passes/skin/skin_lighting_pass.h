@@ -1,9 +1,15 @@
-// Texture-space lighting of one skin surface: the mesh rasterized at its UVs into the used
-// sub-rectangle of "skin/irradiance/<surface>" (RGBA16F: irradiance from every light, shadowed by
-// the facial shadow map, times 1 - rho_s rhodTex(N.L), times the pre-scatter albedo; alpha 1 on
-// covered texels) and "skin/stretch/<surface>" (RG16F: texture-space units per world unit along u
-// and v). The surface's seam copies (seam_gutter.h) are drawn first, so the mesh wins where they
-// overlap a chart.
+// Texture-space lighting of one skin surface, in two passes over the used sub-rectangle:
+// - "skin-triangles/<surface>": the mesh rasterized at its UVs, writing only which triangle covers
+//   each texel ("skin/triangles/<surface>", R32_UINT). The surface's seam copies (seam_gutter.h)
+//   are drawn first, so the mesh wins where they overlap a chart.
+// - "skin-light/<surface>": a full-screen pass that rebuilds each covered texel's surface point
+//   from its triangle and lights it, into "skin/irradiance/<surface>" (RGBA16F: irradiance from
+//   every light, shadowed by the facial shadow map, times 1 - rho_s rhodTex(N.L), times the
+//   pre-scatter albedo; alpha 1 on covered texels) and "skin/stretch/<surface>" (RG16F:
+//   texture-space units per world unit along u and v).
+// Lighting while rasterizing cost lavapipe some ten times as much: it shades every 4x4 block a
+// triangle touches, and the bust's triangles cover a few texels each (docs/skin.md, "Lighting
+// texture space once per texel").
 #pragma once
 
 #include "seam_gutter.h"
@@ -11,8 +17,8 @@
 
 namespace medusa {
 
-// A surface's seam copies on the GPU: the far side's vertices (binding 0) and a second Vertex
-// stream whose uv is each copy's texture-space position (binding 1). For a mesh with morph
+// A surface's seam copies on the GPU: the far side's vertices and a second Vertex stream whose uv
+// is each copy's texture-space position, three vertices a triangle. For a mesh with morph
 // targets, `deformed` is where the copies are gathered from the morphed mesh every frame (the
 // mesh vertex of each copy vertex is in `source`) and what is drawn.
 struct GutterMesh {
@@ -32,14 +38,17 @@ public:
     struct Output {
         ImageRef irradiance, stretch;
     };
-    // Declares "skin-light/<surface>"; `facial` holds the surface's facial maps (cleared ones when
-    // the scene has no key light, push.facialShadowPresent = 0); `gutter` may be null (no seams,
-    // or --seam-gutter off).
+    // Declares "skin-triangles/<surface>" and "skin-light/<surface>"; `facial` holds the surface's facial maps (cleared
+    // ones when the scene has no key light, push.facialShadowPresent = 0); `gutter` may be null (no seams, or
+    // --seam-gutter off).
     Output add(FrameGraph& graph, const FrameView& frame, const GpuObject& object, const std::string& surface,
                const FacialMaps& facial, const SkinPush& push, uint32_t size, const GutterMesh* gutter);
 
 private:
-    PipelineHandle pipeline_;
+    DescriptorSetLayoutHandle triangleSetLayout_;
+    PipelineLayoutHandle lightingLayout_;
+    PipelineHandle trianglePipeline_;
+    PipelineHandle lightingPipeline_;
 };
 
 }  // namespace medusa

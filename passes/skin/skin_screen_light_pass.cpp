@@ -17,8 +17,7 @@ SkinScreenLightPass::SkinScreenLightPass(Context& context, FrameGraph& graph, co
                                          const SkinShared& shared)
     : SkinSurfacePass(context, scene, shared, SKIN_BINDING_RHOD + 1)
 {
-    GraphicsPipelineDesc desc = scene_pipeline_desc("skin/skin_lighting.frag", layout_);
-    desc.defines = {"SKIN_SCREEN_SPACE"};
+    GraphicsPipelineDesc desc = scene_pipeline_desc("skin/skin_screen_light.frag", layout_);
     desc.renderPass = graph.compatible_render_pass({kHdrFormat, VK_FORMAT_R32_SFLOAT}, kDepthFormat);
     desc.colorAttachments = 2;
     pipeline_ = create_graphics_pipeline(context, desc);

@@ -1,6 +1,6 @@
 // The screen method's irradiance of one skin surface (docs/skin.md, "Screen-space diffusion"): the
 // texture-space lighting pass's irradiance (the same lights, shadows, energy term, pre-scatter
-// albedo and translucency: skin_lighting.frag with SKIN_SCREEN_SPACE) drawn from the camera, one
+// albedo and translucency: skin_irradiance() in skin_screen_light.frag) drawn from the camera, one
 // sample per pixel, into "skin/screen-irradiance/<surface>" (RGBA16F, alpha 1 on skin) and
 // "skin/screen-depth/<surface>" (R32F: view depth in world units, 0 off the skin), over the
 // surface's own depth buffer "skin/screen-zbuffer/<surface>", which the blur passes test against

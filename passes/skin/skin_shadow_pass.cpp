@@ -42,7 +42,7 @@ SkinShadowPass::SkinShadowPass(Context& context, FrameGraph& graph, const GpuSce
     desc.fragmentShader = "skin/skin_shadow.frag";
     desc.layout = layout_;
     desc.renderPass = graph.compatible_render_pass({kEntryFormat}, kDepthFormat);
-    desc.vertexAttributes = 2;      // position and normal
+    desc.vertexAttributes = kVertexPosition | kVertexNormal;
     desc.cull = VK_CULL_MODE_NONE;  // the light's projection is not y-flipped
     desc.depthBias = true;
     desc.depthClamp = true;

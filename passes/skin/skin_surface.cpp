@@ -30,9 +30,14 @@ void draw_skin_surface(PassContext& ctx, const SkinSurfaceDraw& draw, VkDescript
     draw.scene->draw(ctx.cmd, *draw.object, draw.layout, draw.footprint);
 }
 
-void declare_skin_inputs(PassBuilder& pass, const FrameView& frame, const FacialMaps& facial)
+void declare_skin_maps(PassBuilder& pass, const FrameView& frame, const FacialMaps& facial)
 {
     pass.sample(frame.shadowMap).sample(facial.depth).sample(facial.entry);
+}
+
+void declare_skin_inputs(PassBuilder& pass, const FrameView& frame, const FacialMaps& facial)
+{
+    declare_skin_maps(pass, frame, facial);
     read_geometry(pass, frame);
 }
 

@@ -51,7 +51,9 @@ DescriptorWriter skin_set_writer(PassContext& ctx, const SkinSurfaceDraw& draw);
 void bind_skin_surface(PassContext& ctx, const SkinSurfaceDraw& draw, VkDescriptorSet skinSet);
 // bind_skin_surface, then draws the surface (binding its mesh and material set).
 void draw_skin_surface(PassContext& ctx, const SkinSurfaceDraw& draw, VkDescriptorSet skinSet);
-// The uses of a pass that binds set 3: the frame's shadow map and the surface's facial maps.
+// The images a pass that binds set 3 samples: the frame's shadow map and the surface's facial maps.
+void declare_skin_maps(PassBuilder& pass, const FrameView& frame, const FacialMaps& facial);
+// declare_skin_maps, and the frame's morphed vertices as vertex input (a pass that draws meshes).
 void declare_skin_inputs(PassBuilder& pass, const FrameView& frame, const FacialMaps& facial);
 
 // The common part of the two pass objects: set 3 has `set3Samplers` samplers from binding 0 on

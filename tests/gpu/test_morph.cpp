@@ -97,11 +97,11 @@ std::vector<Vertex> morph_frame(GpuScene& gpuScene, FrameGraph& graph, size_t ve
     Buffer readback(gpu(), vertices * sizeof(Vertex), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
     graph.begin_frame();
     gpuScene.set_time(0.0);
-    const std::vector<BufferRef> deformed = gpuScene.declare_deformation(graph);
+    const std::vector<DeformedGeometry> deformed = gpuScene.declare_deformation(graph);
     REQUIRE(!deformed.empty());
     graph.add_pass("test-readback")
-        .transfer_src(deformed[0])
-        .record(BufferCopy{deformed[0], readback.get(), readback.size()}, record_buffer_copy);
+        .transfer_src(deformed[0].vertices)
+        .record(BufferCopy{deformed[0].vertices, readback.get(), readback.size()}, record_buffer_copy);
     gpu().submit_and_wait([&](VkCommandBuffer cmd) { graph.execute(cmd); });
     const auto* got = static_cast<const Vertex*>(readback.mapped());
     return std::vector<Vertex>(got, got + vertices);
