@@ -44,23 +44,18 @@ void main()
     float invSize = blur.invSize, scale = blur.detailScale;
     vec2 direction = vec2(blur.directionU, blur.directionV);
     vec2 coord = gl_FragCoord.xy * invSize;
-    float stretch = dot(texture(stretchMap, coord).rg, direction);
+    float stretch = dot(textureLod(stretchMap, coord, 0.0).rg, direction);
     float sigma = blur.sigmaWorld * stretch * scale / invSize;  // texels
     vec2 lo = vec2(0.5 * invSize), hi = vec2(scale - 0.5 * invSize);
-    vec4 centre = texture(source, coord);
-    if (sigma < 1.0) {
-        vec2 texel = direction * invSize;
-        float side = 0.5 * sigma * sigma;
-        outColor = (1.0 - 2.0 * side) * centre + side * (texture(source, clamp(coord + texel, lo, hi)) +
-                                                         texture(source, clamp(coord - texel, lo, hi)));
-        return;
-    }
-    vec2 delta = direction * (tap_spacing(sigma) * invSize);
-    vec4 sum = blur.tapWeights.x * centre;
+    // Both kernels in one set of seven taps (lavapipe runs both sides of a branch that differs
+    // between pixels): below a texel the taps +-1 sit on whole texels and +-2, +-3 weigh nothing.
+    bool narrow = sigma < 1.0;
+    vec4 weights = narrow ? vec4(1.0 - sigma * sigma, 0.5 * sigma * sigma, 0.0, 0.0) : blur.tapWeights;
+    vec2 delta = direction * ((narrow ? 1.0 : tap_spacing(sigma)) * invSize);
+    vec4 sum = weights.x * textureLod(source, coord, 0.0);
     for (int k = 1; k <= 3; ++k) {
-        float w = blur.tapWeights[k];
-        sum += w * (texture(source, clamp(coord + float(k) * delta, lo, hi)) +
-                    texture(source, clamp(coord - float(k) * delta, lo, hi)));
+        sum += weights[k] * (textureLod(source, clamp(coord + float(k) * delta, lo, hi), 0.0) +
+                             textureLod(source, clamp(coord - float(k) * delta, lo, hi), 0.0));
     }
     outColor = sum;
 }
