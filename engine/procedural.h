@@ -21,6 +21,11 @@ std::shared_ptr<MeshData> generate_mesh(const std::string& generator, const nloh
 std::shared_ptr<ImageData> generate_texture(const std::string& generator, const nlohmann::json& params,
                                             const std::string& where);
 
+// Which build of the texture generators this is (the compile time of procedural_textures.cpp):
+// part of a cached texture's key (texture_cache.h), so that changed generators are not served
+// the old pixels.
+std::string procedural_texture_build();
+
 // Recomputes per-vertex tangents (MikkTSpace-like accumulation over triangles, Gram-Schmidt,
 // handedness in w) and the bounds.
 void compute_tangents(MeshData& mesh);

@@ -170,6 +170,11 @@ std::shared_ptr<ImageData> make_checker(Params& p)
 
 }  // namespace
 
+std::string procedural_texture_build()
+{
+    return __DATE__ " " __TIME__;
+}
+
 std::shared_ptr<ImageData> generate_texture(const std::string& generator, const json& params, const std::string& where)
 {
     Params p(params, where);

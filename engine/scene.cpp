@@ -20,6 +20,7 @@
 #include "options.h"
 #include "params.h"
 #include "procedural.h"
+#include "texture_cache.h"
 
 namespace medusa {
 namespace {
@@ -789,7 +790,7 @@ private:
             const json params = j.contains("params") ? j["params"] : json::object();
             key = "gen|" + generator + "|" + params.dump();
             auto& cached = textures_[key];
-            if (!cached) cached = generate_texture(generator, params, file_.string() + ": " + path);
+            if (!cached) cached = cached_texture(generator, params, file_.string() + ": " + path);
             image = cached;
         } else {
             fail(path,

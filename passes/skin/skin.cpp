@@ -126,6 +126,7 @@ void SkinTechnique::add_texture_space(FrameGraph& graph, const FrameView& frame,
 {
     const GutterMesh* gutter = stitched(frame, i) ? &gutters_[i] : nullptr;
     const SkinLightingPass::Output lit = lighting_->add(graph, frame, *s.object, s.name, s.facial, push, size_, gutter);
+    s.triangles = lit.triangles;
     s.irradiance = lit.irradiance;
     s.stretch = lit.stretch;
     // The border shrinks UV onto 1 - 2 border of texture space: stretch in texture-space units.
@@ -157,7 +158,7 @@ VkDeviceSize SkinTechnique::texture_space_bytes(const FrameGraph& graph) const
 {
     std::vector<ImageRef> images;
     for (const Surface& s : surfaces_) {
-        images.insert(images.end(), {s.facial.depth, s.facial.entry, s.irradiance, s.stretch, s.temp});
+        images.insert(images.end(), {s.facial.depth, s.facial.entry, s.triangles, s.irradiance, s.stretch, s.temp});
         images.insert(images.end(), s.blurs.begin(), s.blurs.end());
     }
     std::erase_if(images, [](ImageRef image) { return !image.valid(); });  // the screen method has none

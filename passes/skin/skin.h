@@ -77,7 +77,7 @@ private:
         const GpuObject* object = nullptr;
         float detailScale = 1.0f;
         FacialMaps facial;
-        ImageRef irradiance, stretch, temp;  // texture method
+        ImageRef triangles, irradiance, stretch, temp;  // texture method
         std::array<ImageRef, SKIN_GAUSSIANS> blurs;
         std::vector<ImageRef> screenImages;  // screen method: its targets, the blurred irradiance last
     };

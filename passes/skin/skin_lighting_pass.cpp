@@ -142,14 +142,15 @@ SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameVie
     ImageDesc desc;
     desc.format = VK_FORMAT_R32_UINT;
     desc.width = desc.height = size;
-    const ImageRef triangles = graph.create("skin/triangles/" + surface, desc);
+    Output out;
+    out.triangles = graph.create("skin/triangles/" + surface, desc);
+    const ImageRef triangles = out.triangles;
     graph.add_pass("skin-triangles/" + surface)
         .group(kSkinTextureSpaceGroup)
         .render_area(push.texels, push.texels)             // skinDetailScale: the used sub-rectangle only
         .color(triangles, LoadOp::Clear, glm::vec4(0.0f))  // 0: no triangle
         .record(TriangleDraw{trianglePipeline_, lightingLayout_, push, object.mesh, gutter}, record_triangles);
 
-    Output out;
     desc.format = kHdrFormat;
     out.irradiance = graph.create("skin/irradiance/" + surface, desc);
     desc.format = VK_FORMAT_R16G16_SFLOAT;
