@@ -20,7 +20,7 @@ namespace medusa {
 // A surface's seam copies on the GPU: the far side's vertices and a second Vertex stream whose uv
 // is each copy's texture-space position, three vertices a triangle. For a mesh with morph
 // targets, `deformed` is where the copies are gathered from the morphed mesh every frame (the
-// mesh vertex of each copy vertex is in `source`) and what is drawn.
+// mesh vertex of each copy vertex is in `source`) and what the lighting pass reads.
 struct GutterMesh {
     Buffer vertices;
     Buffer texspace;

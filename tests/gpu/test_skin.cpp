@@ -211,7 +211,9 @@ TEST_CASE("skin: the stretch map of a 2:1 plane and of a sphere")
             "params": {"radius": 1, "segments": 128, "rings": 128}}, "material": {"type": "skin", "mmPerUnit": 1}})",
                                      light)),
                     kSize);
-        const auto images = f.render(Camera{}, 32, 32, 1.0f, {"skin/stretch/ball"});
+        // 128 x 128 quads on 128^2 texels: triangles of half a texel, rebuilt per texel from their ids.
+        const auto images =
+            f.render(Camera{}, 32, 32, 1.0f, {"skin/stretch/ball", "skin/irradiance/ball", "skin/triangles/ball"});
         for (int y = 40; y < 88; y += 5)
             for (int x = 4; x < 124; x += 9) {
                 const double v = (y + 0.5) / kSize;
@@ -219,6 +221,17 @@ TEST_CASE("skin: the stretch map of a 2:1 plane and of a sphere")
                       doctest::Approx(1.0 / (2.0 * M_PI * std::sin(M_PI * v))).epsilon(0.03));
                 CHECK(texel(images[2], x, y, 1) == doctest::Approx(1.0 / M_PI).epsilon(0.03));
             }
+        // No holes inside the chart, and the lighting covers exactly the texels that have a triangle.
+        int holes = 0, mismatched = 0;
+        for (uint32_t y = 0; y < kSize; ++y)
+            for (uint32_t x = 0; x < kSize; ++x) {
+                const bool covered = texel(images[4], int(x), int(y), 0) != 0.0f;
+                const bool inside = x >= 6 && x < kSize - 6 && y >= 6 && y < kSize - 6;
+                if (inside && !covered) ++holes;
+                if (covered != (texel(images[3], int(x), int(y), 3) == 1.0f)) ++mismatched;
+            }
+        CHECK(holes == 0);
+        CHECK(mismatched == 0);
     }
     EXPECT_NO_VALIDATION();
 }
