@@ -75,16 +75,37 @@ void write_texture(const std::filesystem::path& file, const ImageData& image)
     if (ec) std::filesystem::remove(temp, ec);
 }
 
+std::string hex_key(const std::string& text)
+{
+    char key[17];
+    std::snprintf(key, sizeof key, "%016llx", static_cast<unsigned long long>(fnv1a(text)));
+    return key;
+}
+
+// "<generator>-<parameters' key>-": every build's file for this texture starts so.
+std::string texture_stem(const std::string& generator, const nlohmann::json& params)
+{
+    return generator + "-" + hex_key(generator + "|" + params.dump()) + "-";
+}
+
+// The files of this texture from other builds of the generators: one file per texture is kept.
+void remove_other_builds(const std::filesystem::path& file, const std::string& stem)
+{
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(file.parent_path(), ec)) {
+        const std::string name = entry.path().filename().string();
+        if (entry.path() != file && name.rfind(stem, 0) == 0 && entry.path().extension() == ".tex")
+            std::filesystem::remove(entry.path(), ec);
+    }
+}
+
 }  // namespace
 
 std::filesystem::path texture_cache_file(const std::string& generator, const nlohmann::json& params)
 {
     const std::filesystem::path dir = shader_cache_directory();
     if (dir.empty()) return {};
-    char key[17];
-    const std::string identity = generator + "|" + params.dump() + "|" + procedural_texture_build();
-    std::snprintf(key, sizeof key, "%016llx", static_cast<unsigned long long>(fnv1a(identity)));
-    return dir / "textures" / (generator + "-" + key + ".tex");
+    return dir / "textures" / (texture_stem(generator, params) + hex_key(procedural_texture_build()) + ".tex");
 }
 
 std::shared_ptr<ImageData> cached_texture(const std::string& generator, const nlohmann::json& params,
@@ -94,7 +115,10 @@ std::shared_ptr<ImageData> cached_texture(const std::string& generator, const nl
     if (!file.empty())
         if (std::shared_ptr<ImageData> image = read_texture(file, generator)) return image;
     std::shared_ptr<ImageData> image = generate_texture(generator, params, where);
-    if (!file.empty()) write_texture(file, *image);
+    if (!file.empty()) {
+        write_texture(file, *image);
+        remove_other_builds(file, texture_stem(generator, params));
+    }
     return image;
 }
 

@@ -1,7 +1,8 @@
 // Procedural textures kept on disk between runs (issue: start-up). The generators are
 // deterministic, so a texture is named by its generator, its parameters and the build of the
 // generator code: the same key gives the same pixels, and rebuilding the generators (a new
-// compile of procedural_textures.cpp) starts a new key. The files live in
+// compile of procedural_textures.cpp) starts a new key; the file of an older build of the same
+// texture is removed when the new one is written. The files live in
 // shader_cache_directory()/textures; without a cache directory every texture is generated.
 #pragma once
 

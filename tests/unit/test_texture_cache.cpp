@@ -89,6 +89,23 @@ TEST_CASE("texture cache: a damaged file is generated again; other parameters ge
     CHECK(texture_cache_file("pores", kChecker) != file);
 }
 
+TEST_CASE("texture cache: writing a texture removes its file from another build, and only that")
+{
+    CacheFolder cache;
+    const std::filesystem::path file = texture_cache_file("checker", kChecker);
+    const std::string name = file.filename().string();
+    const std::filesystem::path folder = file.parent_path();
+    std::filesystem::create_directories(folder);
+    // Same generator and parameters, another build's key: "<generator>-<params key>-<build key>.tex".
+    const std::filesystem::path older = folder / (name.substr(0, name.rfind('-') + 1) + "0000000000000000.tex");
+    const std::filesystem::path other = texture_cache_file("checker", {{"size", 8}});
+    for (const auto& f : {older, other}) std::ofstream(f, std::ios::binary) << "old";
+    cached_texture("checker", kChecker, "test");
+    CHECK(std::filesystem::exists(file));
+    CHECK_FALSE(std::filesystem::exists(older));
+    CHECK(std::filesystem::exists(other));
+}
+
 TEST_CASE("texture cache: a bad parameter is an error, cached or not")
 {
     CacheFolder cache;
