@@ -1,7 +1,8 @@
 #version 460
 // Which triangle covers each texel of texture space: 0 none, else (triangle << 1 | seam copy) + 1.
 // The lighting pass then shades each covered texel once. Lit here, the bust's small triangles
-// (a few texels each) had lavapipe shade every 4x4 block they touch, some ten times the texels.
+// (a few texels each) had lavapipe shade every 4x4 block they touch (docs/skin.md, "Lighting
+// texture space once per texel").
 #include "skin_shared.h"
 
 layout(location = 0) flat in uint seamCopy;

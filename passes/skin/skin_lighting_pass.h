@@ -7,9 +7,9 @@
 //   every light, shadowed by the facial shadow map, times 1 - rho_s rhodTex(N.L), times the
 //   pre-scatter albedo; alpha 1 on covered texels) and "skin/stretch/<surface>" (RG16F:
 //   texture-space units per world unit along u and v).
-// Lighting while rasterizing cost lavapipe some ten times as much: it shades every 4x4 block a
-// triangle touches, and the bust's triangles cover a few texels each (docs/skin.md, "Lighting
-// texture space once per texel").
+// Lighting while rasterizing cost lavapipe twice as much: it shades every 4x4 block a triangle
+// touches, and the bust's triangles cover a few texels each (docs/skin.md, "Lighting texture
+// space once per texel").
 #pragma once
 
 #include "seam_gutter.h"
