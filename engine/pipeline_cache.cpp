@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
-#include <random>
 
+#include "cache_file.h"
 #include "vk_check.h"
 
 namespace medusa {
@@ -16,24 +16,6 @@ std::vector<char> read_file(const std::filesystem::path& file)
     std::ifstream in(file, std::ios::binary);
     if (!in) return {};
     return std::vector<char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-void write_file_atomically(const std::filesystem::path& file, const std::vector<char>& data)
-{
-    std::error_code ec;
-    std::filesystem::create_directories(file.parent_path(), ec);
-    if (ec) return;
-    const std::filesystem::path temp = file.string() + ".tmp" + std::to_string(std::random_device{}());
-    {
-        std::ofstream out(temp, std::ios::binary);
-        out.write(data.data(), static_cast<std::streamsize>(data.size()));
-        if (!out) {
-            std::filesystem::remove(temp, ec);
-            return;
-        }
-    }
-    std::filesystem::rename(temp, file, ec);
-    if (ec) std::filesystem::remove(temp, ec);
 }
 
 }  // namespace
@@ -67,7 +49,7 @@ void PipelineCache::save()
     if (vkGetPipelineCacheData(device_, cache_, &size, data.data()) != VK_SUCCESS) return;
     data.resize(size);
     if (data == loaded_) return;
-    write_file_atomically(file_, data);
+    write_cache_file(file_, data.data(), data.size());
     loaded_ = std::move(data);
 }
 

@@ -12,6 +12,7 @@
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
 
+#include "cache_file.h"
 #include "vk_check.h"
 
 namespace medusa {
@@ -90,13 +91,6 @@ void collect_sources(const std::filesystem::path& root, const std::filesystem::p
     }
 }
 
-uint64_t fnv1a(const std::string& text)
-{
-    uint64_t h = 1469598103934665603ull;
-    for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-    return h;
-}
-
 bool read_cached(const std::filesystem::path& file, std::vector<uint32_t>& spirv)
 {
     std::ifstream in(file, std::ios::binary);
@@ -108,24 +102,6 @@ bool read_cached(const std::filesystem::path& file, std::vector<uint32_t>& spirv
     in.seekg(0);
     in.read(reinterpret_cast<char*>(spirv.data()), static_cast<std::streamsize>(size));
     return in.good() && spirv[0] == 0x07230203u;
-}
-
-void write_cached(const std::filesystem::path& file, const std::vector<uint32_t>& spirv)
-{
-    std::error_code ec;
-    std::filesystem::create_directories(file.parent_path(), ec);
-    if (ec) return;  // the cache is an optimisation; an unwritable cache is not an error
-    const std::filesystem::path temp = file.string() + ".tmp" + std::to_string(std::rand());
-    {
-        std::ofstream out(temp, std::ios::binary);
-        out.write(reinterpret_cast<const char*>(spirv.data()), static_cast<std::streamsize>(spirv.size() * 4));
-        if (!out) {
-            std::filesystem::remove(temp, ec);
-            return;
-        }
-    }
-    std::filesystem::rename(temp, file, ec);
-    if (ec) std::filesystem::remove(temp, ec);
 }
 
 std::string preamble_of(const std::vector<std::string>& defines)
@@ -227,14 +203,12 @@ std::vector<uint32_t> compile_glsl(const std::string& name, const std::vector<st
     const std::filesystem::path cacheDir = shader_cache_directory();
     std::filesystem::path cached;
     if (!cacheDir.empty()) {
-        char key[17];
-        std::snprintf(key, sizeof key, "%016llx", static_cast<unsigned long long>(fnv1a(all)));
-        cached = cacheDir / (std::string(key) + ".spv");
+        cached = cacheDir / (cache_key(all) + ".spv");
         std::vector<uint32_t> spirv;
         if (read_cached(cached, spirv)) return spirv;
     }
     std::vector<uint32_t> spirv = compile_source(file, source, preamble, stage);
-    if (!cached.empty()) write_cached(cached, spirv);
+    if (!cached.empty()) write_cache_file(cached, spirv.data(), spirv.size() * sizeof(uint32_t));
     return spirv;
 }
 

@@ -1,10 +1,10 @@
 #include "texture_cache.h"
 
-#include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <random>
+#include <vector>
 
+#include "cache_file.h"
 #include "procedural.h"
 #include "shader.h"
 
@@ -18,13 +18,6 @@ struct Header {
     char magic[8];
     int32_t width, height, channels, srgb;
 };
-
-uint64_t fnv1a(const std::string& text)
-{
-    uint64_t h = 1469598103934665603ull;
-    for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-    return h;
-}
 
 std::shared_ptr<ImageData> read_texture(const std::filesystem::path& file, const std::string& name)
 {
@@ -46,46 +39,24 @@ std::shared_ptr<ImageData> read_texture(const std::filesystem::path& file, const
     return image;
 }
 
-// Write then rename: a reader sees the whole file or none. A cache that cannot be written is
-// not an error.
 void write_texture(const std::filesystem::path& file, const ImageData& image)
 {
-    std::error_code ec;
-    std::filesystem::create_directories(file.parent_path(), ec);
-    if (ec) return;
-    const std::filesystem::path temp = file.string() + ".tmp" + std::to_string(std::random_device{}());
-    {
-        std::ofstream out(temp, std::ios::binary);
-        Header header{};
-        std::memcpy(header.magic, kMagic, sizeof kMagic);
-        header.width = image.width;
-        header.height = image.height;
-        header.channels = image.channels;
-        header.srgb = image.srgb ? 1 : 0;
-        out.write(reinterpret_cast<const char*>(&header), sizeof header);
-        out.write(reinterpret_cast<const char*>(image.pixels.data()),
-                  static_cast<std::streamsize>(image.pixels.size() * sizeof(float)));
-        if (!out) {
-            out.close();
-            std::filesystem::remove(temp, ec);
-            return;
-        }
-    }
-    std::filesystem::rename(temp, file, ec);
-    if (ec) std::filesystem::remove(temp, ec);
-}
-
-std::string hex_key(const std::string& text)
-{
-    char key[17];
-    std::snprintf(key, sizeof key, "%016llx", static_cast<unsigned long long>(fnv1a(text)));
-    return key;
+    Header header{};
+    std::memcpy(header.magic, kMagic, sizeof kMagic);
+    header.width = image.width;
+    header.height = image.height;
+    header.channels = image.channels;
+    header.srgb = image.srgb ? 1 : 0;
+    std::vector<char> bytes(sizeof header + image.pixels.size() * sizeof(float));
+    std::memcpy(bytes.data(), &header, sizeof header);
+    std::memcpy(bytes.data() + sizeof header, image.pixels.data(), image.pixels.size() * sizeof(float));
+    write_cache_file(file, bytes.data(), bytes.size());
 }
 
 // "<generator>-<parameters' key>-": every build's file for this texture starts so.
 std::string texture_stem(const std::string& generator, const nlohmann::json& params)
 {
-    return generator + "-" + hex_key(generator + "|" + params.dump()) + "-";
+    return generator + "-" + cache_key(generator + "|" + params.dump()) + "-";
 }
 
 // The files of this texture from other builds of the generators: one file per texture is kept.
@@ -105,7 +76,7 @@ std::filesystem::path texture_cache_file(const std::string& generator, const nlo
 {
     const std::filesystem::path dir = shader_cache_directory();
     if (dir.empty()) return {};
-    return dir / "textures" / (texture_stem(generator, params) + hex_key(procedural_texture_build()) + ".tex");
+    return dir / "textures" / (texture_stem(generator, params) + cache_key(procedural_texture_build()) + ".tex");
 }
 
 std::shared_ptr<ImageData> cached_texture(const std::string& generator, const nlohmann::json& params,
