@@ -1,5 +1,7 @@
 #include "skin_profile.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -43,7 +45,7 @@ namespace {
 
 double schlick(double cosTheta, double f0)
 {
-    const double e = std::pow(1.0 - std::clamp(cosTheta, 0.0, 1.0), 5.0);
+    const double x = 1.0 - std::clamp(cosTheta, 0.0, 1.0), x2 = x * x, e = x2 * x2 * x;
     return e + f0 * (1.0 - e);
 }
 
@@ -74,28 +76,56 @@ double beckmann(double cosH, double m)
     return std::exp(-tan2 / (m * m)) / (m * m * c2 * c2);
 }
 
+namespace {
+
+// The quadrature's angles, with their sines and cosines computed once (rhod_table() evaluates
+// skin_rhod() a thousand times; the trigonometry was most of the start-up's CPU time).
+constexpr int kRhodTheta = 256, kRhodPhi = 64;  // phi over [0, pi], doubled by symmetry
+
+struct RhodAngles {
+    std::array<double, kRhodTheta> sinTheta, cosTheta;
+    std::array<double, kRhodPhi> cosPhi;  // V has no y, so H's sin(phi) never enters V.H
+};
+
+const RhodAngles& rhod_angles()
+{
+    static const RhodAngles angles = [] {
+        RhodAngles a;
+        for (int t = 0; t < kRhodTheta; ++t) {
+            const double theta = (t + 0.5) * 0.5 * M_PI / kRhodTheta;
+            a.sinTheta[t] = std::sin(theta);
+            a.cosTheta[t] = std::cos(theta);
+        }
+        for (int f = 0; f < kRhodPhi; ++f) {
+            const double phi = (f + 0.5) * M_PI / kRhodPhi;
+            a.cosPhi[f] = std::cos(phi);
+        }
+        return a;
+    }();
+    return angles;
+}
+
+}  // namespace
+
 double skin_rhod(double cosV, double m)
 {
     // Integrated over the half vector: dw_L = 4 (V.H) dw_H and dot(h, h) = 4 (V.H)^2, so the
     // integrand is P F (N.L) / (V.H) over the hemisphere of H.
-    const glm::dvec3 V(std::sqrt(std::max(0.0, 1.0 - cosV * cosV)), 0.0, cosV);
-    constexpr int kTheta = 256, kPhi = 64;  // phi over [0, pi], doubled by symmetry
-    const double dTheta = 0.5 * M_PI / kTheta, dPhi = M_PI / kPhi;
+    const RhodAngles& a = rhod_angles();
+    const double sinV = std::sqrt(std::max(0.0, 1.0 - cosV * cosV));
     double sum = 0.0;
-    for (int t = 0; t < kTheta; ++t) {
-        const double theta = (t + 0.5) * dTheta, st = std::sin(theta), ct = std::cos(theta);
+    for (int t = 0; t < kRhodTheta; ++t) {
+        const double st = a.sinTheta[t], ct = a.cosTheta[t];
         const double p = beckmann(ct, m);
-        for (int f = 0; f < kPhi; ++f) {
-            const double phi = (f + 0.5) * dPhi;
-            const glm::dvec3 H(st * std::cos(phi), st * std::sin(phi), ct);
-            const double VH = glm::dot(V, H);
+        for (int f = 0; f < kRhodPhi; ++f) {
+            const double VH = sinV * st * a.cosPhi[f] + cosV * ct;  // V = (sinV, 0, cosV)
             if (VH <= 0.0) continue;
             const double NL = 2.0 * VH * ct - cosV;  // N.(2 (V.H) H - V)
             if (NL <= 0.0) continue;
             sum += p * schlick(VH, kSkinF0) * NL / VH * st;
         }
     }
-    return 2.0 * sum * dTheta * dPhi;
+    return 2.0 * sum * (0.5 * M_PI / kRhodTheta) * (M_PI / kRhodPhi);
 }
 
 ImageData beckmann_table(int width, int height)
