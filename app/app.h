@@ -123,6 +123,11 @@ void write_json_file(const std::string& file, const nlohmann::json& out);
 std::vector<std::string> bench_sweep_names();
 // The names `text` selects ("all", "none" or a comma-separated list); InputError on an unknown one.
 std::vector<std::string> parse_sweeps(const std::string& text);
-int run_demo(const CommonOptions& common, int frames, const std::string& screenshot);
+struct DemoOptions {
+    int frames = 0;                                // exit after this many frames (0: when the window closes)
+    std::string screenshot;                        // write the last frame to this .png ("" = none)
+    uint32_t framesInFlight = kMaxFramesInFlight;  // frames declared and recorded ahead of the GPU
+};
+int run_demo(const CommonOptions& common, const DemoOptions& demo);
 
 }  // namespace medusa::app

@@ -3,6 +3,9 @@
 // R (or the overlay's button) reloads every shader from disk: see reload_shaders().
 // A scene with a sequence plays it (Playback): the sequence's camera and the playing shot's
 // options at a time that follows the wall clock; keys and the overlay pause, step and seek.
+// Two frames are in flight (--frames-in-flight): the next frame is declared and recorded in the
+// other frame slot while the GPU renders the current one (FrameGraph and GpuScene keep what the
+// host writes once per slot); a slot's timings are read when its fence is next waited for.
 #include <chrono>
 #include <cmath>
 #include <cstdarg>
@@ -105,24 +108,21 @@ ContextOptions demo_context_options(const CommonOptions& common)
 
 class Demo {
 public:
-    Demo(const CommonOptions& common, const std::string& screenshot)
+    Demo(const CommonOptions& common, const DemoOptions& demo)
         : scene_(load_registered_scene(common.scene)), playback_(start_playback(scene_, common)),
           shot_(find_shot(scene_, common.shot)), options_(frame_options(common, scene_.shots[shot_])),
-          screenshotFile_(screenshot), context_(demo_context_options(common)), surface_(context_, window_),
+          screenshotFile_(demo.screenshot), context_(demo_context_options(common)), surface_(context_, window_),
           swapchain_(context_, surface_.get())
     {
         swapchain_.create({1280, 720});
         gpuScene_ = std::make_unique<GpuScene>(context_, scene_);
-        graph_ = std::make_unique<FrameGraph>(context_);
+        graph_ = std::make_unique<FrameGraph>(context_, demo.framesInFlight);
         renderer_ = std::make_unique<Renderer>(context_, *graph_, *gpuScene_, swapchain_.format, technique_registry());
         overlay_ = std::make_unique<Overlay>(context_, window_,
                                              graph_->compatible_render_pass({swapchain_.format}, VK_FORMAT_UNDEFINED),
                                              uint32_t(swapchain_.images.size()));
-        commands_ = std::make_unique<FrameCommands>(context_);
-        VkSemaphoreCreateInfo info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-        VkSemaphore semaphore;
-        VK_CHECK(vkCreateSemaphore(context_.device(), &info, nullptr, &semaphore));
-        acquired_ = SemaphoreHandle(context_.device(), semaphore);
+        for (uint32_t slot = 0; slot < demo.framesInFlight; ++slot) inFlight_.push_back(in_flight_frame());
+        overlayState_.framesInFlight = demo.framesInFlight;
         orbit_.from(scene_.shots[shot_]);
     }
 
@@ -150,10 +150,54 @@ public:
             if (render(frames > 0 && frame == frames - 1)) ++frame;
         }
         VK_CHECK(vkDeviceWaitIdle(context_.device()));
+        for (uint32_t slot = 0; slot < inFlight_.size(); ++slot) finish_frame(slot);
+        print_rate();
         if (screenshotBuffer_) write_screenshot();
     }
 
 private:
+    // Frames per second from the first frame's start to the last one's end, and the medians the
+    // overlay shows.
+    void print_rate() const
+    {
+        if (!firstFrameStart_ || framesRendered_ == 0) return;
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - *firstFrameStart_).count();
+        say("medusa: %d frames in %.2f s (%.2f frames/s), median GPU %.1f ms, CPU record %.1f ms, %zu in flight\n",
+            framesRendered_, seconds, framesRendered_ / seconds, overlayState_.stats.gpu_ms(),
+            overlayState_.stats.cpu_ms(), inFlight_.size());
+    }
+
+    // A frame slot: its command buffer and fence, the semaphore its swapchain image is acquired
+    // with, and its last frame's CPU time until that frame's timings are read.
+    struct InFlightFrame {
+        std::unique_ptr<FrameCommands> commands;
+        SemaphoreHandle acquired;
+        bool pending = false;  // submitted; its timings not read yet
+        double cpuMs = 0.0;
+    };
+
+    InFlightFrame in_flight_frame()
+    {
+        InFlightFrame frame;
+        frame.commands = std::make_unique<FrameCommands>(context_);
+        VkSemaphoreCreateInfo info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+        VkSemaphore semaphore;
+        VK_CHECK(vkCreateSemaphore(context_.device(), &info, nullptr, &semaphore));
+        frame.acquired = SemaphoreHandle(context_.device(), semaphore);
+        return frame;
+    }
+
+    // Waits for the slot's last frame and adds its timings to the overlay's.
+    void finish_frame(uint32_t slot)
+    {
+        InFlightFrame& frame = inFlight_[slot];
+        if (!frame.pending) return;
+        frame.commands->wait();
+        overlayState_.stats.add(graph_->read_timings(slot), frame.cpuMs);
+        frame.pending = false;
+    }
+
     // False while the window is minimized (it waits for events); recreates the swapchain after
     // a resize.
     bool window_visible()
@@ -333,12 +377,15 @@ private:
         return playback_.sequenceCamera ? sequence_view(scene_, playback_.time).camera : orbit_.camera();
     }
 
-    // One frame into the next swapchain image; false when the image could not be acquired (the
-    // frame is tried again after the resize).
+    // One frame into the next swapchain image, in the next frame slot once that slot's last frame
+    // has finished; false when the image could not be acquired (the frame is tried again after
+    // the resize).
     bool render(bool lastFrame)
     {
+        finish_frame(slot_);
+        InFlightFrame& frame = inFlight_[slot_];
         uint32_t imageIndex = 0;
-        const VkResult acquire = vkAcquireNextImageKHR(context_.device(), swapchain_.get(), UINT64_MAX, acquired_,
+        const VkResult acquire = vkAcquireNextImageKHR(context_.device(), swapchain_.get(), UINT64_MAX, frame.acquired,
                                                        VK_NULL_HANDLE, &imageIndex);
         if (acquire == VK_ERROR_OUT_OF_DATE_KHR) {
             resize_ = true;
@@ -346,13 +393,17 @@ private:
         }
         if (acquire != VK_SUBOPTIMAL_KHR) VK_CHECK(acquire);
         const auto start = std::chrono::steady_clock::now();
+        if (!firstFrameStart_) firstFrameStart_ = start;
+        ++framesRendered_;
         declare_frame(imageIndex, lastFrame && !screenshotFile_.empty());
-        graph_->execute(commands_->begin());
-        commands_->end();
+        graph_->execute(frame.commands->begin());
+        frame.commands->end();
         const std::chrono::duration<double, std::milli> cpu = std::chrono::steady_clock::now() - start;
-        submit_and_present(imageIndex);
-        overlayState_.stats.add(graph_->read_timings(), cpu.count());
+        submit_and_present(imageIndex, frame);
+        frame.pending = true;
+        frame.cpuMs = cpu.count();
         overlayState_.reports = renderer_->report(*graph_);
+        slot_ = (slot_ + 1) % uint32_t(inFlight_.size());
         return true;
     }
 
@@ -373,7 +424,7 @@ private:
     void declare_frame(uint32_t imageIndex, bool screenshot)
     {
         keep_supported_msaa();
-        graph_->begin_frame();
+        graph_->begin_frame(slot_);
         ImageDesc desc;
         desc.format = swapchain_.format;
         desc.width = swapchain_.extent.width;
@@ -405,17 +456,17 @@ private:
     }
 
     // Submits the recorded frame and presents it.
-    void submit_and_present(uint32_t imageIndex)
+    void submit_and_present(uint32_t imageIndex, InFlightFrame& frame)
     {
         const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-        const VkSemaphore waitSem = acquired_, signalSem = swapchain_.rendered[imageIndex];
+        const VkSemaphore waitSem = frame.acquired, signalSem = swapchain_.rendered[imageIndex];
         VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
         submit.waitSemaphoreCount = 1;
         submit.pWaitSemaphores = &waitSem;
         submit.pWaitDstStageMask = &waitStage;
         submit.signalSemaphoreCount = 1;
         submit.pSignalSemaphores = &signalSem;
-        commands_->submit(submit);
+        frame.commands->submit(submit);
         VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
         present.waitSemaphoreCount = 1;
         present.pWaitSemaphores = &signalSem;
@@ -428,7 +479,6 @@ private:
             resize_ = true;
         else
             VK_CHECK(presented);
-        commands_->wait();
     }
 
     void write_screenshot()
@@ -449,6 +499,8 @@ private:
     bool printedPlaying_ = true;
     bool stillShotOptions_ = false;  // a still shot's options (keys 1-9, N, P) until C
     std::optional<std::chrono::steady_clock::time_point> lastFrameStart_;
+    std::optional<std::chrono::steady_clock::time_point> firstFrameStart_;  // of the first frame recorded
+    int framesRendered_ = 0;
     size_t shot_;
     OptionValues options_;
     std::string supportedMsaa_;  // the last --msaa value the device had
@@ -461,8 +513,8 @@ private:
     std::unique_ptr<FrameGraph> graph_;
     std::unique_ptr<Renderer> renderer_;
     std::unique_ptr<Overlay> overlay_;
-    std::unique_ptr<FrameCommands> commands_;
-    SemaphoreHandle acquired_;
+    std::vector<InFlightFrame> inFlight_;
+    uint32_t slot_ = 0;  // the frame slot of the next frame
     std::unique_ptr<Buffer> screenshotBuffer_;
     Orbit orbit_;
     OverlayState overlayState_;
@@ -472,12 +524,12 @@ private:
 
 }  // namespace
 
-int run_demo(const CommonOptions& common, int frames, const std::string& screenshot)
+int run_demo(const CommonOptions& common, const DemoOptions& options)
 {
-    if (!screenshot.empty() && std::filesystem::path(screenshot).extension() != ".png")
-        throw InputError(screenshot + ": --screenshot must end in .png");
-    Demo demo(common, screenshot);
-    demo.run(frames);
+    if (!options.screenshot.empty() && std::filesystem::path(options.screenshot).extension() != ".png")
+        throw InputError(options.screenshot + ": --screenshot must end in .png");
+    Demo demo(common, options);
+    demo.run(options.frames);
     return kOk;
 }
 

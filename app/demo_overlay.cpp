@@ -117,10 +117,10 @@ void reload_widgets(OverlayState& state)
 
 // The frame's medians, a plot of the last frames' GPU time and each bench group as a tree
 // (collapsed) of its passes.
-void timing_widgets(const FrameStats& stats)
+void timing_widgets(const FrameStats& stats, uint32_t framesInFlight)
 {
-    ImGui::Text("frame: GPU %.2f ms, CPU record %.2f ms (median of %zu)", stats.gpu_ms(), stats.cpu_ms(),
-                FrameStats::kMedianFrames);
+    ImGui::Text("frame: GPU %.2f ms, CPU record %.2f ms", stats.gpu_ms(), stats.cpu_ms());
+    ImGui::Text("(medians of %zu frames; %u frames in flight)", FrameStats::kMedianFrames, framesInFlight);
     const std::vector<float>& history = stats.gpu_history();
     const std::string caption = "GPU ms, last " + std::to_string(history.size()) + " frames";
     ImGui::PlotLines("##gpu", history.data(), int(history.size()), 0, caption.c_str(), 0.0f, FLT_MAX,
@@ -204,7 +204,8 @@ void Overlay::build(OverlayState& state, const std::string& deviceName)
     std::vector<std::string> images = {"final frame"};
     images.insert(images.end(), state.imageNames.begin(), state.imageNames.end());
     ImGui::Combo("show", &state.shownImage, combo_items(images).c_str());
-    if (ImGui::CollapsingHeader("timings", ImGuiTreeNodeFlags_DefaultOpen)) timing_widgets(state.stats);
+    if (ImGui::CollapsingHeader("timings", ImGuiTreeNodeFlags_DefaultOpen))
+        timing_widgets(state.stats, state.framesInFlight);
     ImGui::PopItemWidth();
     ImGui::End();
     ImGui::Render();

@@ -52,6 +52,7 @@ struct OverlayState {
     std::vector<std::string> imageNames;   // images of the last frame the viewer can show
     int shownImage = 0;                    // 0 = the final frame, else imageNames[shownImage - 1]
     FrameStats stats;                      // the timings of the last frames
+    uint32_t framesInFlight = 1;
     std::vector<TechniqueReport> reports;  // of the last frame
     bool reloadRequested = false;          // set by the overlay's reload button
     std::string reloadError;               // the last reload's compile error, until one succeeds

@@ -222,8 +222,7 @@ CLI::App* add_bench_command(CLI::App& cli, BenchArgs& args)
 
 struct DemoArgs {
     CommonOptions common;
-    int frames = 0;
-    std::string screenshot;
+    DemoOptions demo;
 };
 
 CLI::App* add_demo_command(CLI::App& cli, DemoArgs& args)
@@ -234,10 +233,14 @@ CLI::App* add_demo_command(CLI::App& cli, DemoArgs& args)
                                    "sequence, Left/Right: one frame back/forward, Home: start, C: the sequence's "
                                    "camera, R: reload shaders, Esc or Q: quit)");
     add_common(*demo, args.common);
-    demo->add_option("--frames", args.frames, "exit after this many frames (0: run until closed)")
+    demo->add_option("--frames", args.demo.frames, "exit after this many frames (0: run until closed)")
         ->check(CLI::Range(0, 1000000));
-    demo->add_option("--screenshot", args.screenshot, "write the last frame to this image (.png) on exit")
+    demo->add_option("--screenshot", args.demo.screenshot, "write the last frame to this image (.png) on exit")
         ->check(extension_validator({".png"}));
+    demo->add_option("--frames-in-flight", args.demo.framesInFlight,
+                     "frames declared and recorded while earlier ones are still on the GPU (default " +
+                         std::to_string(kMaxFramesInFlight) + ")")
+        ->check(CLI::Range(1u, kMaxFramesInFlight));
     return demo;
 }
 
@@ -294,7 +297,7 @@ int main(int argc, char** argv)
                           validation);
         }
         validation = demoArgs.common.validation;
-        return finish(run_demo(demoArgs.common, demoArgs.frames, demoArgs.screenshot), validation);
+        return finish(run_demo(demoArgs.common, demoArgs.demo), validation);
     } catch (const InputError& e) {
         std::fprintf(stderr, "medusa: %s\n", e.what());
     } catch (const DeviceError& e) {

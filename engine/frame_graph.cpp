@@ -66,22 +66,31 @@ constexpr uint32_t kSamplersPerSet = 16;
 
 }  // namespace
 
-FrameGraph::FrameGraph(Context& context) : context_(context)
+FrameGraph::FrameGraph(Context& context, uint32_t frameSlots) : context_(context)
 {
-    descriptorPool_ =
-        create_descriptor_pool(context, kMaxSetsPerFrame,
-                               {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kMaxSetsPerFrame * kSamplersPerSet},
-                                {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kMaxSetsPerFrame},
-                                {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, kMaxSetsPerFrame},
-                                {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kMaxSetsPerFrame},
-                                {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kMaxSetsPerFrame}});
+    if (frameSlots < 1 || frameSlots > kMaxFramesInFlight)
+        throw std::logic_error("FrameGraph: " + std::to_string(frameSlots) + " frame slots (1 to " +
+                               std::to_string(kMaxFramesInFlight) + ")");
+    slots_.resize(frameSlots);
+    for (FrameSlot& slot : slots_)
+        slot.descriptors =
+            create_descriptor_pool(context, kMaxSetsPerFrame,
+                                   {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kMaxSetsPerFrame * kSamplersPerSet},
+                                    {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kMaxSetsPerFrame},
+                                    {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, kMaxSetsPerFrame},
+                                    {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kMaxSetsPerFrame},
+                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kMaxSetsPerFrame}});
 }
 
 FrameGraph::~FrameGraph() = default;
 
-void FrameGraph::begin_frame()
+void FrameGraph::begin_frame(uint32_t slot)
 {
-    VK_CHECK(vkResetDescriptorPool(context_.device(), descriptorPool_, 0));
+    if (slot >= slots_.size())
+        throw std::logic_error("FrameGraph::begin_frame: slot " + std::to_string(slot) + " of a graph with " +
+                               std::to_string(slots_.size()));
+    slot_ = slot;
+    VK_CHECK(vkResetDescriptorPool(context_.device(), slots_[slot].descriptors, 0));
     images_.clear();
     buffers_.clear();
     passes_.clear();
@@ -455,7 +464,8 @@ void FrameGraph::record_pass(VkCommandBuffer cmd, const PassDecl& pass, uint32_t
             throw std::logic_error("pass '" + pass.name + "' has attachments of different sizes");
         clears.push_back(use.clear);
     }
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, queries_, 2 * index);
+    const VkQueryPool queries = slots_[slot_].queries;
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, queries, 2 * index);
     if (!clears.empty()) {
         ctx.renderPass = render_pass_for(attachments_of(pass));
         VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
@@ -472,7 +482,7 @@ void FrameGraph::record_pass(VkCommandBuffer cmd, const PassDecl& pass, uint32_t
     }
     if (pass.record) pass.record(ctx);
     if (!clears.empty()) vkCmdEndRenderPass(cmd);
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, queries_, 2 * index + 1);
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, queries, 2 * index + 1);
 }
 
 void FrameGraph::execute(VkCommandBuffer cmd)
@@ -481,25 +491,19 @@ void FrameGraph::execute(VkCommandBuffer cmd)
     check_buffer_reads();
     plan_slots();
 
-    const uint32_t needed = static_cast<uint32_t>(passes_.size() * 2);
-    if (needed > queryCapacity_) {
-        queries_.reset();
-        VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-        info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-        info.queryCount = std::max(needed, 128u);
-        VkQueryPool pool;
-        VK_CHECK(vkCreateQueryPool(context_.device(), &info, nullptr, &pool));
-        queries_ = QueryPoolHandle(context_.device(), pool);
-        queryCapacity_ = info.queryCount;
-    }
-    vkCmdResetQueryPool(cmd, queries_, 0, queryCapacity_);
+    FrameSlot& slot = slots_[slot_];
+    reserve_queries(slot, static_cast<uint32_t>(passes_.size() * 2));
+    vkCmdResetQueryPool(cmd, slot.queries, 0, slot.queryCapacity);
 
     std::vector<bool> seen(images_.size(), false);
+    slot.recorded.clear();
+    slot.recordedDump.clear();
     for (uint32_t p = 0; p < passes_.size(); ++p) {
         record_barriers(cmd, passes_[p], seen);
         record_pass(cmd, passes_[p], p);
+        slot.recorded.push_back({passes_[p].name, passes_[p].group, passes_[p].technique, 0.0, target_of(passes_[p])});
+        slot.recordedDump.push_back(passes_[p].dump);
     }
-    recordedPasses_ = static_cast<uint32_t>(passes_.size());
 
     // Leave imported images in the state their owner asked for (e.g. PRESENT_SRC).
     PassDecl finals;
@@ -522,18 +526,33 @@ void FrameGraph::execute(VkCommandBuffer cmd)
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-std::vector<PassTiming> FrameGraph::read_timings()
+void FrameGraph::reserve_queries(FrameSlot& slot, uint32_t needed)
 {
+    if (needed <= slot.queryCapacity) return;
+    slot.queries.reset();
+    VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    info.queryCount = std::max(needed, 128u);
+    VkQueryPool pool;
+    VK_CHECK(vkCreateQueryPool(context_.device(), &info, nullptr, &pool));
+    slot.queries = QueryPoolHandle(context_.device(), pool);
+    slot.queryCapacity = info.queryCount;
+}
+
+std::vector<PassTiming> FrameGraph::read_timings(uint32_t slotIndex)
+{
+    const FrameSlot& slot = slots_.at(slotIndex);
     std::vector<PassTiming> timings;
-    if (recordedPasses_ == 0) return timings;
-    std::vector<uint64_t> stamps(recordedPasses_ * 2);
-    VK_CHECK(vkGetQueryPoolResults(context_.device(), queries_, 0, recordedPasses_ * 2, stamps.size() * 8,
-                                   stamps.data(), 8, VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    const uint32_t passes = static_cast<uint32_t>(slot.recorded.size());
+    if (passes == 0) return timings;
+    std::vector<uint64_t> stamps(passes * 2);
+    VK_CHECK(vkGetQueryPoolResults(context_.device(), slot.queries, 0, passes * 2, stamps.size() * 8, stamps.data(), 8,
+                                   VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
     const double period = context_.properties().limits.timestampPeriod;
-    for (uint32_t p = 0; p < recordedPasses_; ++p) {
-        if (passes_[p].dump) continue;
-        const double ms = double(stamps[2 * p + 1] - stamps[2 * p]) * period * 1e-6;
-        timings.push_back({passes_[p].name, passes_[p].group, passes_[p].technique, ms, target_of(passes_[p])});
+    for (uint32_t p = 0; p < passes; ++p) {
+        if (slot.recordedDump[p]) continue;
+        timings.push_back(slot.recorded[p]);
+        timings.back().gpuMs = double(stamps[2 * p + 1] - stamps[2 * p]) * period * 1e-6;
     }
     return timings;
 }

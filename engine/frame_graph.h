@@ -6,6 +6,9 @@
 //  - builds a VkRenderPass and framebuffer for passes with attachments (so that synchronization
 //    validation sees attachment hazards), and
 //  - writes a timestamp pair around every pass.
+// Frames in flight: a graph made for N frame slots keeps N descriptor pools and timestamp pools,
+// so that a frame can be declared and recorded in one slot while the frame of another is still
+// on the GPU; the caller waits for the last frame of a slot before it begins a frame in it.
 #pragma once
 
 #include <compare>
@@ -26,6 +29,9 @@
 #include "resources.h"
 
 namespace medusa {
+
+// The most frames the demo has in flight; everything the host writes per frame exists this often.
+constexpr uint32_t kMaxFramesInFlight = 2;
 
 struct ImageRef {
     uint32_t index = UINT32_MAX;
@@ -169,13 +175,17 @@ struct ImportOptions {
 
 class FrameGraph {
 public:
-    explicit FrameGraph(Context& context);
+    explicit FrameGraph(Context& context, uint32_t frameSlots = 1);
     ~FrameGraph();
     FrameGraph(const FrameGraph&) = delete;
     FrameGraph& operator=(const FrameGraph&) = delete;
 
-    // Starts declaring a new frame. The previous frame's GPU work must have finished.
-    void begin_frame();
+    // Starts declaring a new frame in frame slot `slot` (below the graph's frameSlots). The GPU
+    // work of the last frame recorded in that slot must have finished (its timings are then lost
+    // unless read_timings(slot) was called).
+    void begin_frame(uint32_t slot = 0);
+    uint32_t frame_slot() const { return slot_; }
+    uint32_t frame_slots() const { return static_cast<uint32_t>(slots_.size()); }
 
     ImageRef create(const std::string& name, ImageDesc desc);
     ImageRef import(const std::string& name, VkImage image, VkImageView view, const ImageDesc& desc,
@@ -196,8 +206,10 @@ public:
     // an image nothing wrote.
     void execute(VkCommandBuffer cmd);
 
-    // After the frame's fence: per-pass GPU times, in execution order.
-    std::vector<PassTiming> read_timings();
+    // After the frame's fence: per-pass GPU times, in execution order, of the last frame recorded
+    // in the current slot, or in `slot`.
+    std::vector<PassTiming> read_timings() { return read_timings(slot_); }
+    std::vector<PassTiming> read_timings(uint32_t slot);
 
     // --dump-passes: after each pass, copy every single-sampled image it wrote; write_dumps() (after the fence)
     // writes them as EXR files NN-<pass>-<image>.exr into `directory`.
@@ -281,10 +293,18 @@ private:
     std::map<VkBuffer, ImageState> bufferStates_;
     std::map<std::string, RenderPassHandle> renderPasses_;
     std::map<std::string, FramebufferHandle> framebuffers_;
-    DescriptorPoolHandle descriptorPool_;
-    QueryPoolHandle queries_;
-    uint32_t queryCapacity_ = 0;
-    uint32_t recordedPasses_ = 0;
+    // Per frame slot: the descriptor pool PassContext::allocate_set() draws from (reset at
+    // begin_frame()), the timestamp queries and what each recorded pass was.
+    struct FrameSlot {
+        DescriptorPoolHandle descriptors;
+        QueryPoolHandle queries;
+        uint32_t queryCapacity = 0;
+        std::vector<PassTiming> recorded;  // without GPU times; dump passes have none either
+        std::vector<bool> recordedDump;
+    };
+    void reserve_queries(FrameSlot& slot, uint32_t needed);
+    std::vector<FrameSlot> slots_;
+    uint32_t slot_ = 0;
     bool dump_ = false;
     std::string missingBarrierPass_;
     struct Dump {

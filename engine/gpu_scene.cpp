@@ -117,24 +117,28 @@ GpuScene::GpuScene(Context& context, const Scene& scene) : context_(context), sc
 
     const VkDeviceSize alignment = context.properties().limits.minUniformBufferOffsetAlignment;
     objectStride_ = (sizeof(ObjectUniforms) + alignment - 1) / alignment * alignment;
-    objectBuffer_ = Buffer(context, std::max<VkDeviceSize>(1, scene.objects.size()) * objectStride_,
-                           VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
-    frameBuffer_ = Buffer(context, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+    objectBuffer_ =
+        Buffer(context, kMaxFramesInFlight * std::max<VkDeviceSize>(1, scene.objects.size()) * objectStride_,
+               VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+    for (Buffer& frame : frameBuffers_)
+        frame = Buffer(context, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
 
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& object = scene.objects[i];
         auto found = meshOf_.find(object.mesh.get());
         if (found == meshOf_.end()) found = meshOf_.emplace(object.mesh.get(), upload_mesh(*object.mesh)).first;
-        write_object_uniforms(i, object.transform);
 
         GpuObject gpu;
         gpu.object = &object;
         gpu.mesh = found->second;
-        gpu.uniformOffset = static_cast<uint32_t>(i * objectStride_);
-        gpu.materialSet = create_material_set(object, gpu.uniformOffset, sampler(SamplerKind::TrilinearAnisoRepeat));
-        gpu.isotropicMaterialSet = create_material_set(object, gpu.uniformOffset, sampler(SamplerKind::LinearRepeat));
+        for (uint32_t slot = 0; slot < kMaxFramesInFlight; ++slot) {
+            write_object_uniforms(i, object.transform, slot);
+            const VkDeviceSize offset = object_uniform_offset(i, slot);
+            gpu.materialSets[slot] = create_material_set(object, offset, sampler(SamplerKind::TrilinearAnisoRepeat));
+            gpu.isotropicMaterialSets[slot] = create_material_set(object, offset, sampler(SamplerKind::LinearRepeat));
+        }
         if (gpu.mesh->targetCount > 0) add_deformation(gpu);
-        objects_.push_back(gpu);
+        objects_.push_back(std::move(gpu));
     }
     set_time(0.0);
 }
@@ -172,17 +176,22 @@ GpuMesh* GpuScene::upload_mesh(const MeshData& data)
 
 void GpuScene::add_deformation(GpuObject& gpu)
 {
-    deformation_.push_back(std::make_unique<Buffer>(context_, gpu.mesh->targetCount * sizeof(float),
-                                                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true));
-    gpu.weights = deformation_.back().get();
-    deformation_.push_back(std::make_unique<Buffer>(
+    for (std::unique_ptr<Buffer>& weights : gpu.weights)
+        weights = std::make_unique<Buffer>(context_, gpu.mesh->targetCount * sizeof(float),
+                                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+    deformed_.push_back(std::make_unique<Buffer>(
         context_, gpu.mesh->vertices.size(),
         VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
         false));
-    gpu.deformed = deformation_.back().get();
+    gpu.deformed = deformed_.back().get();
 }
 
-void GpuScene::write_object_uniforms(size_t index, const glm::mat4& transform)
+VkDeviceSize GpuScene::object_uniform_offset(size_t index, uint32_t slot) const
+{
+    return (VkDeviceSize(slot) * scene_.objects.size() + index) * objectStride_;
+}
+
+void GpuScene::write_object_uniforms(size_t index, const glm::mat4& transform, uint32_t slot)
 {
     const Material& material = scene_.objects[index].material;
     ObjectUniforms u{};
@@ -193,7 +202,15 @@ void GpuScene::write_object_uniforms(size_t index, const glm::mat4& transform)
     u.specularF0 = material.specular;
     u.displacementCount = uint32_t(material.displacementTextures.size());
     u.hasNormalMap = material.normalTexture ? 1u : 0u;
-    objectBuffer_.write(&u, sizeof u, index * objectStride_);
+    objectBuffer_.write(&u, sizeof u, object_uniform_offset(index, slot));
+}
+
+void GpuScene::use_frame_slot(uint32_t slot)
+{
+    if (slot >= kMaxFramesInFlight)
+        throw std::logic_error("GpuScene: frame slot " + std::to_string(slot) + " of " +
+                               std::to_string(kMaxFramesInFlight));
+    slot_ = slot;
 }
 
 void GpuScene::set_time(double t)
@@ -203,12 +220,12 @@ void GpuScene::set_time(double t)
     for (size_t i = 0; i < objects_.size(); ++i) {
         GpuObject& gpu = objects_[i];
         const ObjectPose pose = pose_at(*gpu.object, t);
-        if (gpu.object->animation) write_object_uniforms(i, pose.transform);
+        if (gpu.object->animation) write_object_uniforms(i, pose.transform, slot_);
         gpu.transform = pose.transform;
-        if (gpu.weights) {
+        if (gpu.deformed) {
             std::vector<float> weights(gpu.mesh->targetCount, 0.0f);
             std::copy_n(pose.weights.begin(), std::min(pose.weights.size(), weights.size()), weights.begin());
-            gpu.weights->write(weights.data(), weights.size() * sizeof(float));
+            gpu.weights[slot_]->write(weights.data(), weights.size() * sizeof(float));
         }
         gpu.bounds = posed_bounding_sphere(*gpu.object, pose, gpu.mesh->largestOffsets);
         lo = glm::min(lo, gpu.bounds.center - glm::vec3(gpu.bounds.radius));
@@ -225,8 +242,7 @@ std::vector<DeformedGeometry> GpuScene::declare_deformation(FrameGraph& graph) c
         const std::string name = "morph/" + gpu.object->name;
         const BufferRef output = graph.import_buffer(name, gpu.deformed->get());
         deformer_.declare(
-            graph, name,
-            DeformJob{gpu.mesh, gpu.weights->get(), VK_NULL_HANDLE, gpu.mesh->vertexCount, output, kMorphGroup});
+            graph, name, DeformJob{gpu.mesh, weights(gpu), VK_NULL_HANDLE, gpu.mesh->vertexCount, output, kMorphGroup});
         deformed.push_back({&gpu, output});
     }
     return deformed;
@@ -246,7 +262,8 @@ void GpuScene::create_layouts()
                    sampler_binding(MATERIAL_BINDING_DISPLACEMENT0_TRILINEAR, all),
                    sampler_binding(MATERIAL_BINDING_DISPLACEMENT1_TRILINEAR, all)});
     constexpr uint32_t kMaterialSamplers = 6;
-    const uint32_t sets = 2 * static_cast<uint32_t>(std::max<size_t>(1, scene_.objects.size()));  // both footprints
+    // Both footprints, in every frame slot.
+    const uint32_t sets = 2 * kMaxFramesInFlight * static_cast<uint32_t>(std::max<size_t>(1, scene_.objects.size()));
     materialPool_ = create_descriptor_pool(context_, sets,
                                            {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets},
                                             {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets * kMaterialSamplers}});
@@ -294,7 +311,7 @@ const Image& GpuScene::texture_for(const ImageData* data, VkFormat format, const
     return *textures_.back();
 }
 
-VkDescriptorSet GpuScene::create_material_set(const Object& object, uint32_t uniformOffset, VkSampler filtered)
+VkDescriptorSet GpuScene::create_material_set(const Object& object, VkDeviceSize uniformOffset, VkSampler filtered)
 {
     const Material& m = object.material;
     const Image& base = texture_for(m.baseColorTexture.get(), VK_FORMAT_R8G8B8A8_SRGB, white_);
@@ -330,7 +347,7 @@ VkDescriptorSet GpuScene::frame_set(const PassContext& ctx, ImageRef shadowMap) 
 {
     const VkDescriptorSet set = ctx.allocate_set(frameLayout_);
     DescriptorWriter(set)
-        .buffer(FRAME_BINDING_UNIFORMS, frameBuffer_.get(), 0, sizeof(FrameUniforms))
+        .buffer(FRAME_BINDING_UNIFORMS, frameBuffers_[slot_].get(), 0, sizeof(FrameUniforms))
         .image(FRAME_BINDING_SHADOW_MAP, ctx.view(shadowMap), sampler(SamplerKind::ShadowCompare))
         .image(FRAME_BINDING_ENVIRONMENT, environment_.view(), sampler(SamplerKind::LinearClamp))
         .image(FRAME_BINDING_SHADOW_DEPTH, ctx.view(shadowMap), sampler(SamplerKind::NearestClamp))
@@ -342,7 +359,7 @@ VkDescriptorSet GpuScene::frame_set_without_shadow(const PassContext& ctx) const
 {
     const VkDescriptorSet set = ctx.allocate_set(frameLayout_);
     DescriptorWriter(set)
-        .buffer(FRAME_BINDING_UNIFORMS, frameBuffer_.get(), 0, sizeof(FrameUniforms))
+        .buffer(FRAME_BINDING_UNIFORMS, frameBuffers_[slot_].get(), 0, sizeof(FrameUniforms))
         .image(FRAME_BINDING_SHADOW_MAP, dummyDepth_.view(), sampler(SamplerKind::ShadowCompare))
         .image(FRAME_BINDING_ENVIRONMENT, environment_.view(), sampler(SamplerKind::LinearClamp))
         .image(FRAME_BINDING_SHADOW_DEPTH, dummyDepth_.view(), sampler(SamplerKind::NearestClamp))
@@ -385,7 +402,8 @@ void GpuScene::create_dummy_depth()
 void GpuScene::bind_material(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayout layout,
                              TextureFootprint footprint) const
 {
-    const VkDescriptorSet materialSet = object.material_set(footprint);
+    const VkDescriptorSet materialSet =
+        footprint == TextureFootprint::Isotropic ? object.isotropicMaterialSets[slot_] : object.materialSets[slot_];
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, MATERIAL_SET, 1, &materialSet, 0, nullptr);
 }
 

@@ -2,6 +2,7 @@
 // per-object uniforms, and the per-frame uniforms and descriptor set (set 0) every pass shares.
 #pragma once
 
+#include <array>
 #include <map>
 #include <memory>
 #include <vector>
@@ -38,21 +39,20 @@ struct GpuMesh {
 // pass 1.5x as costly, measured), so those passes use trilinear samplers.
 enum class TextureFootprint { Screen, Isotropic };
 
+// What the host writes for a frame (object uniforms, morph weights, the frame uniforms) exists
+// once per frame slot (FrameGraph::frame_slot()), so that a frame can be declared while the one
+// before it is still on the GPU; GpuScene::use_frame_slot() picks the slot.
 struct GpuObject {
     const Object* object = nullptr;
     GpuMesh* mesh = nullptr;
-    uint32_t uniformOffset = 0;
-    VkDescriptorSet materialSet = VK_NULL_HANDLE;           // TextureFootprint::Screen
-    VkDescriptorSet isotropicMaterialSet = VK_NULL_HANDLE;  // TextureFootprint::Isotropic
-    VkDescriptorSet material_set(TextureFootprint footprint) const
-    {
-        return footprint == TextureFootprint::Isotropic ? isotropicMaterialSet : materialSet;
-    }
+    // Per frame slot: the material set of each footprint, whose uniforms are that slot's.
+    std::array<VkDescriptorSet, kMaxFramesInFlight> materialSets{};           // TextureFootprint::Screen
+    std::array<VkDescriptorSet, kMaxFramesInFlight> isotropicMaterialSets{};  // TextureFootprint::Isotropic
     glm::mat4 transform{1.0f};  // at the scene's time (GpuScene::set_time)
     Sphere bounds;              // at the scene's time
-    // Objects whose mesh has morph targets: this frame's weights (host-written) and the vertices
-    // the morph pass writes from them, which every pass draws instead of the mesh's.
-    Buffer* weights = nullptr;
+    // Objects whose mesh has morph targets: each slot's weights (host-written; GpuScene::weights())
+    // and the vertices the morph pass writes from them, which every pass draws instead of the mesh's.
+    std::array<std::unique_ptr<Buffer>, kMaxFramesInFlight> weights;
     const Buffer* deformed = nullptr;
     VkBuffer vertex_buffer() const { return deformed ? deformed->get() : mesh->vertices.get(); }
 };
@@ -80,9 +80,11 @@ public:
     std::vector<const GpuObject*> objects_of(const std::string& materialType) const;
     Sphere bounds() const { return bounds_; }
 
+    // The frame slot that set_time(), write_frame(), the material sets and weights() use from now
+    // on: the graph's (FrameGraph::frame_slot()), whose previous frame's GPU work has finished.
+    void use_frame_slot(uint32_t slot);
     // Poses every object at sequence time t (engine/animation.h): its uniforms (transform), bounds
-    // and morph weights. Call before the frame that shows time t is recorded, after the previous
-    // frame's GPU work has finished (the uniforms are shared).
+    // and morph weights, in this frame slot. Call before the frame that shows time t is declared.
     void set_time(double t);
     double time() const { return time_; }
     // Declares the morph pass of every object with targets ("morph/<object>") and returns the
@@ -98,8 +100,10 @@ public:
     const std::array<glm::vec3, 9>& irradiance_sh() const { return irradianceSH_; }
     VkSampler sampler(SamplerKind kind) const { return samplers_[static_cast<int>(kind)]; }
 
-    // Per-frame uniforms: written by the renderer before recording.
-    void write_frame(const FrameUniforms& uniforms) { frameBuffer_.write(&uniforms, sizeof uniforms); }
+    // Per-frame uniforms of this frame slot: written by the renderer before recording.
+    void write_frame(const FrameUniforms& uniforms) { frameBuffers_[slot_].write(&uniforms, sizeof uniforms); }
+    // This frame slot's morph weights of an object with morph targets.
+    VkBuffer weights(const GpuObject& object) const { return object.weights[slot_]->get(); }
     // Set 0 for this frame; `shadowMap` must be declared as sampled by the calling pass.
     VkDescriptorSet frame_set(const PassContext& ctx, ImageRef shadowMap) const;
     // Set 0 with a 1x1 stand-in for the shadow map, for passes that run before it is written.
@@ -116,11 +120,12 @@ private:
     void create_layouts();
     void upload_environment();
     void create_dummy_depth();
-    VkDescriptorSet create_material_set(const Object& object, uint32_t uniformOffset, VkSampler filtered);
+    VkDescriptorSet create_material_set(const Object& object, VkDeviceSize uniformOffset, VkSampler filtered);
+    VkDeviceSize object_uniform_offset(size_t index, uint32_t slot) const;
     const Image& texture_for(const ImageData* data, VkFormat format, const Image& fallback);
     GpuMesh* upload_mesh(const MeshData& data);
     void add_deformation(GpuObject& gpu);
-    void write_object_uniforms(size_t index, const glm::mat4& transform);
+    void write_object_uniforms(size_t index, const glm::mat4& transform, uint32_t slot);
 
     Context& context_;
     const Scene& scene_;
@@ -135,13 +140,14 @@ private:
     Image white_, flatNormal_, flatHeight_, dummyDepth_;
     Image environment_;
     std::array<glm::vec3, 9> irradianceSH_{};
-    Buffer objectBuffer_;
-    Buffer frameBuffer_;
+    Buffer objectBuffer_;  // [slot][object], objectStride_ apart
+    std::array<Buffer, kMaxFramesInFlight> frameBuffers_;
     std::vector<GpuObject> objects_;
-    std::vector<std::unique_ptr<Buffer>> deformation_;  // weights and deformed vertices of objects with targets
+    std::vector<std::unique_ptr<Buffer>> deformed_;  // the deformed vertices of objects with targets
     VkDeviceSize objectStride_ = 0;
     Sphere bounds_;
     double time_ = 0.0;
+    uint32_t slot_ = 0;
     MorphDeformer deformer_;
 };
 

@@ -70,7 +70,7 @@ VkBuffer PassContext::buffer(BufferRef buffer) const
 
 VkDescriptorSet PassContext::allocate_set(VkDescriptorSetLayout layout) const
 {
-    return allocate_descriptor_set(context.device(), graph.descriptorPool_, layout);
+    return allocate_descriptor_set(context.device(), graph.slots_[graph.slot_].descriptors, layout);
 }
 
 void PassContext::set_viewport(uint32_t width, uint32_t height) const

@@ -21,6 +21,7 @@ Renderer::~Renderer() = default;
 
 void Renderer::build_frame(FrameGraph& graph, const FrameRequest& request)
 {
+    scene_.use_frame_slot(graph.frame_slot());
     scene_.set_time(request.time);
     scene_.write_frame(make_frame_uniforms(scene_, request.camera, request.width, request.height));
 

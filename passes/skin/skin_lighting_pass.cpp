@@ -47,7 +47,7 @@ VkDescriptorSet triangle_set(PassContext& ctx, const LightingDraw& draw)
     const GpuObject& object = *draw.surface.object;
     VkBuffer copies = object.vertex_buffer(), copyTexspace = object.vertex_buffer();
     if (draw.gutter && draw.gutter->vertexCount > 0) {
-        copies = (draw.gutter->morphed() && object.weights ? draw.gutter->deformed : draw.gutter->vertices).get();
+        copies = (draw.gutter->morphed() && object.deformed ? draw.gutter->deformed : draw.gutter->vertices).get();
         copyTexspace = draw.gutter->texspace.get();
     }
     DescriptorWriter writer(ctx.allocate_set(draw.triangleSetLayout));
@@ -155,12 +155,12 @@ SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameVie
     out.irradiance = graph.create("skin/irradiance/" + surface, desc);
     desc.format = VK_FORMAT_R16G16_SFLOAT;
     out.stretch = graph.create("skin/stretch/" + surface, desc);
-    const bool morphedCopies = gutter && gutter->vertexCount > 0 && gutter->morphed() && object.weights;
+    const bool morphedCopies = gutter && gutter->vertexCount > 0 && gutter->morphed() && object.deformed;
     std::optional<BufferRef> copies;
     if (morphedCopies) {
         copies = graph.import_buffer("skin/seam-copies/" + surface, gutter->deformed.get());
         scene_.deformer().declare(graph, "skin-seam-morph/" + surface,
-                                  DeformJob{object.mesh, object.weights->get(), gutter->source.get(),
+                                  DeformJob{object.mesh, scene_.weights(object), gutter->source.get(),
                                             gutter->vertexCount, *copies, kSkinTextureSpaceGroup});
     }
     PassBuilder pass = graph.add_pass("skin-light/" + surface);

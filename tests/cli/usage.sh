@@ -11,6 +11,8 @@ expect_exit 2 "width" - -- "$MEDUSA" render --width abc
 expect_exit 2 "width" - -- "$MEDUSA" render --width 3
 expect_exit 2 "detail-scale" - -- "$MEDUSA" render --detail-scale 1.5
 expect_exit 2 "detail-scale" - -- "$MEDUSA" bench --detail-scale fast
+expect_exit 2 "frames-in-flight" - -- "$MEDUSA" demo --frames-in-flight 3
+expect_exit 2 "frames-in-flight" - -- "$MEDUSA" demo --frames-in-flight 0
 expect_exit 2 "out" "$WORK/x.jpg" -- "$MEDUSA" render --out "$WORK/x.jpg"
 expect_exit 2 "subcommand|required" - -- "$MEDUSA"
 expect_exit 2 "subcommand|teleport" - -- "$MEDUSA" teleport

@@ -156,7 +156,7 @@ TEST_CASE("morph: a gather writes output vertex i as the deformed mesh vertex so
     graph.begin_frame();
     const BufferRef out = graph.import_buffer("copies", copies.get());
     gpuScene.deformer().declare(graph, "test-gather",
-                                DeformJob{object.mesh, object.weights->get(), sourceBuffer.get(), 4, out, "test"});
+                                DeformJob{object.mesh, gpuScene.weights(object), sourceBuffer.get(), 4, out, "test"});
     graph.add_pass("test-readback")
         .transfer_src(out)
         .record(BufferCopy{out, readback.get(), readback.size()}, record_buffer_copy);
