@@ -1,6 +1,7 @@
 #include "app.h"
 
 #include <cstdio>
+#include <future>
 
 #include "engine/vk_check.h"
 #include "passes/registry.h"
@@ -46,9 +47,25 @@ void check_sequence_time(const Scene& scene, double t, const std::string& option
     }
 }
 
-Headless::Headless(const CommonOptions& common, uint32_t width, uint32_t height)
-    : scene_(load_registered_scene(common.scene)), width_(width), height_(height)
+namespace {
+
+ContextOptions context_options(const CommonOptions& common)
 {
+    ContextOptions options;
+    options.validation = common.validation;
+    options.deviceName = common.device;
+    return options;
+}
+
+}  // namespace
+
+Headless::Headless(const CommonOptions& common, uint32_t width, uint32_t height) : width_(width), height_(height)
+{
+    // The scene (its meshes generated, its textures read) loads on another core while the Vulkan
+    // instance and device are created; an error in it is thrown by get().
+    std::future<Scene> scene = std::async(std::launch::async, load_registered_scene, common.scene);
+    context_ = std::make_unique<Context>(context_options(common));
+    scene_ = scene.get();
     const Shot& shot = scene_.shots[find_shot(scene_, common.shot)];
     camera = Camera::from_shot(shot);
     options = frame_options(common, shot);
@@ -60,10 +77,6 @@ Headless::Headless(const CommonOptions& common, uint32_t width, uint32_t height)
             set_sequence_time(*common.time);
     }
 
-    ContextOptions contextOptions;
-    contextOptions.validation = common.validation;
-    contextOptions.deviceName = common.device;
-    context_ = std::make_unique<Context>(contextOptions);
     gpuScene_ = std::make_unique<GpuScene>(*context_, scene_);
     graph_ = std::make_unique<FrameGraph>(*context_);
     renderer_ =
