@@ -46,7 +46,20 @@ target_compile_definitions(medusa_engine PUBLIC
   GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(medusa_engine PUBLIC
   Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
-  glm::glm TinyGLTF::TinyGLTF PkgConfig::OIIO nlohmann_json::nlohmann_json Threads::Threads)
+  glm::glm TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS})
+
+# engine/codec/: OpenImageIO's code, a module the engine loads when it first reads or writes an
+# image (engine/image_io.h): OpenImageIO's 260 shared libraries then cost nothing at start-up.
+# It uses only the engine's headers. Built next to the executable; installed in lib/medusa/.
+add_library(medusa_image_codec MODULE engine/codec/image_codec_oiio.cpp)
+set_target_properties(medusa_image_codec PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_include_directories(medusa_image_codec PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/engine)
+target_compile_options(medusa_image_codec PRIVATE ${MEDUSA_WARNINGS})
+target_compile_definitions(medusa_image_codec PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS
+                                                      GLM_ENABLE_EXPERIMENTAL)
+target_link_libraries(medusa_image_codec PRIVATE PkgConfig::OIIO glm::glm nlohmann_json::nlohmann_json)
+add_dependencies(medusa_engine medusa_image_codec)
+install(TARGETS medusa_image_codec LIBRARY DESTINATION lib/medusa)
 
 # passes/: the techniques, one folder each, and their registry.
 file(GLOB_RECURSE PASS_SOURCES CONFIGURE_DEPENDS passes/*.cpp)

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <future>
 
+#include "engine/image_io.h"
 #include "engine/vk_check.h"
 #include "passes/registry.h"
 
@@ -65,6 +66,8 @@ Headless::Headless(const CommonOptions& common, uint32_t width, uint32_t height)
     // instance and device are created; an error in it is thrown by get().
     std::future<Scene> scene = std::async(std::launch::async, load_registered_scene, common.scene);
     context_ = std::make_unique<Context>(context_options(common));
+    // After the device: the Vulkan loader's own library loading would otherwise wait for it.
+    preload_image_codec();
     scene_ = scene.get();
     const Shot& shot = scene_.shots[find_shot(scene_, common.shot)];
     camera = Camera::from_shot(shot);

@@ -1,189 +1,79 @@
-// Image files through OpenImageIO: linear float pixels in, PNG (8-bit) or EXR (half) out.
+// The image functions of image_io.h: the codec module's loading, and the vertical flip.
 #include "image_io.h"
 
-#include <algorithm>
-#include <cctype>
-#include <cmath>
-#include <cstdint>
-#include <string>
-#include <system_error>
+#include <dlfcn.h>
 
-#include <unistd.h>
+#include <future>
+#include <mutex>
+#include <stdexcept>
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include "install_paths.h"
 
 namespace medusa {
-namespace {
 
 namespace fs = std::filesystem;
 
-float srgb_to_linear(float c)
-{
-    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-}
-
-// Removes `tmp` (if it was created) and throws.
-[[noreturn]] void fail_write(const fs::path& file, const fs::path& tmp, const std::string& why)
-{
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw InputError(file.string() + ": cannot write image: " + why);
-}
-
-}  // namespace
-
-std::string lower_extension(const fs::path& file)
-{
-    std::string ext = file.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
-    return ext;
-}
-
-void check_image_size(const std::string& name, long long width, long long height)
-{
-    if (width <= 0 || height <= 0) throw InputError(name + ": image has no pixels");
-    if (width > kMaxImageSide || height > kMaxImageSide || width * height > kMaxImagePixels)
-        throw InputError(name + ": image is " + std::to_string(width) + "x" + std::to_string(height) +
-                         ", larger than the limit of " + std::to_string(kMaxImageSide) + " a side and " +
-                         std::to_string(kMaxImagePixels) + " pixels");
-}
-
 namespace {
 
-// A decoder's messages (one a line) joined into one line.
-std::string one_line(std::string text)
+// Opens the first candidate module that exists; a module that exists but does not load (or is
+// of another version) is an error naming it, and no module anywhere is one naming every place.
+const ImageCodec* load_codec()
 {
-    while (!text.empty() && text.back() == '\n') text.pop_back();
-    for (size_t at = text.find('\n'); at != std::string::npos; at = text.find('\n', at)) text.replace(at, 1, "; ");
-    return text;
+    std::string looked;
+    std::error_code ec;
+    for (const DataDirCandidate& c : image_codec_candidates()) {
+        const fs::path file = c.dir / kImageCodecFile;
+        looked += "\n  " + file.string() + " (" + c.origin + ")";
+        if (!fs::is_regular_file(file, ec)) continue;
+        void* module = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+        if (!module) throw std::runtime_error(file.string() + ": cannot load the image codec module: " + dlerror());
+        using Entry = const ImageCodec* (*)();
+        const auto entry = reinterpret_cast<Entry>(dlsym(module, "medusa_image_codec"));
+        const ImageCodec* codec = entry ? entry() : nullptr;
+        if (!codec || codec->version != kImageCodecVersion)
+            throw std::runtime_error(file.string() + ": not an image codec module of this build (version " +
+                                     std::to_string(codec ? codec->version : 0u) + ", expected " +
+                                     std::to_string(kImageCodecVersion) + ")");
+        return codec;  // never unloaded: OpenImageIO's libraries stay for the process
+    }
+    throw std::runtime_error("no image codec module (" + std::string(kImageCodecFile) + ") found; looked in:" + looked);
 }
 
-// Reads the pixels of an opened image as floats, after checking its header's size; `name` is
-// the file named in errors. OpenImageIO reports a decoder's complaints through has_error() even
-// when read_image() returns true (a truncated JPEG, for one), so both are checked.
-std::shared_ptr<ImageData> read_opened_image(OIIO::ImageInput& in, const std::string& name, bool srgb)
+std::shared_future<const ImageCodec*> codec_loading()
 {
-    const OIIO::ImageSpec spec = in.spec();
-    check_image_size(name, spec.width, spec.height);
-    if (spec.nchannels <= 0 || spec.depth > 1) throw InputError(name + ": image has no pixels or is a volume");
-    auto image = std::make_shared<ImageData>();
-    image->name = name;
-    image->width = spec.width;
-    image->height = spec.height;
-    image->channels = std::min(spec.nchannels, 4);
-    image->pixels.resize(size_t(spec.width) * size_t(spec.height) * size_t(image->channels));
-    const bool read = in.read_image(0, 0, 0, image->channels, OIIO::TypeDesc::FLOAT, image->pixels.data());
-    if (!read || in.has_error()) {
-        const std::string why = one_line(in.geterror());
-        throw InputError(name + ": cannot read image pixels (" + (why.empty() ? "decoder failed" : why) + ")");
-    }
-    in.close();
-
-    // Only integer files carry sRGB-encoded values; float files (EXR, HDR) are linear already.
-    const bool integer =
-        spec.format.basetype == OIIO::TypeDesc::UINT8 || spec.format.basetype == OIIO::TypeDesc::UINT16;
-    if (srgb && integer) {
-        const int colourChannels = std::min(image->channels, 3);  // alpha stays linear
-        for (size_t i = 0; i < image->pixels.size(); ++i) {
-            if (int(i % size_t(image->channels)) < colourChannels) {
-                image->pixels[i] = srgb_to_linear(image->pixels[i]);
-            }
-        }
-        image->srgb = true;
-    }
-    return image;
+    static std::mutex mutex;
+    static std::shared_future<const ImageCodec*> loading;
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (!loading.valid()) loading = std::async(std::launch::async, load_codec).share();
+    return loading;
 }
 
-OIIO::ImageSpec read_config()
+const ImageCodec& codec()
 {
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);  // keep straight alpha as stored, no premultiplying
-    return config;
+    return *codec_loading().get();  // a loading error is thrown here, by every use
 }
 
 }  // namespace
+
+void preload_image_codec()
+{
+    codec_loading();
+}
 
 std::shared_ptr<ImageData> load_image(const fs::path& file, bool srgb)
 {
-    std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) {
-        throw InputError(file.string() + ": image file not found");
-    }
-    const OIIO::ImageSpec config = read_config();
-    auto in = OIIO::ImageInput::open(file.string(), &config);
-    if (!in) {
-        throw InputError(file.string() + ": not a readable image (" + one_line(OIIO::geterror()) + ")");
-    }
-    return read_opened_image(*in, file.string(), srgb);
+    return codec().load(file, srgb);
 }
 
 std::shared_ptr<ImageData> decode_image(const std::string& name, const std::string& format,
                                         const std::vector<unsigned char>& bytes, bool srgb)
 {
-    OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
-    OIIO::ImageSpec config = read_config();
-    void* proxy = &memory;  // OpenImageIO 2.4 reads through the proxy only when the config names it
-    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    auto in = OIIO::ImageInput::open("embedded." + format, &config, &memory);
-    if (!in) {
-        throw InputError(name + ": not a readable image (" + one_line(OIIO::geterror()) + ")");
-    }
-    return read_opened_image(*in, name, srgb);
+    return codec().decode(name, format, bytes, srgb);
 }
 
 void write_image(const fs::path& file, const ImageData& image)
 {
-    const std::string ext = lower_extension(file);
-    const bool png = ext == ".png";
-    if (!png && ext != ".exr") {
-        throw InputError(file.string() + ": cannot write image: unknown extension '" + ext +
-                         "' (expected .png or .exr)");
-    }
-    if (image.width <= 0 || image.height <= 0 || image.channels < 1 || image.channels > 4 ||
-        image.pixels.size() != size_t(image.width) * size_t(image.height) * size_t(image.channels)) {
-        throw InputError(file.string() + ": cannot write image: inconsistent size or channel count");
-    }
-
-    // Same directory, same extension (OpenImageIO picks the format by it), unique per process.
-    std::string tmpName(1, '.');  // appended piecewise: GCC 12's -Wrestrict misfires on "." + string
-    tmpName += file.stem().string();
-    tmpName += ".tmp";
-    tmpName += std::to_string(::getpid());
-    tmpName += ext;
-    const fs::path tmp = file.parent_path() / tmpName;
-
-    auto out = OIIO::ImageOutput::create(tmp.string());
-    if (!out) fail_write(file, tmp, OIIO::geterror());
-    OIIO::ImageSpec spec(image.width, image.height, image.channels, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF);
-    spec.attribute("oiio:UnassociatedAlpha", 1);  // our alpha is straight, not premultiplied
-    // OpenImageIO stamps an EXR with the time it was written (capDate) unless DateTime is given:
-    // an empty one keeps the same frame the same bytes.
-    spec.attribute("DateTime", "");
-    if (!out->open(tmp.string(), spec)) fail_write(file, tmp, out->geterror());
-
-    bool ok = false;
-    if (png) {
-        std::vector<uint8_t> bytes(image.pixels.size());
-        for (size_t i = 0; i < bytes.size(); ++i) {
-            float v = std::isfinite(image.pixels[i]) ? std::clamp(image.pixels[i], 0.0f, 1.0f) : 0.0f;
-            bytes[i] = uint8_t(std::lround(v * 255.0f));
-        }
-        ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
-    } else {
-        ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
-    }
-    if (!ok) {
-        std::string why = out->geterror();
-        out->close();
-        fail_write(file, tmp, why);
-    }
-    if (!out->close()) fail_write(file, tmp, out->geterror());
-    out.reset();
-
-    std::error_code ec;
-    fs::rename(tmp, file, ec);
-    if (ec) fail_write(file, tmp, "rename from " + tmp.string() + " failed: " + ec.message());
+    codec().write(file, image);
 }
 
 ImageData flipped_vertically(const ImageData& image, bool normalMap)

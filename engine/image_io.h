@@ -1,6 +1,12 @@
-// Reading and writing images through OpenImageIO.
+// Reading and writing images through OpenImageIO. The OpenImageIO code is a module of its own
+// (engine/codec/, medusa_image_codec.so), loaded the first time an image is read or written, or
+// ahead of that on another thread by preload_image_codec(): OpenImageIO pulls in some 260 shared
+// libraries, and loading them with the program cost 0.4-0.6 s of every start.
 #pragma once
 
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -17,10 +23,22 @@ constexpr long long kMaxImageSide = 16384;
 constexpr long long kMaxImagePixels = 1LL << 28;
 
 // The file name's extension in lower case (".png" for "F.PNG"): image formats go by it.
-std::string lower_extension(const std::filesystem::path& file);
+inline std::string lower_extension(const std::filesystem::path& file)
+{
+    std::string ext = file.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
+    return ext;
+}
 
 // Throws InputError naming `name` and the size when width x height is empty or over the limits.
-void check_image_size(const std::string& name, long long width, long long height);
+inline void check_image_size(const std::string& name, long long width, long long height)
+{
+    if (width <= 0 || height <= 0) throw InputError(name + ": image has no pixels");
+    if (width > kMaxImageSide || height > kMaxImageSide || width * height > kMaxImagePixels)
+        throw InputError(name + ": image is " + std::to_string(width) + "x" + std::to_string(height) +
+                         ", larger than the limit of " + std::to_string(kMaxImageSide) + " a side and " +
+                         std::to_string(kMaxImagePixels) + " pixels");
+}
 
 // Loads an image as linear float pixels. `srgb` decodes 8-bit colour from sRGB.
 // Throws InputError naming the file when it is missing or is not an image.
@@ -41,5 +59,21 @@ ImageData flipped_vertically(const ImageData& image, bool normalMap);
 // .exr: half float). Writes to a temporary file beside `file` and renames it, so no half-written
 // file is ever left. Throws InputError on failure.
 void write_image(const std::filesystem::path& file, const ImageData& image);
+
+// Starts loading the image codec module on another thread (once), so that it is loaded when the
+// first image is read or written. Without it the first use loads it.
+void preload_image_codec();
+
+// What the module (engine/codec/image_codec_oiio.cpp) exports, through its one C symbol
+// `medusa_image_codec`: load_image(), decode_image() and write_image() as above. The version
+// changes with the struct, so a stale module is refused with a message.
+constexpr uint32_t kImageCodecVersion = 1;
+struct ImageCodec {
+    uint32_t version;
+    std::shared_ptr<ImageData> (*load)(const std::filesystem::path& file, bool srgb);
+    std::shared_ptr<ImageData> (*decode)(const std::string& name, const std::string& format,
+                                         const std::vector<unsigned char>& bytes, bool srgb);
+    void (*write)(const std::filesystem::path& file, const ImageData& image);
+};
 
 }  // namespace medusa

@@ -45,6 +45,17 @@ std::vector<DataDirCandidate> data_dir_candidates(const std::string& name)
     return candidates;
 }
 
+std::vector<DataDirCandidate> image_codec_candidates()
+{
+    const fs::path exe = executable_path();
+    if (exe.empty()) return {{fs::path(MEDUSA_BINARY_DIR), "the build tree (the executable's path is unknown)"}};
+    const fs::path bin = exe.parent_path();
+    std::vector<DataDirCandidate> candidates{
+        {bin, "next to the executable"}, {(bin / ".." / "lib" / "medusa").lexically_normal(), "the installed layout"}};
+    if (is_inside(exe, MEDUSA_BINARY_DIR)) candidates.push_back({fs::path(MEDUSA_BINARY_DIR), "the build tree"});
+    return candidates;
+}
+
 void set_shader_directory_override(const fs::path& dir)
 {
     override_dir() = dir;

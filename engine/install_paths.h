@@ -22,6 +22,12 @@ struct DataDirCandidate {
 // inside the build tree only, the source tree's `name`.
 std::vector<DataDirCandidate> data_dir_candidates(const std::string& name);
 
+// The image codec module's file name, and the folders it may be in, in order: next to the
+// executable (the build tree), ../lib/medusa from the executable's folder (an installed layout),
+// and, for a program inside the build tree only (the tests), the build tree's top folder.
+constexpr const char* kImageCodecFile = "medusa_image_codec.so";
+std::vector<DataDirCandidate> image_codec_candidates();
+
 // The shader folder given on the command line (--shader-dir); it comes before MEDUSA_GLSL_DIR.
 void set_shader_directory_override(const std::filesystem::path& dir);
 const std::filesystem::path& shader_directory_override();

@@ -7,7 +7,7 @@ build=${MEDUSA_BUILD:-$(dirname "$MEDUSA")}
 prefix="$WORK/prefix"
 unset MEDUSA_GLSL_DIR
 cmake --install "$build" --prefix "$prefix" > "$WORK/install.txt" 2>&1 || fail "cmake --install exited $?: $(cat "$WORK/install.txt")"
-for f in bin/medusa share/medusa/glsl/shared_types.h share/medusa/glsl/base/standard.frag \
+for f in bin/medusa lib/medusa/medusa_image_codec.so share/medusa/glsl/shared_types.h share/medusa/glsl/base/standard.frag \
     share/medusa/scenes/medusa.json share/medusa/scenes/lee-perry-smith.json; do
     [ -f "$prefix/$f" ] || fail "the install lacks $f"
 done
@@ -16,6 +16,16 @@ done
 mkdir "$WORK/elsewhere" && cd "$WORK/elsewhere" || exit 1
 "$prefix/bin/medusa" render --out x.png --width 64 --height 64 --msaa 1 || fail "the installed medusa exited $?"
 not_blank x.png || fail "the installed medusa's frame is blank"
+
+# Without the image codec module (lib/medusa/): the message names the places looked at, not the
+# build tree, and no image is left behind.
+mv "$prefix/lib/medusa/medusa_image_codec.so" "$WORK/codec.so"
+expect_exit 1 "no image codec module.*looked in:" "$WORK/elsewhere/c.png" -- \
+    "$prefix/bin/medusa" render --out c.png --width 64 --height 64 --msaa 1
+grep -qF "$prefix/lib/medusa/medusa_image_codec.so (the installed layout)" "$WORK/log.txt" ||
+    fail "the message does not name the installed module: $(cat "$WORK/log.txt")"
+grep -q "build tree" "$WORK/log.txt" && fail "an installed program looked in the build tree"
+mv "$WORK/codec.so" "$prefix/lib/medusa/medusa_image_codec.so"
 
 # The default scene is the installed one: broken there, the message names it.
 cp "$prefix/share/medusa/scenes/medusa.json" "$WORK/medusa.json"
