@@ -1,7 +1,6 @@
 #include "app.h"
 
 #include <cstdio>
-#include <future>
 
 #include "engine/image_io.h"
 #include "engine/vk_check.h"
@@ -60,15 +59,9 @@ ContextOptions context_options(const CommonOptions& common)
 
 }  // namespace
 
-Headless::Headless(const CommonOptions& common, uint32_t width, uint32_t height) : width_(width), height_(height)
+Headless::Headless(const CommonOptions& common, uint32_t width, uint32_t height)
+    : scene_(load_registered_scene(common.scene)), width_(width), height_(height)
 {
-    // The scene (its meshes generated, its textures read) loads on another core while the Vulkan
-    // instance and device are created; an error in it is thrown by get().
-    std::future<Scene> scene = std::async(std::launch::async, load_registered_scene, common.scene);
-    context_ = std::make_unique<Context>(context_options(common));
-    // After the device: the Vulkan loader's own library loading would otherwise wait for it.
-    preload_image_codec();
-    scene_ = scene.get();
     const Shot& shot = scene_.shots[find_shot(scene_, common.shot)];
     camera = Camera::from_shot(shot);
     options = frame_options(common, shot);
@@ -79,6 +72,13 @@ Headless::Headless(const CommonOptions& common, uint32_t width, uint32_t height)
         else
             set_sequence_time(*common.time);
     }
+
+    // The scene and the options first: a bad file or value is reported before any Vulkan work
+    // (loading the scene while the device was created saved 0.1 s of 2.7 s, but made a bad
+    // scene file wait 0.3 s for the device with --validation).
+    context_ = std::make_unique<Context>(context_options(common));
+    // After the device: the Vulkan loader's own library loading would otherwise wait for it.
+    preload_image_codec();
 
     gpuScene_ = std::make_unique<GpuScene>(*context_, scene_);
     graph_ = std::make_unique<FrameGraph>(*context_);
