@@ -140,6 +140,7 @@ public:
         for (int frame = 0; !glfwWindowShouldClose(window_.get()) && (frames == 0 || frame < frames);) {
             glfwPollEvents();
             if (!window_visible()) continue;
+            collect_finished_frames();
             overlay_->begin_frame();
             advance_clock();
             read_input();
@@ -197,6 +198,17 @@ private:
         frame.commands->wait();
         overlayState_.stats.add(graph_->read_timings(slot), frame.cpuMs);
         frame.pending = false;
+    }
+
+    // The timings of frames that have finished, oldest first, without waiting: the overlay shows
+    // them a frame sooner than the next use of their slot would.
+    void collect_finished_frames()
+    {
+        for (uint32_t k = 0; k < inFlight_.size(); ++k) {
+            const uint32_t slot = (slot_ + k) % uint32_t(inFlight_.size());  // slot_ holds the oldest
+            if (!inFlight_[slot].pending || !inFlight_[slot].commands->finished()) return;
+            finish_frame(slot);
+        }
     }
 
     // False while the window is minimized (it waits for events); recreates the swapchain after

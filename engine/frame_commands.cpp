@@ -52,4 +52,11 @@ void FrameCommands::wait()
     VK_CHECK(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
 }
 
+bool FrameCommands::finished() const
+{
+    const VkResult status = vkGetFenceStatus(context_.device(), fence_);
+    if (status != VK_NOT_READY) VK_CHECK(status);
+    return status == VK_SUCCESS;
+}
+
 }  // namespace medusa

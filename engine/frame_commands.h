@@ -1,5 +1,5 @@
-// One primary command buffer and its fence, re-recorded every frame (the headless path and the
-// demo both record a frame at a time and wait for it before the next).
+// One primary command buffer and its fence, re-recorded every frame (the headless path records a
+// frame at a time and waits for it; the demo has one per frame in flight).
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -19,6 +19,8 @@ public:
     // Submits with `submit` (its command buffer is filled in) and signals the fence.
     void submit(VkSubmitInfo submit);
     void wait();
+    // Whether the last submission has finished (does not wait).
+    bool finished() const;
 
 private:
     Context& context_;
