@@ -2,11 +2,12 @@
 // One direction of one step of the skin blur chain, along u or v, clamped to the used
 // sub-rectangle. The step's Gaussian has sigma = sigmaWorld * stretch in UV units, that is
 // sigma_t texels at this texel; the kernel has that variance exactly at any texel size
-// (docs/skin.md, "Exact variances"):
+// (docs/skin.md, "The blur: exact variances at any texel size"):
 //  - sigma_t below one texel: three taps at whole texel offsets (exactly on texel centres, so no
 //    filtering is added) with weights 1 - sigma_t^2 and sigma_t^2 / 2 on either side;
 //  - wider: the 7-tap kernel, its taps spaced so that their own variance plus what bilinear
-//    filtering adds between texels (f (1 - f) for a tap a fraction f past a texel) make sigma_t^2.
+//    filtering adds between texels (f (1 - f) for a tap a fraction f past a texel) make sigma_t^2;
+//    the spacing comes from a table over sigma_t (tap_spacing()).
 // RGBA is blurred alike: alpha, the coverage, is the denominator of the normalized convolution
 // the composite divides by (the seam mask).
 #include "skin_shared.h"
@@ -18,25 +19,27 @@ layout(push_constant) uniform SkinBlurPushBlock { SkinBlurPush blur; };
 
 layout(location = 0) out vec4 outColor;
 
-// The variance, in texels^2, that bilinear filtering adds to the 7-tap kernel spaced `s` texels.
-float bilinear_variance(float s)
+layout(set = 0, binding = SKIN_BLUR_BINDING_SPACING) uniform SkinBlurSpacingBlock {
+    vec4 spacingTable[SKIN_BLUR_SPACING_ENTRIES / 4];
+};
+
+float spacing_entry(int i)
 {
-    float added = 0.0;
-    for (int k = 1; k <= 3; ++k) {
-        float f = fract(float(k) * s);
-        added += 2.0 * blur.tapWeights[k] * f * (1.0 - f);
-    }
-    return added / blur.kernelWeightSum;
+    return spacingTable[i >> 2][i & 3];
 }
 
-// The 7-tap spacing (texels) whose variance, filtering included, is sigma^2 (a fixed point: the
-// filtering term changes little with the spacing, so a few steps converge to well under 1%).
+// The 7-tap spacing (texels) whose variance, filtering included, is sigma^2 (sigma >= 1): the
+// fixed point solved on the CPU (blur_tap_spacing()), interpolated from the table. Past its last
+// entry the filtering adds about its mean, 1/6 per tap of the weights +-1..3.
 float tap_spacing(float sigma)
 {
-    float variance = sigma * sigma;
-    float s = sigma / sqrt(blur.kernelVariance);
-    for (int i = 0; i < 4; ++i) s = sqrt(max(variance - bilinear_variance(s), 0.0) / blur.kernelVariance);
-    return s;
+    float x = max(sigma - 1.0, 0.0) * float(SKIN_BLUR_SPACING_STEPS);
+    int last = SKIN_BLUR_SPACING_ENTRIES - 1;
+    int i = min(int(x), last - 1);
+    float table = mix(spacing_entry(i), spacing_entry(i + 1), x - float(i));
+    float meanFiltering = (blur.kernelWeightSum - blur.tapWeights.x) / 6.0 / blur.kernelWeightSum;
+    float beyond = sqrt(max(sigma * sigma - meanFiltering, 0.0) / blur.kernelVariance);
+    return x >= float(last) ? beyond : table;
 }
 
 void main()

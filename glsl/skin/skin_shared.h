@@ -41,6 +41,11 @@
 // Set 0 of the blur shader.
 #define SKIN_BLUR_BINDING_SOURCE 0
 #define SKIN_BLUR_BINDING_STRETCH 1  // nearest
+#define SKIN_BLUR_BINDING_SPACING 2  // uniform buffer: the tap spacing table (blur_spacing_table())
+// The spacing table: the 7-tap spacing (texels) for sigma = 1 + i / SKIN_BLUR_SPACING_STEPS texels,
+// i = 0 .. SKIN_BLUR_SPACING_ENTRIES - 1, packed four to a vec4.
+#define SKIN_BLUR_SPACING_ENTRIES 2048
+#define SKIN_BLUR_SPACING_STEPS 64
 
 // Set 0 of the screen method's blur shader (skin_screen_blur.frag).
 #define SKIN_SCREEN_BINDING_SOURCE 0  // irradiance, linear

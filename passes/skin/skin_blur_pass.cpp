@@ -14,6 +14,7 @@ struct BlurDraw {
     VkPipelineLayout layout;
     VkDescriptorSetLayout setLayout;
     VkSampler linear, nearest;
+    VkBuffer spacing;
     ImageRef source, stretch;
     glsl::SkinBlurPush push;
 };
@@ -24,16 +25,29 @@ void record_blur(PassContext& ctx, const BlurDraw& draw)
     DescriptorWriter(set)
         .image(SKIN_BLUR_BINDING_SOURCE, ctx.view(draw.source), draw.linear)
         .image(SKIN_BLUR_BINDING_STRETCH, ctx.view(draw.stretch), draw.nearest)
+        .buffer(SKIN_BLUR_BINDING_SPACING, draw.spacing, 0, VK_WHOLE_SIZE)
         .update(ctx.context.device());
     draw_fullscreen(ctx.cmd, draw.pipeline, draw.layout, set, &draw.push, sizeof draw.push);
 }
 
+// The kernel's spacing table (blur_spacing_table()) as the shader's uniform block; written once.
+Buffer upload_spacing_table(Context& context, KernelKind kind)
+{
+    const std::vector<float> table = blur_spacing_table(blur_kernel(kind));
+    Buffer buffer(context, table.size() * sizeof(float), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+    buffer.write(table.data(), table.size() * sizeof(float));
+    return buffer;
+}
+
 }  // namespace
 
-SkinBlurPass::SkinBlurPass(Context& context, FrameGraph& graph, const GpuScene& scene) : scene_(scene)
+SkinBlurPass::SkinBlurPass(Context& context, FrameGraph& graph, const GpuScene& scene)
+    : scene_(scene), spacing_{upload_spacing_table(context, KernelKind::ExactGaussian),
+                              upload_spacing_table(context, KernelKind::Reference7Tap)}
 {
-    setLayout_ = create_set_layout(
-        context, {sampler_binding(SKIN_BLUR_BINDING_SOURCE), sampler_binding(SKIN_BLUR_BINDING_STRETCH)});
+    setLayout_ = create_set_layout(context, {sampler_binding(SKIN_BLUR_BINDING_SOURCE),
+                                             sampler_binding(SKIN_BLUR_BINDING_STRETCH),
+                                             uniform_binding(SKIN_BLUR_BINDING_SPACING, VK_SHADER_STAGE_FRAGMENT_BIT)});
     layout_ = create_pipeline_layout(context, {setLayout_}, sizeof(glsl::SkinBlurPush));
     pipeline_ = create_graphics_pipeline(
         context, fullscreen_pipeline_desc("skin/skin_blur.frag", layout_,
@@ -71,10 +85,11 @@ SkinBlurPass::Chain SkinBlurPass::add(FrameGraph& graph, ImageRef irradiance, Im
         push.sigmaWorld = std::sqrt(kSkinVariances[i] - realized) / mmPerUnit;
         push.directionU = 1.0f;
         push.directionV = 0.0f;
-        add_direction(graph, "skin-blur" + step + "-h/" + surface, source, stretch, chain.temp, push, texels);
+        add_direction(graph, "skin-blur" + step + "-h/" + surface, {source, stretch, chain.temp, kind}, push, texels);
         push.directionU = 0.0f;
         push.directionV = 1.0f;
-        add_direction(graph, "skin-blur" + step + "-v/" + surface, chain.temp, stretch, chain.blurs[i], push, texels);
+        add_direction(graph, "skin-blur" + step + "-v/" + surface, {chain.temp, stretch, chain.blurs[i], kind}, push,
+                      texels);
         source = chain.blurs[i];
         realized = kSkinVariances[i];
     }
@@ -110,24 +125,25 @@ float densest_stretch(const Object& object)
     return stretchAndArea.back().first;
 }
 
-void SkinBlurPass::add_direction(FrameGraph& graph, const std::string& name, ImageRef source, ImageRef stretch,
-                                 ImageRef target, const glsl::SkinBlurPush& push, uint32_t texels)
+void SkinBlurPass::add_direction(FrameGraph& graph, const std::string& name, const Direction& images,
+                                 const glsl::SkinBlurPush& push, uint32_t texels)
 {
     const BlurDraw draw{pipeline_,
                         layout_,
                         setLayout_,
                         scene_.sampler(SamplerKind::LinearClamp),
                         scene_.sampler(SamplerKind::NearestClamp),
-                        source,
-                        stretch,
+                        spacing_[images.kind == KernelKind::Reference7Tap ? 1 : 0].get(),
+                        images.source,
+                        images.stretch,
                         push};
     // Every used texel is written (a full-viewport triangle); the rest is never read (taps clamp).
     graph.add_pass(name)
         .group(kSkinTextureSpaceGroup)
         .render_area(texels, texels)  // skinDetailScale: the used sub-rectangle only
-        .sample(source)
-        .sample(stretch)
-        .color(target, LoadOp::DontCare)
+        .sample(images.source)
+        .sample(images.stretch)
+        .color(images.target, LoadOp::DontCare)
         .record(draw, record_blur);
 }
 

@@ -38,10 +38,16 @@ public:
               float densestStretch, uint32_t size, uint32_t texels, KernelKind kernel = KernelKind::ExactGaussian);
 
 private:
-    void add_direction(FrameGraph& graph, const std::string& name, ImageRef source, ImageRef stretch, ImageRef target,
+    // One direction's images and the kernel whose spacing table it reads.
+    struct Direction {
+        ImageRef source, stretch, target;
+        KernelKind kind;
+    };
+    void add_direction(FrameGraph& graph, const std::string& name, const Direction& images,
                        const glsl::SkinBlurPush& push, uint32_t texels);
 
     const GpuScene& scene_;
+    std::array<Buffer, 2> spacing_;  // the spacing tables of KernelKind::ExactGaussian and Reference7Tap
     DescriptorSetLayoutHandle setLayout_;
     PipelineLayoutHandle layout_;
     PipelineHandle pipeline_;

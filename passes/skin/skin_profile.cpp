@@ -24,6 +24,50 @@ float kernel_variance(const std::array<float, 4>& w)
     return moment / sum;
 }
 
+double blur_realized_variance(const BlurKernel& kernel, double spacing)
+{
+    const std::array<float, 4>& w = kernel.weights;
+    const double sum = w[0] + 2.0 * (w[1] + w[2] + w[3]);
+    double variance = 0.0;
+    for (int k = 1; k <= 3; ++k) {
+        const double position = k * spacing, f = position - std::floor(position);
+        variance += 2.0 * w[k] * (position * position + f * (1.0 - f));
+    }
+    return variance / sum;
+}
+
+double blur_tap_spacing(const BlurKernel& kernel, double sigma)
+{
+    const double taps = kernel_variance(kernel.weights);
+    double s = sigma / std::sqrt(taps);
+    for (int i = 0; i < 4; ++i) {
+        const double filtering = blur_realized_variance(kernel, s) - taps * s * s;
+        s = std::sqrt(std::max(sigma * sigma - filtering, 0.0) / taps);
+    }
+    return s;
+}
+
+std::vector<float> blur_spacing_table(const BlurKernel& kernel)
+{
+    std::vector<float> table(SKIN_BLUR_SPACING_ENTRIES);
+    for (int i = 0; i < SKIN_BLUR_SPACING_ENTRIES; ++i)
+        table[i] = float(blur_tap_spacing(kernel, 1.0 + double(i) / SKIN_BLUR_SPACING_STEPS));
+    return table;
+}
+
+double blur_table_spacing(const BlurKernel& kernel, const std::vector<float>& table, double sigma)
+{
+    const double x = std::max(0.0, (sigma - 1.0) * SKIN_BLUR_SPACING_STEPS);
+    const int last = SKIN_BLUR_SPACING_ENTRIES - 1;
+    if (x >= last) {
+        const std::array<float, 4>& w = kernel.weights;
+        const double meanFiltering = 2.0 * (w[1] + w[2] + w[3]) / 6.0 / (w[0] + 2.0 * (w[1] + w[2] + w[3]));
+        return std::sqrt(std::max(sigma * sigma - meanFiltering, 0.0) / kernel_variance(kernel.weights));
+    }
+    const int i = int(x);
+    return table[i] + (table[i + 1] - table[i]) * (x - i);
+}
+
 BlurKernel blur_kernel(KernelKind kind)
 {
     BlurKernel kernel;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -33,6 +34,18 @@ enum class KernelKind { ExactGaussian, Reference7Tap };
 BlurKernel blur_kernel(KernelKind kind);
 // sum w_k k^2 / sum w_k over the seven taps.
 float kernel_variance(const std::array<float, 4>& weights);
+// The variance (texels^2) of the 7-tap kernel with its taps `spacing` texels apart, sampled with
+// bilinear filtering: the taps' own variance plus f (1 - f) for each tap a fraction f past a texel.
+double blur_realized_variance(const BlurKernel& kernel, double spacing);
+// The spacing (texels) whose realized variance is sigma^2 (sigma >= 1 texel), by the fixed point
+// the blur shader used to solve per texel.
+double blur_tap_spacing(const BlurKernel& kernel, double sigma);
+// blur_tap_spacing() at sigma = 1 + i / SKIN_BLUR_SPACING_STEPS for the SKIN_BLUR_SPACING_ENTRIES
+// entries the blur shader interpolates (glsl/skin/skin_blur.frag).
+std::vector<float> blur_spacing_table(const BlurKernel& kernel);
+// What the shader reads from the table at sigma texels: linear between entries; past the last,
+// the spacing for the filtering's mean variance (f (1 - f) averages 1/6).
+double blur_table_spacing(const BlurKernel& kernel, const std::vector<float>& table, double sigma);
 
 // The skin passes' bench groups: everything in texture space (facial shadow, lighting, blurs),
 // and the screen-space composite.

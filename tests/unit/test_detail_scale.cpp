@@ -67,6 +67,33 @@ TEST_CASE("skin: blur kernels have the stated variances and the profile's weight
     CHECK(std::sqrt(skin_step_variance(5)) == doctest::Approx(2.3281).epsilon(1e-3));
 }
 
+TEST_CASE("skin: the blur's spacing table gives every sigma from 1 to 48 texels its variance within 0.5%")
+{
+    // Steps of 1/300 texel, between the table's entries (1/64 texel apart) and past its end (33
+    // texels): the spacing the shader interpolates, filtering included, realizes sigma^2 to
+    // within 0.5%, and the fixed point the table holds to within 0.1%. The table's worst case
+    // (0.45%, the reference kernel) is just above sigma = 1, where all three tap pairs cross a
+    // texel at once, a kink in the spacing.
+    for (KernelKind kind : {KernelKind::ExactGaussian, KernelKind::Reference7Tap}) {
+        const BlurKernel kernel = blur_kernel(kind);
+        const std::vector<float> table = blur_spacing_table(kernel);
+        REQUIRE(table.size() == size_t(SKIN_BLUR_SPACING_ENTRIES));
+        double worstTable = 0.0, worstFixedPoint = 0.0;
+        for (double sigma = 1.0; sigma <= 48.0; sigma += 1.0 / 300.0) {
+            const double want = sigma * sigma;
+            const double tableSpacing = blur_table_spacing(kernel, table, sigma);
+            const double exactSpacing = blur_tap_spacing(kernel, sigma);
+            worstTable = std::max(worstTable, std::abs(blur_realized_variance(kernel, tableSpacing) / want - 1.0));
+            worstFixedPoint =
+                std::max(worstFixedPoint, std::abs(blur_realized_variance(kernel, exactSpacing) / want - 1.0));
+        }
+        MESSAGE("kernel " << int(kind) << ": worst variance error, table " << worstTable << ", fixed point "
+                          << worstFixedPoint);
+        CHECK(worstTable < 0.005);
+        CHECK(worstFixedPoint < 0.001);
+    }
+}
+
 TEST_CASE("skin: Beckmann and rhodTex")
 {
     CHECK(beckmann(1.0, 0.3) == doctest::Approx(1.0 / 0.09));
