@@ -497,12 +497,14 @@ void FrameGraph::execute(VkCommandBuffer cmd)
 
     std::vector<bool> seen(images_.size(), false);
     slot.recorded.clear();
-    slot.recordedDump.clear();
     for (uint32_t p = 0; p < passes_.size(); ++p) {
-        record_barriers(cmd, passes_[p], seen);
-        record_pass(cmd, passes_[p], p);
-        slot.recorded.push_back({passes_[p].name, passes_[p].group, passes_[p].technique, 0.0, target_of(passes_[p])});
-        slot.recordedDump.push_back(passes_[p].dump);
+        const PassDecl& pass = passes_[p];
+        record_barriers(cmd, pass, seen);
+        record_pass(cmd, pass, p);
+        if (pass.dump)
+            slot.recorded.emplace_back();
+        else
+            slot.recorded.push_back(PassTiming{pass.name, pass.group, pass.technique, 0.0, target_of(pass)});
     }
 
     // Leave imported images in the state their owner asked for (e.g. PRESENT_SRC).
@@ -550,8 +552,8 @@ std::vector<PassTiming> FrameGraph::read_timings(uint32_t slotIndex)
                                    VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
     const double period = context_.properties().limits.timestampPeriod;
     for (uint32_t p = 0; p < passes; ++p) {
-        if (slot.recordedDump[p]) continue;
-        timings.push_back(slot.recorded[p]);
+        if (!slot.recorded[p]) continue;
+        timings.push_back(*slot.recorded[p]);
         timings.back().gpuMs = double(stamps[2 * p + 1] - stamps[2 * p]) * period * 1e-6;
     }
     return timings;

@@ -17,6 +17,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -299,8 +300,9 @@ private:
         DescriptorPoolHandle descriptors;
         QueryPoolHandle queries;
         uint32_t queryCapacity = 0;
-        std::vector<PassTiming> recorded;  // without GPU times; dump passes have none either
-        std::vector<bool> recordedDump;
+        // Every recorded pass, in query order: its timing without the GPU time, or none for a
+        // dump pass (its time is not reported).
+        std::vector<std::optional<PassTiming>> recorded;
     };
     void reserve_queries(FrameSlot& slot, uint32_t needed);
     std::vector<FrameSlot> slots_;

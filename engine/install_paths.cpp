@@ -31,29 +31,34 @@ fs::path executable_path()
     return ec ? fs::path() : exe;
 }
 
+namespace {
+
+// The places something the program ships may be: `nextToExe` ("" for the executable's folder
+// itself) and `installed` relative to the executable's folder, and `buildTree` for a program
+// inside the build tree only (or when the executable's path is unknown).
+std::vector<DataDirCandidate> program_candidates(const fs::path& nextToExe, const fs::path& installed,
+                                                 const fs::path& buildTree, const std::string& buildTreeName)
+{
+    const fs::path exe = executable_path();
+    if (exe.empty()) return {{buildTree, buildTreeName + " (the executable's path is unknown)"}};
+    const fs::path bin = exe.parent_path();
+    std::vector<DataDirCandidate> candidates{{nextToExe.empty() ? bin : bin / nextToExe, "next to the executable"},
+                                             {(bin / installed).lexically_normal(), "the installed layout"}};
+    if (is_inside(exe, MEDUSA_BINARY_DIR)) candidates.push_back({buildTree, buildTreeName});
+    return candidates;
+}
+
+}  // namespace
+
 std::vector<DataDirCandidate> data_dir_candidates(const std::string& name)
 {
-    std::vector<DataDirCandidate> candidates;
-    const fs::path exe = executable_path();
-    if (exe.empty())
-        return {{fs::path(MEDUSA_SOURCE_DIR) / name, "the source tree (the executable's path is unknown)"}};
-    const fs::path bin = exe.parent_path();
-    candidates.push_back({bin / name, "next to the executable"});
-    candidates.push_back({(bin / ".." / "share" / "medusa" / name).lexically_normal(), "the installed layout"});
-    if (is_inside(exe, MEDUSA_BINARY_DIR))
-        candidates.push_back({fs::path(MEDUSA_SOURCE_DIR) / name, "the source tree"});
-    return candidates;
+    return program_candidates(name, fs::path("..") / "share" / "medusa" / name, fs::path(MEDUSA_SOURCE_DIR) / name,
+                              "the source tree");
 }
 
 std::vector<DataDirCandidate> image_codec_candidates()
 {
-    const fs::path exe = executable_path();
-    if (exe.empty()) return {{fs::path(MEDUSA_BINARY_DIR), "the build tree (the executable's path is unknown)"}};
-    const fs::path bin = exe.parent_path();
-    std::vector<DataDirCandidate> candidates{
-        {bin, "next to the executable"}, {(bin / ".." / "lib" / "medusa").lexically_normal(), "the installed layout"}};
-    if (is_inside(exe, MEDUSA_BINARY_DIR)) candidates.push_back({fs::path(MEDUSA_BINARY_DIR), "the build tree"});
-    return candidates;
+    return program_candidates("", fs::path("..") / "lib" / "medusa", fs::path(MEDUSA_BINARY_DIR), "the build tree");
 }
 
 void set_shader_directory_override(const fs::path& dir)
