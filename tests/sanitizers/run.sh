@@ -7,12 +7,16 @@
 # vkDestroyInstance, after which their frames have no name to match; preloading them (behind the
 # ASan runtime, which must come first) keeps them mapped. Only the instrumented programs get the
 # preload: ctest, python and the shell would otherwise report leaks of their own.
+# intercept_tls_get_addr=0: with it on, LeakSanitizer's stop-the-world tracer can crash at exit
+# ("Tracer caught signal 11") while reading the dynamic TLS of the dlopen'ed modules (the image
+# codec, the driver's LLVM); a CI run failed that way after every test had passed. Off, pointers
+# held only in dynamic TLS are not roots; no report from this project has needed them.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMEDUSA_SANITIZE=ON
 cmake --build build-asan
 
-export ASAN_OPTIONS=detect_stack_use_after_return=1:strict_string_checks=1
+export ASAN_OPTIONS=detect_stack_use_after_return=1:strict_string_checks=1:intercept_tls_get_addr=0
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1
 export XDG_RUNTIME_DIR=$PWD/build-asan/xdg MEDUSA_SHADER_CACHE=$PWD/build-asan/spirv-cache
