@@ -135,7 +135,7 @@ GpuScene::GpuScene(Context& context, const Scene& scene) : context_(context), sc
             write_object_uniforms(i, object.transform, slot);
             const VkDeviceSize offset = object_uniform_offset(i, slot);
             gpu.materialSets[slot] = create_material_set(object, offset, sampler(SamplerKind::TrilinearAnisoRepeat));
-            gpu.isotropicMaterialSets[slot] = create_material_set(object, offset, sampler(SamplerKind::LinearRepeat));
+            gpu.trilinearMaterialSets[slot] = create_material_set(object, offset, sampler(SamplerKind::LinearRepeat));
         }
         if (gpu.mesh->targetCount > 0) add_deformation(gpu);
         objects_.push_back(std::move(gpu));
@@ -262,7 +262,7 @@ void GpuScene::create_layouts()
                    sampler_binding(MATERIAL_BINDING_DISPLACEMENT0_TRILINEAR, all),
                    sampler_binding(MATERIAL_BINDING_DISPLACEMENT1_TRILINEAR, all)});
     constexpr uint32_t kMaterialSamplers = 6;
-    // Both footprints, in every frame slot.
+    // Both filters, in every frame slot.
     const uint32_t sets = 2 * kMaxFramesInFlight * static_cast<uint32_t>(std::max<size_t>(1, scene_.objects.size()));
     materialPool_ = create_descriptor_pool(context_, sets,
                                            {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets},
@@ -400,21 +400,20 @@ void GpuScene::create_dummy_depth()
 }
 
 void GpuScene::bind_material(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayout layout,
-                             TextureFootprint footprint) const
+                             TextureFilter filter) const
 {
     const VkDescriptorSet materialSet =
-        footprint == TextureFootprint::Isotropic ? object.isotropicMaterialSets[slot_] : object.materialSets[slot_];
+        filter == TextureFilter::Trilinear ? object.trilinearMaterialSets[slot_] : object.materialSets[slot_];
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, MATERIAL_SET, 1, &materialSet, 0, nullptr);
 }
 
-void GpuScene::draw(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayout layout,
-                    TextureFootprint footprint) const
+void GpuScene::draw(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayout layout, TextureFilter filter) const
 {
     const VkDeviceSize offset = 0;
     const VkBuffer vertices = object.vertex_buffer();
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
     vkCmdBindIndexBuffer(cmd, object.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
-    bind_material(cmd, object, layout, footprint);
+    bind_material(cmd, object, layout, filter);
     vkCmdDrawIndexed(cmd, object.mesh->indexCount, 1, 0, 0, 0);
 }
 

@@ -32,12 +32,13 @@ struct GpuMesh {
     std::vector<float> largestOffsets;  // per target (largest_offsets()): how far the bounds grow
 };
 
-// How a pass's pixels map onto an object's textures. Screen: anything (perspective, grazing
-// angles), so the textures are read with anisotropic filtering. Isotropic: a texture-space pass,
-// where one pixel is one step along u and one along v, so the footprint is round and anisotropic
-// filtering has nothing to add; lavapipe pays for it all the same (it made the skin lighting
-// pass 1.5x as costly, measured), so those passes use trilinear samplers.
-enum class TextureFootprint { Screen, Isotropic };
+// How a pass reads an object's textures. lavapipe pays for anisotropic filtering on every lookup,
+// whatever the footprint (x2.2 the skin composite, measured), so each pass says whether it buys
+// anything. Anisotropic: surfaces seen at grazing angles whose textures carry detail at the pixel
+// scale (the floor's checker in the distance, the boa's scales). Trilinear: texture-space passes,
+// where one pixel is one step along u and one along v, so the footprint is round; and the skin's
+// screen passes, where it was measured to change nothing visible (docs/skin.md).
+enum class TextureFilter { Anisotropic, Trilinear };
 
 // What the host writes for a frame (object uniforms, morph weights, the frame uniforms) exists
 // once per frame slot (FrameGraph::frame_slot()), so that a frame can be declared while the one
@@ -45,9 +46,9 @@ enum class TextureFootprint { Screen, Isotropic };
 struct GpuObject {
     const Object* object = nullptr;
     GpuMesh* mesh = nullptr;
-    // Per frame slot: the material set of each footprint, whose uniforms are that slot's.
-    std::array<VkDescriptorSet, kMaxFramesInFlight> materialSets{};           // TextureFootprint::Screen
-    std::array<VkDescriptorSet, kMaxFramesInFlight> isotropicMaterialSets{};  // TextureFootprint::Isotropic
+    // Per frame slot: the material set of each filter, whose uniforms are that slot's.
+    std::array<VkDescriptorSet, kMaxFramesInFlight> materialSets{};           // TextureFilter::Anisotropic
+    std::array<VkDescriptorSet, kMaxFramesInFlight> trilinearMaterialSets{};  // TextureFilter::Trilinear
     glm::mat4 transform{1.0f};  // at the scene's time (GpuScene::set_time)
     Sphere bounds;              // at the scene's time
     // Objects whose mesh has morph targets: each slot's weights (host-written; GpuScene::weights())
@@ -109,12 +110,12 @@ public:
     // Set 0 with a 1x1 stand-in for the shadow map, for passes that run before it is written.
     VkDescriptorSet frame_set_without_shadow(const PassContext& ctx) const;
 
-    // Binds the object's material set (set 1) for `footprint`.
+    // Binds the object's material set (set 1) for `filter`.
     void bind_material(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayout layout,
-                       TextureFootprint footprint) const;
+                       TextureFilter filter) const;
     // Binds the object's buffers and material set and draws it.
     void draw(VkCommandBuffer cmd, const GpuObject& object, VkPipelineLayout layout,
-              TextureFootprint footprint = TextureFootprint::Screen) const;
+              TextureFilter filter = TextureFilter::Anisotropic) const;
 
 private:
     void create_layouts();

@@ -112,7 +112,7 @@ BumpSets::BumpSets(Context& context, const GpuScene& scene, const std::vector<co
                                           sampler_binding(BUMP_BINDING_NORMAL0, stages),
                                           sampler_binding(BUMP_BINDING_NORMAL1, stages)});
     const uint32_t slots = uint32_t(std::max<size_t>(1, objects.size()));
-    const uint32_t sets = 2 * slots;  // one per texture footprint
+    const uint32_t sets = 2 * slots;  // one per texture filter
     pool_ = create_descriptor_pool(
         context, sets,
         {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets * 2}});
@@ -124,9 +124,9 @@ BumpSets::BumpSets(Context& context, const GpuScene& scene, const std::vector<co
 
     std::map<std::pair<const ImageData*, float>, const Image*> cache;
     std::set<const ImageData*> heightsSeen;
-    const std::pair<TextureFootprint, VkSampler> footprints[] = {
-        {TextureFootprint::Screen, scene.sampler(SamplerKind::TrilinearAnisoRepeat)},
-        {TextureFootprint::Isotropic, scene.sampler(SamplerKind::LinearRepeat)}};
+    const std::pair<TextureFilter, VkSampler> filters[] = {
+        {TextureFilter::Anisotropic, scene.sampler(SamplerKind::TrilinearAnisoRepeat)},
+        {TextureFilter::Trilinear, scene.sampler(SamplerKind::LinearRepeat)}};
     const std::string file = scene.scene().file.string();
     for (size_t i = 0; i < objects.size(); ++i) {
         const GpuObject& object = *objects[i];
@@ -148,14 +148,14 @@ BumpSets::BumpSets(Context& context, const GpuScene& scene, const std::vector<co
         }
         const VkDeviceSize offset = i * stride;
         uniformBuffer_.write(&u, sizeof u, offset);
-        for (const auto& [footprint, filtered] : footprints) {
+        for (const auto& [filter, sampler] : filters) {
             const VkDescriptorSet set = allocate_descriptor_set(context.device(), pool_, layout_);
             DescriptorWriter(set)
                 .buffer(BUMP_BINDING_UNIFORMS, uniformBuffer_.get(), offset, sizeof(BumpUniforms))
-                .image(BUMP_BINDING_NORMAL0, slopes[0]->view(), filtered)
-                .image(BUMP_BINDING_NORMAL1, slopes[1]->view(), filtered)
+                .image(BUMP_BINDING_NORMAL0, slopes[0]->view(), sampler)
+                .image(BUMP_BINDING_NORMAL1, slopes[1]->view(), sampler)
                 .update(context.device());
-            sets_[{&object, footprint}] = set;
+            sets_[{&object, filter}] = set;
         }
         uniforms_[&object] = u;
     }

@@ -50,9 +50,9 @@ public:
     BumpSets& operator=(const BumpSets&) = delete;
 
     VkDescriptorSetLayout layout() const { return layout_; }
-    VkDescriptorSet set(const GpuObject& object, TextureFootprint footprint = TextureFootprint::Screen) const
+    VkDescriptorSet set(const GpuObject& object, TextureFilter filter = TextureFilter::Anisotropic) const
     {
-        return sets_.at({&object, footprint});
+        return sets_.at({&object, filter});
     }
     const BumpUniforms& uniforms(const GpuObject& object) const { return uniforms_.at(&object); }
     // Storage of the maps each form reads, mips included: R16 heights (2 B/texel) and the
@@ -67,7 +67,7 @@ private:
     Buffer uniformBuffer_;
     std::vector<std::unique_ptr<Image>> slopeMaps_;
     Image flatSlopes_;
-    std::map<std::pair<const GpuObject*, TextureFootprint>, VkDescriptorSet> sets_;
+    std::map<std::pair<const GpuObject*, TextureFilter>, VkDescriptorSet> sets_;
     std::map<const GpuObject*, BumpUniforms> uniforms_;
     VkDeviceSize heightBytes_ = 0, normalBytes_ = 0;
 };

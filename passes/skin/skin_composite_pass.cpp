@@ -51,10 +51,8 @@ void SkinCompositePass::add(FrameGraph& graph, const FrameView& frame, const Gpu
     pass.group(kSkinCompositeGroup).color(frame.hdr, LoadOp::Load).depth(frame.depth, LoadOp::Load);
     declare_skin_inputs(pass, frame, facial);
     for (ImageRef blur : blurs) pass.sample(blur);
-    pass.record(
-        CompositeDraw{surface_draw(pipeline_.get(frame.samples), frame, object, facial, push, TextureFootprint::Screen),
-                      blurs},
-        record_composite);
+    pass.record(CompositeDraw{surface_draw(pipeline_.get(frame.samples), frame, object, facial, push), blurs},
+                record_composite);
 }
 
 SkinScreenCompositePass::SkinScreenCompositePass(Context& context, FrameGraph& graph, const GpuScene& scene,
@@ -74,8 +72,7 @@ void SkinScreenCompositePass::add(FrameGraph& graph, const FrameView& frame, con
     pass.group(kSkinCompositeGroup).color(frame.hdr, LoadOp::Load).depth(frame.depth, LoadOp::Load);
     declare_skin_inputs(pass, frame, facial);
     pass.sample(diffuse).sample(viewDepth);
-    const SkinSurfaceDraw draw =
-        surface_draw(pipeline_.get(frame.samples), frame, object, facial, push, TextureFootprint::Screen);
+    const SkinSurfaceDraw draw = surface_draw(pipeline_.get(frame.samples), frame, object, facial, push);
     pass.record(ScreenCompositeDraw{draw, diffuse, viewDepth}, record_screen_composite);
 }
 

@@ -66,7 +66,7 @@ void record_lighting(PassContext& ctx, const LightingDraw& draw)
     skinSet.update(ctx.context.device());
     const VkDescriptorSet triangles = triangle_set(ctx, draw);
     bind_skin_surface(ctx, draw.surface, skinSet.set());
-    draw.surface.scene->bind_material(ctx.cmd, *draw.surface.object, draw.surface.layout, draw.surface.footprint);
+    draw.surface.scene->bind_material(ctx.cmd, *draw.surface.object, draw.surface.layout, kSkinTextureFilter);
     vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.surface.layout, SKIN_TRIANGLE_SET, 1,
                             &triangles, 0, nullptr);
     vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
@@ -173,7 +173,7 @@ SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameVie
     if (const std::optional<BufferRef> vertices = deformed_vertices(frame, object))
         pass.fragment_storage_read(*vertices);
     if (copies) pass.fragment_storage_read(*copies);
-    SkinSurfaceDraw draw = surface_draw(lightingPipeline_, frame, object, facial, push, TextureFootprint::Isotropic);
+    SkinSurfaceDraw draw = surface_draw(lightingPipeline_, frame, object, facial, push);
     draw.layout = lightingLayout_;
     pass.record(LightingDraw{draw, triangleSetLayout_, triangles, gutter}, record_lighting);
     return out;

@@ -43,7 +43,7 @@ SkinScreenLightPass::Output SkinScreenLightPass::add(FrameGraph& graph, const Fr
         .color(out.viewDepth, LoadOp::Clear, glm::vec4(0.0f))
         .depth(out.zbuffer, LoadOp::Clear, 1.0f);
     declare_skin_inputs(pass, frame, facial);
-    pass.record(surface_draw(pipeline_, frame, object, facial, push, TextureFootprint::Screen), record_screen_light);
+    pass.record(surface_draw(pipeline_, frame, object, facial, push), record_screen_light);
     return out;
 }
 

@@ -27,7 +27,7 @@ void bind_skin_surface(PassContext& ctx, const SkinSurfaceDraw& draw, VkDescript
 void draw_skin_surface(PassContext& ctx, const SkinSurfaceDraw& draw, VkDescriptorSet skinSet)
 {
     bind_skin_surface(ctx, draw, skinSet);
-    draw.scene->draw(ctx.cmd, *draw.object, draw.layout, draw.footprint);
+    draw.scene->draw(ctx.cmd, *draw.object, draw.layout, kSkinTextureFilter);
 }
 
 void declare_skin_maps(PassBuilder& pass, const FrameView& frame, const FacialMaps& facial)
@@ -53,13 +53,13 @@ SkinSurfacePass::SkinSurfacePass(Context& context, const GpuScene& scene, const 
 }
 
 SkinSurfaceDraw SkinSurfacePass::surface_draw(VkPipeline pipeline, const FrameView& frame, const GpuObject& object,
-                                              const FacialMaps& facial, const SkinPush& push,
-                                              TextureFootprint footprint) const
+                                              const FacialMaps& facial, const SkinPush& push) const
 {
     const SkinTables tables{shared_.beckmann.view(), shared_.rhod.view(), scene_.sampler(SamplerKind::ShadowCompare),
                             scene_.sampler(SamplerKind::NearestClamp), scene_.sampler(SamplerKind::LinearClamp)};
-    return {pipeline,        layout_, setLayout_, tables,   &scene_, &object, shared_.bump.set(object, footprint),
-            frame.shadowMap, facial,  push,       footprint};
+    return {
+        pipeline,        layout_, setLayout_, tables, &scene_, &object, shared_.bump.set(object, kSkinTextureFilter),
+        frame.shadowMap, facial,  push};
 }
 
 }  // namespace medusa

@@ -31,6 +31,11 @@ struct SkinTables {
     VkSampler compare, nearest, linear;
 };
 
+// Every skin pass reads the skin's textures (albedo, bump slopes) trilinear. In texture space the
+// footprint is round; in the screen passes anisotropic filtering was measured to change nothing
+// visible and to cost x2.2 the composite on lavapipe (docs/skin.md, "Texture filtering").
+constexpr TextureFilter kSkinTextureFilter = TextureFilter::Trilinear;
+
 // What the passes record with: one skin surface drawn with sets 0-3.
 struct SkinSurfaceDraw {
     VkPipeline pipeline;
@@ -43,7 +48,6 @@ struct SkinSurfaceDraw {
     ImageRef shadowMap;
     FacialMaps facial;
     SkinPush push;
-    TextureFootprint footprint;
 };
 // A set 3 of `draw.setLayout` with the facial shadow and the tables written (more may be added).
 DescriptorWriter skin_set_writer(PassContext& ctx, const SkinSurfaceDraw& draw);
@@ -63,7 +67,7 @@ class SkinSurfacePass {
 protected:
     SkinSurfacePass(Context& context, const GpuScene& scene, const SkinShared& shared, uint32_t set3Samplers);
     SkinSurfaceDraw surface_draw(VkPipeline pipeline, const FrameView& frame, const GpuObject& object,
-                                 const FacialMaps& facial, const SkinPush& push, TextureFootprint footprint) const;
+                                 const FacialMaps& facial, const SkinPush& push) const;
 
     const GpuScene& scene_;
     SkinShared shared_;
