@@ -258,10 +258,8 @@ void GpuScene::create_layouts()
     materialLayout_ = create_set_layout(
         context_, {uniform_binding(MATERIAL_BINDING_UNIFORMS, all), sampler_binding(MATERIAL_BINDING_BASE_COLOR, all),
                    sampler_binding(MATERIAL_BINDING_NORMAL, all), sampler_binding(MATERIAL_BINDING_DISPLACEMENT0, all),
-                   sampler_binding(MATERIAL_BINDING_DISPLACEMENT1, all),
-                   sampler_binding(MATERIAL_BINDING_DISPLACEMENT0_TRILINEAR, all),
-                   sampler_binding(MATERIAL_BINDING_DISPLACEMENT1_TRILINEAR, all)});
-    constexpr uint32_t kMaterialSamplers = 6;
+                   sampler_binding(MATERIAL_BINDING_DISPLACEMENT1, all)});
+    constexpr uint32_t kMaterialSamplers = 4;
     // Both filters, in every frame slot.
     const uint32_t sets = 2 * kMaxFramesInFlight * static_cast<uint32_t>(std::max<size_t>(1, scene_.objects.size()));
     materialPool_ = create_descriptor_pool(context_, sets,
@@ -322,15 +320,12 @@ VkDescriptorSet GpuScene::create_material_set(const Object& object, VkDeviceSize
     const Image& disp1 = texture_for(d1, VK_FORMAT_R16_UNORM, flatHeight_);
 
     const VkDescriptorSet set = allocate_descriptor_set(context_.device(), materialPool_, materialLayout_);
-    const VkSampler trilinear = sampler(SamplerKind::LinearRepeat);
     DescriptorWriter(set)
         .buffer(MATERIAL_BINDING_UNIFORMS, objectBuffer_.get(), uniformOffset, sizeof(ObjectUniforms))
         .image(MATERIAL_BINDING_BASE_COLOR, base.view(), filtered)
         .image(MATERIAL_BINDING_NORMAL, normal.view(), filtered)
         .image(MATERIAL_BINDING_DISPLACEMENT0, disp0.view(), filtered)
         .image(MATERIAL_BINDING_DISPLACEMENT1, disp1.view(), filtered)
-        .image(MATERIAL_BINDING_DISPLACEMENT0_TRILINEAR, disp0.view(), trilinear)
-        .image(MATERIAL_BINDING_DISPLACEMENT1_TRILINEAR, disp1.view(), trilinear)
         .update(context_.device());
     return set;
 }

@@ -35,10 +35,6 @@ float srgb_to_linear(float c)
     throw InputError(file.string() + ": cannot write image: " + why);
 }
 
-}  // namespace
-
-namespace {
-
 // A decoder's messages (one a line) joined into one line.
 std::string one_line(std::string text)
 {

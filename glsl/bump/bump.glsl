@@ -117,13 +117,8 @@ vec3 bumped_normal_grad(uint form, vec2 uv, vec2 duvdx, vec2 duvdy, vec3 dPdx, v
         if (count > 1u) slope += bump_normal_slope(bumpNormal1, uv, duvdx, duvdy);
         return bump_normal_map(slope / uvWorld, N, T, B);
     }
-#ifdef BUMP_ISOTROPIC_FOOTPRINT
-    vec2 dH = bump.height0 * bump_height_differences(displacement0Trilinear, uv, duvdx, duvdy);
-    if (count > 1u) dH += bump.height1 * bump_height_differences(displacement1Trilinear, uv, duvdx, duvdy);
-#else
     vec2 dH = bump.height0 * bump_height_differences(displacement0, uv, duvdx, duvdy);
     if (count > 1u) dH += bump.height1 * bump_height_differences(displacement1, uv, duvdx, duvdy);
-#endif
     if (form == BUMP_SURFACE_GRADIENT) return bump_surface_gradient(dPdx, dPdy, dH, N);
     return bump_screen_space(duvdx, duvdy, dH, uvWorld, N, T, B);
 }

@@ -20,8 +20,6 @@ layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_BASE_COLOR) uniform sample
 layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_NORMAL) uniform sampler2D normalTexture;
 layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_DISPLACEMENT0) uniform sampler2D displacement0;
 layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_DISPLACEMENT1) uniform sampler2D displacement1;
-layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_DISPLACEMENT0_TRILINEAR) uniform sampler2D displacement0Trilinear;
-layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_DISPLACEMENT1_TRILINEAR) uniform sampler2D displacement1Trilinear;
 
 // The unit tangent of the shading frame: `tangent` made perpendicular to the unit normal N. Where
 // the interpolated tangent vanishes or lies along N (degenerate UVs, a multisampled pixel's centre

@@ -19,13 +19,10 @@
 #define MATERIAL_BINDING_UNIFORMS 0
 #define MATERIAL_BINDING_BASE_COLOR 1
 #define MATERIAL_BINDING_NORMAL 2
-#define MATERIAL_BINDING_DISPLACEMENT0 3  // anisotropic trilinear
+// Set 1 exists with each filter (medusa::TextureFilter): its textures all read anisotropic or
+// all trilinear.
+#define MATERIAL_BINDING_DISPLACEMENT0 3
 #define MATERIAL_BINDING_DISPLACEMENT1 4
-// The displacement maps again through a trilinear sampler without anisotropy, for passes whose
-// footprint is isotropic by construction (texture space), where lavapipe's anisotropic path only
-// costs time.
-#define MATERIAL_BINDING_DISPLACEMENT0_TRILINEAR 5
-#define MATERIAL_BINDING_DISPLACEMENT1_TRILINEAR 6
 
 #define MAX_LIGHTS 4
 #define LIGHT_DIRECTIONAL 0

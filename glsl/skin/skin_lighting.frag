@@ -6,7 +6,6 @@
 // rasterizer would have interpolated them (texture space has w = 1, so plain barycentrics), and its
 // derivatives from the triangle's plane, which is what a quad of that triangle would have given.
 // Texture space: one pixel is one texel along u and one along v, an isotropic footprint.
-#define BUMP_ISOTROPIC_FOOTPRINT
 #include "skin_common.glsl"
 
 struct PackedVertex {
