@@ -241,8 +241,7 @@ std::vector<DeformedGeometry> GpuScene::declare_deformation(FrameGraph& graph) c
         if (!gpu.deformed) continue;
         const std::string name = "morph/" + gpu.object->name;
         const BufferRef output = graph.import_buffer(name, gpu.deformed->get());
-        deformer_.declare(
-            graph, name, DeformJob{gpu.mesh, weights(gpu), VK_NULL_HANDLE, gpu.mesh->vertexCount, output, kMorphGroup});
+        deformer_.declare(graph, name, DeformJob{gpu.mesh, weights(gpu), output, kMorphGroup});
         deformed.push_back({&gpu, output});
     }
     return deformed;

@@ -91,7 +91,6 @@ public:
     // Declares the morph pass of every object with targets ("morph/<object>") and returns the
     // deformed vertex buffers, which every pass that draws meshes declares as vertex input.
     std::vector<DeformedGeometry> declare_deformation(FrameGraph& graph) const;
-    const MorphDeformer& deformer() const { return deformer_; }
 
     VkDescriptorSetLayout frame_layout() const { return frameLayout_; }
     VkDescriptorSetLayout material_layout() const { return materialLayout_; }

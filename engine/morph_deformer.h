@@ -1,8 +1,6 @@
 // Morph targets on the GPU: a compute pass writes a mesh's vertices with its targets' offsets
 // added in proportion to the weights of the frame, into a buffer that the frame's drawing passes
-// read as their vertex buffer (the frame graph orders them, FrameView::geometry). One pipeline
-// serves two shapes of job: the mesh itself (output vertex i is mesh vertex i), and a gather,
-// where output vertex i is mesh vertex source[i] (the skin's seam copies).
+// read as their vertex buffer (the frame graph orders them, FrameView::geometry).
 #pragma once
 
 #include <string>
@@ -21,10 +19,8 @@ inline constexpr const char* kMorphGroup = "frame.morph";
 struct DeformJob {
     const GpuMesh* mesh = nullptr;      // with targets (GpuMesh::targetCount > 0)
     VkBuffer weights = VK_NULL_HANDLE;  // one float per target, written by the host for this frame
-    VkBuffer source = VK_NULL_HANDLE;   // gathers: the mesh vertex of each output vertex; else null
-    uint32_t outputCount = 0;
-    BufferRef output;   // imported into the frame; written as Vertex
-    std::string group;  // the bench group the pass counts towards
+    BufferRef output;                   // imported into the frame; written as Vertex
+    std::string group;                  // the bench group the pass counts towards
 };
 
 class MorphDeformer {
@@ -34,11 +30,9 @@ public:
     void declare(FrameGraph& graph, const std::string& name, const DeformJob& job) const;
 
 private:
-    Context& context_;
     DescriptorSetLayoutHandle setLayout_;
     PipelineLayoutHandle layout_;
     PipelineHandle pipeline_;
-    Buffer noSource_;  // bound when a job is not a gather (every binding must be valid)
 };
 
 }  // namespace medusa

@@ -18,15 +18,13 @@ struct TargetOffset {
 layout(std430, set = 0, binding = DEFORM_BINDING_BASE) readonly buffer Base { PackedVertex base[]; };
 layout(std430, set = 0, binding = DEFORM_BINDING_TARGETS) readonly buffer Targets { TargetOffset offsets[]; };
 layout(std430, set = 0, binding = DEFORM_BINDING_WEIGHTS) readonly buffer Weights { float weights[]; };
-layout(std430, set = 0, binding = DEFORM_BINDING_SOURCE) readonly buffer Source { uint source[]; };
 layout(std430, set = 0, binding = DEFORM_BINDING_OUTPUT) writeonly buffer Output { PackedVertex outputs[]; };
 layout(push_constant) uniform DeformPushBlock { DeformPush push; };
 
 void main()
 {
-    uint i = gl_GlobalInvocationID.x;
-    if (i >= push.outputCount) return;
-    uint v = push.gather != 0u ? source[i] : i;
+    uint v = gl_GlobalInvocationID.x;
+    if (v >= push.vertexCount) return;
     PackedVertex vertex = base[v];
     vec3 position = vec3(vertex.p[0], vertex.p[1], vertex.p[2]);
     vec3 normal = vec3(vertex.p[3], vertex.p[4], vertex.p[5]);
@@ -51,5 +49,5 @@ void main()
     vertex.p[8] = tangent.x;
     vertex.p[9] = tangent.y;
     vertex.p[10] = tangent.z;
-    outputs[i] = vertex;
+    outputs[v] = vertex;
 }

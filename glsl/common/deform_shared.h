@@ -8,17 +8,16 @@
 #define DEFORM_BINDING_BASE 0     // the mesh's rest vertices (Vertex, 12 floats each)
 #define DEFORM_BINDING_TARGETS 1  // offsets: target k, vertex v at [k * vertexCount + v], position, normal, tangent
 #define DEFORM_BINDING_WEIGHTS 2  // one float per target
-#define DEFORM_BINDING_SOURCE 3   // per output vertex, the mesh vertex it copies (gathers only)
-#define DEFORM_BINDING_OUTPUT 4   // the deformed vertices (Vertex)
+#define DEFORM_BINDING_OUTPUT 3   // the deformed vertices (Vertex)
 #define DEFORM_GROUP_SIZE 64
 
 GPU_SHARED_BEGIN
 
 struct DeformPush {
-    uint outputCount;  // vertices written
-    uint vertexCount;  // vertices of the mesh (the stride of the offsets)
+    uint vertexCount;  // vertices of the mesh: written, and the stride of the offsets
     uint targetCount;
-    uint gather;  // 1: output vertex i copies mesh vertex source[i]; 0: output i is mesh vertex i
+    uint pad0;
+    uint pad1;
 };
 
 GPU_SHARED_END

@@ -8,8 +8,10 @@
 // Texture space: one pixel is one texel along u and one along v, an isotropic footprint.
 #include "skin_common.glsl"
 
+// engine/scene.h's Vertex as three vec4 (lavapipe loads a vec4 at a time: fewer, wider gathers):
+// position xyz and normal x, normal yz and uv, tangent xyzw.
 struct PackedVertex {
-    float p[12];  // position xyz, normal xyz, uv, tangent xyzw (engine/scene.h, Vertex)
+    vec4 q[3];
 };
 
 layout(set = SKIN_TRIANGLE_SET, binding = SKIN_TRIANGLE_BINDING_IDS) uniform usampler2D triangleIds;
@@ -19,8 +21,8 @@ layout(std430, set = SKIN_TRIANGLE_SET, binding = SKIN_TRIANGLE_BINDING_VERTICES
 layout(std430, set = SKIN_TRIANGLE_SET, binding = SKIN_TRIANGLE_BINDING_INDICES) readonly buffer MeshIndices {
     uint meshIndices[];
 };
-layout(std430, set = SKIN_TRIANGLE_SET, binding = SKIN_TRIANGLE_BINDING_COPY_VERTICES) readonly buffer CopyVertices {
-    PackedVertex copyVertices[];
+layout(std430, set = SKIN_TRIANGLE_SET, binding = SKIN_TRIANGLE_BINDING_COPY_SOURCE) readonly buffer CopySource {
+    uint copySource[];
 };
 layout(std430, set = SKIN_TRIANGLE_SET, binding = SKIN_TRIANGLE_BINDING_COPY_TEXSPACE) readonly buffer CopyTexspace {
     PackedVertex copyTexspace[];
@@ -41,20 +43,22 @@ struct Corner {
 Corner corner(PackedVertex v, vec2 texspaceUV)
 {
     Corner c;
-    c.position = (object.model * vec4(v.p[0], v.p[1], v.p[2], 1.0)).xyz;
-    c.normal = normalize(mat3(object.normalMatrix) * vec3(v.p[3], v.p[4], v.p[5]));
-    c.uv = vec2(v.p[6], v.p[7]);
-    c.tangent = vec4(normalize(mat3(object.model) * vec3(v.p[8], v.p[9], v.p[10])), v.p[11]);
+    c.position = (object.model * vec4(v.q[0].xyz, 1.0)).xyz;
+    c.normal = normalize(mat3(object.normalMatrix) * vec3(v.q[0].w, v.q[1].xy));
+    c.uv = v.q[1].zw;
+    c.tangent = vec4(normalize(mat3(object.model) * v.q[2].xyz), v.q[2].w);
     c.pixel = skin_texspace(texspaceUV, skin.texspaceBorder) * float(skin.texels);
     return c;
 }
 
+// A seam copy is a mesh triangle drawn elsewhere in texture space: its corners are mesh vertices
+// (so they move with the morphed mesh), only where they land differs. One vertex read either way
+// (lavapipe evaluates both sides of a branch that differs between pixels).
 Corner triangle_corner(uint triangle, bool seamCopy, uint k)
 {
     uint i = 3u * triangle + k;
-    if (seamCopy) return corner(copyVertices[i], vec2(copyTexspace[i].p[6], copyTexspace[i].p[7]));
-    PackedVertex v = meshVertices[meshIndices[i]];
-    return corner(v, vec2(v.p[6], v.p[7]));
+    PackedVertex v = meshVertices[seamCopy ? copySource[i] : meshIndices[i]];
+    return corner(v, seamCopy ? copyTexspace[i].q[1].zw : v.q[1].zw);
 }
 
 // Barycentric weights of `p` in the triangle and their change per pixel along x and y.

@@ -35,7 +35,7 @@
 #define SKIN_TRIANGLE_BINDING_IDS 0            // R32_UINT: 0 none, else (triangle << 1 | seam copy) + 1
 #define SKIN_TRIANGLE_BINDING_VERTICES 1       // the mesh's vertices at the frame's time (Vertex)
 #define SKIN_TRIANGLE_BINDING_INDICES 2        // the mesh's index buffer
-#define SKIN_TRIANGLE_BINDING_COPY_VERTICES 3  // the seam copies (Vertex, three per triangle)
+#define SKIN_TRIANGLE_BINDING_COPY_SOURCE 3    // the seam copies: the mesh vertex of each, three per triangle
 #define SKIN_TRIANGLE_BINDING_COPY_TEXSPACE 4  // where each copy vertex lands (Vertex, only uv)
 
 // Set 0 of the blur shader.

@@ -228,7 +228,6 @@ struct GutterBuilder {
             for (int k = 0; k < 3; ++k) {
                 const uint32_t i = mesh.indices[3 * copy.triangle + k];
                 const glm::dvec2 t = copy.unfolding.apply(uv_of(mesh, i));
-                gutter.vertices.push_back(mesh.vertices[i]);
                 gutter.source.push_back(i);
                 gutter.texspace.push_back(glm::vec2(t));
                 const double outside = std::max({-t.x, t.x - 1.0, -t.y, t.y - 1.0, 0.0});

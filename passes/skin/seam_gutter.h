@@ -21,12 +21,11 @@ namespace medusa {
 constexpr float kMaxTextureSpaceBorder = 1.0f / 32.0f;
 
 struct SeamGutter {
-    // Three per triangle: the far side's vertex (its own uv, for the material) ...
-    std::vector<Vertex> vertices;
+    // Three per triangle: the mesh vertex each copy vertex is (the far side's, with its own uv for
+    // the material; it moves with the mesh's morph targets) ...
+    std::vector<uint32_t> source;
     // ... and where it lands in texture space, in UV units (outside [0, 1] beside the square's edge).
     std::vector<glm::vec2> texspace;
-    // ... and the mesh vertex each copy vertex is (for morph targets: the copies move with the mesh).
-    std::vector<uint32_t> source;
     size_t seamEdges = 0;   // edges cut in UV that have a far side (each edge counted once)
     float overflow = 0.0f;  // how far the copies reach outside [0, 1]^2, in UV units
 };

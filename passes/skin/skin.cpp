@@ -36,7 +36,7 @@ SkinTechnique::SkinTechnique(const TechniqueSetup& setup)
         densestStretch_.push_back(densest_stretch(*object->object));
         const SeamGutter gutter = build_seam_gutter(*object->object->mesh, object->object->transform,
                                                     kSeamReachMm / params_.back().mmPerUnit);
-        gutters_.push_back(upload_gutter(setup.context, gutter, object->deformed != nullptr));
+        gutters_.push_back(upload_gutter(setup.context, gutter));
         borders_.push_back(texture_space_border(gutter.overflow));
     }
     bump_ = std::make_unique<BumpSets>(setup.context, setup.scene, objects_, kSkinDefaultBumpHeight);

@@ -1,7 +1,5 @@
 #include "skin_lighting_pass.h"
 
-#include <optional>
-
 #include "skin_profile.h"
 
 namespace medusa {
@@ -41,20 +39,20 @@ struct LightingDraw {
 };
 
 // Set 4: the triangle ids and the vertices they index. Without seam copies, the copies' bindings
-// hold the mesh's vertices, which no texel reads.
+// hold the mesh's indices and vertices, which no texel reads.
 VkDescriptorSet triangle_set(PassContext& ctx, const LightingDraw& draw)
 {
     const GpuObject& object = *draw.surface.object;
-    VkBuffer copies = object.vertex_buffer(), copyTexspace = object.vertex_buffer();
+    VkBuffer copySource = object.mesh->indices.get(), copyTexspace = object.vertex_buffer();
     if (draw.gutter && draw.gutter->vertexCount > 0) {
-        copies = (draw.gutter->morphed() && object.deformed ? draw.gutter->deformed : draw.gutter->vertices).get();
+        copySource = draw.gutter->source.get();
         copyTexspace = draw.gutter->texspace.get();
     }
     DescriptorWriter writer(ctx.allocate_set(draw.triangleSetLayout));
     writer.image(SKIN_TRIANGLE_BINDING_IDS, ctx.view(draw.triangles), draw.surface.tables.nearest)
         .storage_buffer(SKIN_TRIANGLE_BINDING_VERTICES, object.vertex_buffer())
         .storage_buffer(SKIN_TRIANGLE_BINDING_INDICES, object.mesh->indices.get())
-        .storage_buffer(SKIN_TRIANGLE_BINDING_COPY_VERTICES, copies)
+        .storage_buffer(SKIN_TRIANGLE_BINDING_COPY_SOURCE, copySource)
         .storage_buffer(SKIN_TRIANGLE_BINDING_COPY_TEXSPACE, copyTexspace);
     writer.update(ctx.context.device());
     return writer.set();
@@ -72,35 +70,21 @@ void record_lighting(PassContext& ctx, const LightingDraw& draw)
     vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
 }
 
-Buffer vertex_buffer(Context& context, const std::vector<Vertex>& vertices)
-{
-    // Also read as storage: the lighting pass fetches a seam copy's corners.
-    Buffer buffer(context, vertices.size() * sizeof(Vertex),
-                  VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
-    buffer.write(vertices.data(), vertices.size() * sizeof(Vertex));
-    return buffer;
-}
-
 }  // namespace
 
-GutterMesh upload_gutter(Context& context, const SeamGutter& gutter, bool morphed)
+GutterMesh upload_gutter(Context& context, const SeamGutter& gutter)
 {
     GutterMesh mesh;
-    mesh.vertexCount = uint32_t(gutter.vertices.size());
+    mesh.vertexCount = uint32_t(gutter.source.size());
     if (mesh.vertexCount == 0) return mesh;
     std::vector<Vertex> texspace(gutter.texspace.size());
     for (size_t i = 0; i < texspace.size(); ++i) texspace[i].uv = gutter.texspace[i];
-    mesh.vertices = vertex_buffer(context, gutter.vertices);
-    mesh.texspace = vertex_buffer(context, texspace);
-    if (morphed) {
-        mesh.source =
-            Buffer(context, gutter.source.size() * sizeof(uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
-        mesh.source.write(gutter.source.data(), gutter.source.size() * sizeof(uint32_t));
-        mesh.deformed = Buffer(context, mesh.vertices.size(),
-                               VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
-                                   VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                               false);
-    }
+    // Drawn as vertices by the triangle pass, read as storage by the lighting pass.
+    mesh.texspace = Buffer(context, texspace.size() * sizeof(Vertex),
+                           VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+    mesh.texspace.write(texspace.data(), texspace.size() * sizeof(Vertex));
+    mesh.source = Buffer(context, gutter.source.size() * sizeof(uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+    mesh.source.write(gutter.source.data(), gutter.source.size() * sizeof(uint32_t));
     return mesh;
 }
 
@@ -112,7 +96,7 @@ SkinLightingPass::SkinLightingPass(Context& context, FrameGraph& graph, const Gp
         create_set_layout(context, {sampler_binding(SKIN_TRIANGLE_BINDING_IDS),
                                     storage_buffer_binding(SKIN_TRIANGLE_BINDING_VERTICES, fragment),
                                     storage_buffer_binding(SKIN_TRIANGLE_BINDING_INDICES, fragment),
-                                    storage_buffer_binding(SKIN_TRIANGLE_BINDING_COPY_VERTICES, fragment),
+                                    storage_buffer_binding(SKIN_TRIANGLE_BINDING_COPY_SOURCE, fragment),
                                     storage_buffer_binding(SKIN_TRIANGLE_BINDING_COPY_TEXSPACE, fragment)});
     lightingLayout_ = create_pipeline_layout(
         context, {scene.frame_layout(), scene.material_layout(), shared.bump.layout(), setLayout_, triangleSetLayout_},
@@ -155,14 +139,6 @@ SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameVie
     out.irradiance = graph.create("skin/irradiance/" + surface, desc);
     desc.format = VK_FORMAT_R16G16_SFLOAT;
     out.stretch = graph.create("skin/stretch/" + surface, desc);
-    const bool morphedCopies = gutter && gutter->vertexCount > 0 && gutter->morphed() && object.deformed;
-    std::optional<BufferRef> copies;
-    if (morphedCopies) {
-        copies = graph.import_buffer("skin/seam-copies/" + surface, gutter->deformed.get());
-        scene_.deformer().declare(graph, "skin-seam-morph/" + surface,
-                                  DeformJob{object.mesh, scene_.weights(object), gutter->source.get(),
-                                            gutter->vertexCount, *copies, kSkinTextureSpaceGroup});
-    }
     PassBuilder pass = graph.add_pass("skin-light/" + surface);
     pass.group(kSkinTextureSpaceGroup)
         .render_area(push.texels, push.texels)
@@ -172,7 +148,6 @@ SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameVie
     declare_skin_maps(pass, frame, facial);
     if (const std::optional<BufferRef> vertices = deformed_vertices(frame, object))
         pass.fragment_storage_read(*vertices);
-    if (copies) pass.fragment_storage_read(*copies);
     SkinSurfaceDraw draw = surface_draw(lightingPipeline_, frame, object, facial, push);
     draw.layout = lightingLayout_;
     pass.record(LightingDraw{draw, triangleSetLayout_, triangles, gutter}, record_lighting);

@@ -17,19 +17,15 @@
 
 namespace medusa {
 
-// A surface's seam copies on the GPU: the far side's vertices and a second Vertex stream whose uv
-// is each copy's texture-space position, three vertices a triangle. For a mesh with morph
-// targets, `deformed` is where the copies are gathered from the morphed mesh every frame (the
-// mesh vertex of each copy vertex is in `source`) and what the lighting pass reads.
+// A surface's seam copies on the GPU, three vertices a triangle: a Vertex stream whose uv is each
+// copy vertex's texture-space position, and the mesh vertex each copy vertex is (the lighting pass
+// reads that vertex from the mesh's own, possibly morphed, vertices).
 struct GutterMesh {
-    Buffer vertices;
     Buffer texspace;
     Buffer source;
-    Buffer deformed;
     uint32_t vertexCount = 0;
-    bool morphed() const { return deformed.get() != VK_NULL_HANDLE; }
 };
-GutterMesh upload_gutter(Context& context, const SeamGutter& gutter, bool morphed);
+GutterMesh upload_gutter(Context& context, const SeamGutter& gutter);
 
 class SkinLightingPass : SkinSurfacePass {
 public:

@@ -1,5 +1,5 @@
 // Morph targets on the GPU (engine/morph_deformer.h): the deformed vertices against the CPU sum,
-// the gather the skin's seam copies use, and the stretch map of the bust following its jaw.
+// and the stretch map of the bust following its jaw.
 #include <cmath>
 
 #include "skin_frame.h"
@@ -138,31 +138,6 @@ TEST_CASE("morph: a glTF triangle with one target: the GPU moves each vertex by 
     CHECK(got[1].position.z == doctest::Approx(0.125f));
     CHECK(glm::length(got[2].position - glm::vec3(0.025f, 1.05f, 0.0f)) < 1e-6f);
     for (size_t v = 0; v < 3; ++v) check_vertex(got[v], expected_vertex(mesh, v));
-    EXPECT_NO_VALIDATION();
-}
-
-TEST_CASE("morph: a gather writes output vertex i as the deformed mesh vertex source[i]")
-{
-    const Scene scene = strip_scene();
-    GpuScene gpuScene(gpu(), scene);
-    FrameGraph graph(gpu());
-    const GpuObject& object = gpuScene.objects()[0];
-    const std::vector<uint32_t> source = {3, 0, 0, 2};
-    Buffer sourceBuffer(gpu(), source.size() * sizeof(uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
-    sourceBuffer.write(source.data(), source.size() * sizeof(uint32_t));
-    Buffer copies(gpu(), 4 * sizeof(Vertex), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                  false);
-    Buffer readback(gpu(), 4 * sizeof(Vertex), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-    graph.begin_frame();
-    const BufferRef out = graph.import_buffer("copies", copies.get());
-    gpuScene.deformer().declare(graph, "test-gather",
-                                DeformJob{object.mesh, gpuScene.weights(object), sourceBuffer.get(), 4, out, "test"});
-    graph.add_pass("test-readback")
-        .transfer_src(out)
-        .record(BufferCopy{out, readback.get(), readback.size()}, record_buffer_copy);
-    gpu().submit_and_wait([&](VkCommandBuffer cmd) { graph.execute(cmd); });
-    const auto* got = static_cast<const Vertex*>(readback.mapped());
-    for (size_t i = 0; i < source.size(); ++i) check_vertex(got[i], expected_vertex(*scene.objects[0].mesh, source[i]));
     EXPECT_NO_VALIDATION();
 }
 

@@ -56,17 +56,18 @@ TEST_CASE("seam gutter: the far chart lands where the near chart's parametrizati
         const MeshData mesh = two_charts(mirrored);
         const SeamGutter gutter = build_seam_gutter(mesh, glm::mat4(1.0f), 2.0f);
         CHECK(gutter.seamEdges == 1);
-        REQUIRE(gutter.vertices.size() == 12);  // both triangles of each side, copied beside the other
-        REQUIRE(gutter.texspace.size() == gutter.vertices.size());
+        REQUIRE(gutter.source.size() == 12);  // both triangles of each side, copied beside the other
+        REQUIRE(gutter.texspace.size() == gutter.source.size());
         int besideA = 0, besideB = 0;
-        for (size_t i = 0; i < gutter.vertices.size(); ++i) {
-            const glm::vec3 p = gutter.vertices[i].position;
+        for (size_t i = 0; i < gutter.source.size(); ++i) {
+            const Vertex& v = mesh.vertices[gutter.source[i]];
+            const glm::vec3 p = v.position;
             const glm::vec2 t = gutter.texspace[i];
-            if (glm::length(gutter.vertices[i].uv - chart_b(p, mirrored)) < 1e-6f) {
+            if (glm::length(v.uv - chart_b(p, mirrored)) < 1e-6f) {
                 CHECK(glm::length(t - chart_a(p)) < 1e-6f);  // one of B's, placed in A's parametrization
                 ++besideA;
             } else {
-                CHECK(glm::length(gutter.vertices[i].uv - chart_a(p)) < 1e-6f);
+                CHECK(glm::length(v.uv - chart_a(p)) < 1e-6f);
                 CHECK(glm::length(t - chart_b(p, mirrored)) < 1e-6f);
                 ++besideB;
             }
@@ -86,10 +87,10 @@ TEST_CASE("seam gutter: a sphere's u seam gets the other side of the sphere one 
     const SeamGutter gutter = build_seam_gutter(*sphere, glm::mat4(1.0f), reach, 0.1f);
     // One per ring but the two at the poles: the pole fans' cuts make the poles cone points.
     CHECK(gutter.seamEdges == size_t(rings - 2));
-    REQUIRE(!gutter.vertices.empty());
+    REQUIRE(!gutter.source.empty());
     float reachedLeft = 0.0f, reachedRight = 0.0f;
-    for (size_t i = 0; i < gutter.vertices.size(); ++i) {
-        const glm::vec2 uv = gutter.vertices[i].uv, t = gutter.texspace[i];
+    for (size_t i = 0; i < gutter.source.size(); ++i) {
+        const glm::vec2 uv = sphere->vertices[gutter.source[i]].uv, t = gutter.texspace[i];
         CHECK(std::abs(std::abs(t.x - uv.x) - 1.0f) < 1e-5f);  // shifted by one period in u ...
         CHECK(t.y == doctest::Approx(uv.y).epsilon(1e-6));     // ... and not in v
         CHECK((t.x >= 1.0f - 1e-6f || t.x <= 1e-6f));          // beyond the chart's edge
@@ -111,18 +112,18 @@ TEST_CASE("seam gutter: no seams, no copies; the copies stop at their reach and 
     const auto plane = generate_mesh("plane", {{"size", {2.0, 2.0}}, {"subdivisions", 8}}, "test");
     const SeamGutter none = build_seam_gutter(*plane, glm::mat4(1.0f), 1.0f);
     CHECK(none.seamEdges == 0);
-    CHECK(none.vertices.empty());
+    CHECK(none.source.empty());
     CHECK(texture_space_border(none.overflow) == 0.0f);
 
     const auto sphere = generate_mesh("sphere", {{"radius", 1.0}, {"segments", 64}, {"rings", 32}}, "test");
     const SeamGutter near = build_seam_gutter(*sphere, glm::mat4(1.0f), 0.05f);
     const SeamGutter far = build_seam_gutter(*sphere, glm::mat4(1.0f), 0.2f);
-    CHECK(near.vertices.size() < far.vertices.size());
+    CHECK(near.source.size() < far.source.size());
     // World reach scales with the object's transform: half the size, half the UV reach.
     const SeamGutter scaled = build_seam_gutter(*sphere, glm::scale(glm::mat4(1.0f), glm::vec3(4.0f)), 0.8f);
-    CHECK(scaled.vertices.size() == far.vertices.size());
+    CHECK(scaled.source.size() == far.source.size());
     const SeamGutter capped = build_seam_gutter(*sphere, glm::mat4(1.0f), 0.2f, 0.1f, 10);
-    CHECK(capped.vertices.size() == 3 * 10);
+    CHECK(capped.source.size() == 3 * 10);
 }
 
 TEST_CASE("seam gutter: texture space keeps a border only as wide as the copies need, at most 1/32")
