@@ -1,6 +1,7 @@
 #version 460
 // The standard material: Lambert diffuse plus a normalized Blinn-Phong lobe with Schlick Fresnel,
-// shadowed by the key light, with image-based ambient from the environment.
+// shadowed by the key light, with image-based ambient from the environment. Its textures are read
+// through the material's trilinear samplers, filtered anisotropically here (texture_anisotropic).
 #include "common/common.glsl"
 
 layout(location = 0) in vec3 worldPos;
@@ -9,22 +10,23 @@ layout(location = 2) in vec2 uv;
 layout(location = 3) in vec4 worldTangent;
 layout(location = 0) out vec4 outColor;
 
-vec3 shading_normal()
+vec3 shading_normal(vec2 duvdx, vec2 duvdy)
 {
     vec3 N = normalize(worldNormal);
     if (object.hasNormalMap == 0u) return N;
     vec3 T = tangent_along(N, worldTangent.xyz);
     vec3 B = cross(N, T) * worldTangent.w;
-    vec3 t = texture(normalTexture, uv).xyz * 2.0 - 1.0;
+    vec3 t = texture_anisotropic(normalTexture, uv, duvdx, duvdy).xyz * 2.0 - 1.0;
     return normalize(T * t.x + B * t.y + N * t.z);
 }
 
 void main()
 {
-    vec3 albedo = object.baseColor * texture(baseColorTexture, uv).rgb;
+    vec2 duvdx = dFdx(uv), duvdy = dFdy(uv);
+    vec3 albedo = object.baseColor * texture_anisotropic(baseColorTexture, uv, duvdx, duvdy).rgb;
     float roughness = clamp(object.roughness, 0.05, 1.0);
     float F0 = object.specularF0;
-    vec3 N = shading_normal();
+    vec3 N = shading_normal(duvdx, duvdy);
     vec3 V = normalize(frame.cameraPosition - worldPos);
     float exponent = 2.0 / (roughness * roughness * roughness * roughness) - 2.0;
 

@@ -88,15 +88,6 @@ vec2 bump_normal_slope(sampler2D slopeMap, vec2 uv, vec2 duvdx, vec2 duvdy)
                 textureGrad(slopeMap, uv - vec2(0.0, half_texel.y), duvdx, duvdy).g);
 }
 
-// A UV derivative fit to sample with: finite and at most one UV unit per pixel. A pixel's centre
-// extrapolated past a sliver triangle (multisampling shades pixels the centre of which the triangle
-// misses) can give inf or NaN; lavapipe's anisotropic sampling loops without end on such
-// gradients, even in lanes that a branch masks off.
-vec2 bump_safe_gradient(vec2 g)
-{
-    return mix(clamp(g, vec2(-1.0), vec2(1.0)), vec2(0.0), bvec2(isnan(g.x), isnan(g.y)));
-}
-
 // bumped_normal with the derivatives of uv and worldPos per pixel along x and y given: the
 // texture-space lighting pass reconstructs them per triangle, having no quad of the triangle to
 // take them from. Any control flow.
@@ -108,8 +99,8 @@ vec3 bumped_normal_grad(uint form, vec2 uv, vec2 duvdx, vec2 duvdy, vec3 dPdx, v
     vec3 B = cross(N, T) * worldTangent.w;
     uint count = bump.mapCount;
     if (count == 0u) return N;
-    duvdx = bump_safe_gradient(duvdx);
-    duvdy = bump_safe_gradient(duvdy);
+    duvdx = safe_uv_gradient(duvdx);
+    duvdy = safe_uv_gradient(duvdy);
     vec2 uvWorld = bump_local_uv_world(dPdx, dPdy, duvdx, duvdy);
     if (form == BUMP_NORMAL_MAP) {
         // Slopes per UV unit, to world slopes with this pixel's UV-to-world scale.

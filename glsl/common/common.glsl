@@ -4,6 +4,7 @@
 #define MEDUSA_COMMON_GLSL
 
 #include "common/frame_shared.h"
+#include "common/texture_anisotropic.glsl"
 
 const float PI = 3.14159265358979;
 // World-space offset along the normal before the shadow-map lookup, against self-shadowing acne:

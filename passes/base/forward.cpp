@@ -17,7 +17,7 @@ void record_forward(PassContext& ctx, const ForwardDraw& draw)
     const VkDescriptorSet set = draw.scene->frame_set(ctx, draw.shadowMap);
     vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.layout, FRAME_SET, 1, &set, 0, nullptr);
     for (const GpuObject* object : draw.scene->objects_of(kStandardMaterial))
-        draw.scene->draw(ctx.cmd, *object, draw.layout);
+        draw.scene->draw(ctx.cmd, *object, draw.layout, TextureFilter::Trilinear);  // glsl/base/standard.frag filters
 }
 
 class ForwardPass final : public Technique {
