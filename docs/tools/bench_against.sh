@@ -67,6 +67,8 @@ PY
 run_render "$old" "$work/tree" "$work/old.png"
 run_render "$new" "$PWD" "$work/new.png"
 cp "$work/old.png" "${BENCH_AGAINST_KEEP:-$work}/against-$rev.png" 2> /dev/null || true
+# BENCH_AGAINST_KEEP=DIR also keeps every round's bench JSON (for docs/tools/bench_chart.py).
+[ -n "${BENCH_AGAINST_KEEP:-}" ] && cp "$work"/old-*.json "$work"/new-*.json "$BENCH_AGAINST_KEEP"/ 2> /dev/null || true
 oiiotool "$work/old.png" --ch R,G,B -o "$work/a.png"
 oiiotool "$work/new.png" --ch R,G,B -o "$work/b.png"
 t=$(python3 -c 'print(5.5 / 255)')
