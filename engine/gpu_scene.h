@@ -34,10 +34,11 @@ struct GpuMesh {
 
 // How a pass reads an object's textures. lavapipe pays for anisotropic filtering on every lookup,
 // whatever the footprint (x2.2 the skin composite, measured), so each pass says whether it buys
-// anything. Anisotropic: surfaces seen at grazing angles whose textures carry detail at the pixel
-// scale (the floor's checker in the distance, the boa's scales). Trilinear: texture-space passes,
-// where one pixel is one step along u and one along v, so the footprint is round; and the skin's
-// screen passes, where it was measured to change nothing visible (docs/skin.md).
+// anything. Anisotropic: the device's sampler, for surfaces whose textures carry detail at the
+// pixel scale at grazing angles (the boa's scales). Trilinear: texture-space passes, where one
+// pixel is one step along u and one along v, so the footprint is round; the skin's screen passes,
+// where anisotropy was measured to change nothing visible (docs/skin.md); and the standard
+// material, which filters anisotropically in its shader (glsl/common/texture_anisotropic.glsl).
 enum class TextureFilter { Anisotropic, Trilinear };
 
 // What the host writes for a frame (object uniforms, morph weights, the frame uniforms) exists
