@@ -30,6 +30,7 @@ void main()
     vec3 V = normalize(frame.cameraPosition - worldPos);
     float exponent = 2.0 / (roughness * roughness * roughness * roughness) - 2.0;
 
+    float keyShadow = shadow_at(worldPos, N);
     vec3 color = vec3(0.0);
     for (int i = 0; i < int(frame.lightCount); ++i) {
         vec3 L, radiance;
@@ -39,7 +40,7 @@ void main()
         vec3 H = normalize(L + V);
         float F = fresnel_schlick(dot(H, V), F0);
         float spec = (exponent + 8.0) / (8.0 * PI) * pow(max(dot(N, H), 0.0), exponent) * F;
-        float shadow = light_shadow(i, worldPos, N);
+        float shadow = light_shadow(i, keyShadow);
         color += radiance * NdotL * shadow * (albedo * (1.0 - F) / PI + vec3(spec));
     }
     float NdotV = max(dot(N, V), 0.0);

@@ -55,6 +55,7 @@ void main()
     float r = clamp(pc.roughness, 0.05, 1.0);
     float exponent = 2.0 / (r * r * r * r) - 2.0;
 
+    float keyShadow = shadow_at(worldPos, N);
     vec3 color = vec3(0.0);
     for (int i = 0; i < int(frame.lightCount); ++i) {
         vec3 L, radiance;
@@ -68,7 +69,7 @@ void main()
         float highlight;
         grating_terms(L, V, N, T, diffraction, highlight);
         vec3 grating = pc.strength * BOA_GRATING_WEIGHT * (diffraction + BOA_HIGHLIGHT_WEIGHT * vec3(highlight));
-        float shadow = light_shadow(i, worldPos, N);
+        float shadow = light_shadow(i, keyShadow);
         color += radiance * NdotL * shadow * (albedo * (1.0 - F) / PI + vec3(spec) + grating);
     }
     float NdotV = max(dot(N, V), 0.0);

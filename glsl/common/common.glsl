@@ -85,9 +85,12 @@ float shadow_pcf(vec3 worldPos, vec3 N, bool wide)
 
 float shadow_at(vec3 worldPos, vec3 N) { return shadow_pcf(worldPos, N, true); }
 
-float light_shadow(int i, vec3 worldPos, vec3 N)
+// The shadow of light i, given the key light's (keyShadow = shadow_at(...)). Take the key light's
+// shadow once, before the loop over the lights: lavapipe evaluates both sides of a branch, so a
+// lookup under `isKey` inside the loop is paid once per light.
+float light_shadow(int i, float keyShadow)
 {
-    return frame.lights[i].isKey != 0u ? shadow_at(worldPos, N) : 1.0;
+    return frame.lights[i].isKey != 0u ? keyShadow : 1.0;
 }
 
 float fresnel_schlick(float cosTheta, float F0)

@@ -23,6 +23,7 @@ vec3 crystal_environment(vec3 dir)
 vec3 highlight(vec3 N, vec3 V)
 {
     float exponent = push.highlightExponent;
+    float keyShadow = shadow_at(worldPos, N);
     vec3 color = vec3(0.0);
     for (int i = 0; i < int(frame.lightCount); ++i) {
         vec3 L, radiance;
@@ -32,7 +33,7 @@ vec3 highlight(vec3 N, vec3 V)
         vec3 H = normalize(L + V);
         float F = crystal_entry_fresnel(dot(H, V), push.ior, push.exactFresnel != 0u);
         float spec = (exponent + 8.0) / (8.0 * PI) * pow(max(dot(N, H), 0.0), exponent) * F;
-        color += radiance * NdotL * spec * light_shadow(i, worldPos, N);
+        color += radiance * NdotL * spec * light_shadow(i, keyShadow);
     }
     return color;
 }

@@ -119,21 +119,23 @@ float skin_key_shadow(vec3 worldPos, vec3 N, bool wide)
 vec3 skin_irradiance(vec3 worldPos, vec3 Ng, vec3 N, vec3 albedo)
 {
     float m = skin.roughness, rhoS = skin.rhoS;
+    // The key light's shadow and transmission, once (see light_shadow in common.glsl).
+    float keyShadow = skin_key_shadow(worldPos, Ng, false);
+    vec3 keyTransmission = facial_transmission(worldPos);
     vec3 E = vec3(0.0);
     for (int i = 0; i < int(frame.lightCount); ++i) {
         vec3 L, radiance;
         light_at(i, worldPos, L, radiance);
         float NdotL = max(dot(N, L), 0.0);
-        float shadow = 1.0;
+        float shadow = light_shadow(i, keyShadow);
         if (frame.lights[i].isKey != 0u) {
-            shadow = skin_key_shadow(worldPos, Ng, false);
             // Light that entered where the key light meets the surface first (with that point's
             // N.L), attenuated by the thickness it crossed to reach this shadowed point. Only a
             // surface facing away from the light is reached from inside: one facing it lies in a
             // cast shadow (the neck under the chin), and the depth difference there spans air.
             float awayFromLight = smoothstep(0.0, 0.1, -dot(Ng, L));
             float back = awayFromLight * (1.0 - shadow) * skin.translucency;
-            if (back > 0.0) E += radiance * back * facial_transmission(worldPos);
+            if (back > 0.0) E += radiance * back * keyTransmission;
         }
         E += radiance * NdotL * shadow * (1.0 - rhoS * skin_rhod(NdotL, m));
     }

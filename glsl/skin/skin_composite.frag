@@ -79,12 +79,11 @@ void main()
     float NdotV = max(dot(N, V), 0.0);
     vec3 color = diffuse * pow(albedo, vec3(1.0 - mixRatio)) * (1.0 - rhoS * skin_rhod(NdotV, m)) / PI;
 
+    float keyShadow = skin_key_shadow(worldPos, Ng, true);
     for (int i = 0; i < int(frame.lightCount); ++i) {
         vec3 L, radiance;
         light_at(i, worldPos, L, radiance);
-        float shadow = 1.0;
-        if (frame.lights[i].isKey != 0u) shadow = skin_key_shadow(worldPos, Ng, true);
-        color += radiance * shadow * skin_specular(N, L, V, m, rhoS);
+        color += radiance * light_shadow(i, keyShadow) * skin_specular(N, L, V, m, rhoS);
     }
     color += environment_radiance(reflect(-V, N), m) * rhoS * skin_rhod(NdotV, m);
     outColor = vec4(color, 1.0);
