@@ -2,14 +2,16 @@
 
 namespace medusa {
 
-VkPipeline ScenePipeline::get(VkSampleCountFlagBits samples)
+VkPipeline ScenePipeline::get(VkSampleCountFlagBits samples, const std::vector<std::string>& defines)
 {
-    auto found = variants_.find(samples);
+    auto key = std::make_pair(samples, defines);
+    auto found = variants_.find(key);
     if (found != variants_.end()) return found->second;
     GraphicsPipelineDesc desc = desc_;
     desc.samples = samples;
     desc.renderPass = graph_->compatible_render_pass({kHdrFormat}, kDepthFormat, samples);
-    return variants_.emplace(samples, create_graphics_pipeline(*context_, desc)).first->second;
+    desc.defines.insert(desc.defines.end(), defines.begin(), defines.end());
+    return variants_.emplace(std::move(key), create_graphics_pipeline(*context_, desc)).first->second;
 }
 
 }  // namespace medusa

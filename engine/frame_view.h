@@ -7,6 +7,8 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "camera.h"
 #include "frame_graph.h"
@@ -82,13 +84,16 @@ public:
         : context_(&context), graph_(&graph), desc_(std::move(desc))
     {
     }
-    VkPipeline get(VkSampleCountFlagBits samples);
+    // The pipeline for `samples`, with `defines` added to the description's (PipelineVariants).
+    VkPipeline get(VkSampleCountFlagBits samples, const std::vector<std::string>& defines = {});
+    // As PipelineVariants::check: a source that does not compile throws where the pass is made.
+    void check(const std::vector<std::string>& defines = {}) const { check_shaders(desc_, defines); }
 
 private:
     Context* context_ = nullptr;
     FrameGraph* graph_ = nullptr;
     GraphicsPipelineDesc desc_;
-    std::map<VkSampleCountFlagBits, PipelineHandle> variants_;
+    std::map<std::pair<VkSampleCountFlagBits, std::vector<std::string>>, PipelineHandle> variants_;
 };
 
 }  // namespace medusa

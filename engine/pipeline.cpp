@@ -117,6 +117,23 @@ PipelineHandle create_graphics_pipeline(Context& context, const GraphicsPipeline
     return PipelineHandle(context.device(), pipeline);
 }
 
+void check_shaders(const GraphicsPipelineDesc& desc, const std::vector<std::string>& defines)
+{
+    std::vector<std::string> all = desc.defines;
+    all.insert(all.end(), defines.begin(), defines.end());
+    compile_glsl(desc.vertexShader, all);
+    compile_glsl(desc.fragmentShader, all);
+}
+
+VkPipeline PipelineVariants::get(const std::vector<std::string>& defines)
+{
+    auto found = variants_.find(defines);
+    if (found != variants_.end()) return found->second;
+    GraphicsPipelineDesc desc = desc_;
+    desc.defines.insert(desc.defines.end(), defines.begin(), defines.end());
+    return variants_.emplace(defines, create_graphics_pipeline(*context_, desc)).first->second;
+}
+
 GraphicsPipelineDesc fullscreen_pipeline_desc(const std::string& fragmentShader, VkPipelineLayout layout,
                                               VkRenderPass renderPass)
 {

@@ -1,7 +1,9 @@
 // Small direct helpers for pipelines and descriptor sets.
 #pragma once
 
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -35,6 +37,27 @@ struct GraphicsPipelineDesc {
 };
 
 PipelineHandle create_graphics_pipeline(Context& context, const GraphicsPipelineDesc& desc);
+// Compiles `desc`'s shaders to SPIR-V with `defines` added to its own; throws ShaderError.
+void check_shaders(const GraphicsPipelineDesc& desc, const std::vector<std::string>& defines);
+
+// The pipelines of one description that differ only in preprocessor defines added to its own,
+// each created on first use. For a value fixed per draw that a shader branches on (a form, a map
+// count): lavapipe evaluates both sides of a branch, so such a value is better compiled in.
+class PipelineVariants {
+public:
+    PipelineVariants() = default;
+    PipelineVariants(Context& context, GraphicsPipelineDesc desc) : context_(&context), desc_(std::move(desc)) {}
+    VkPipeline get(const std::vector<std::string>& defines = {});
+    // Compiles the shaders with `defines` added (SPIR-V only, cached), so that a source that does
+    // not compile throws its ShaderError where the pass is made (a shader reload keeps the old
+    // renderer then), not in the middle of a frame.
+    void check(const std::vector<std::string>& defines = {}) const { check_shaders(desc_, defines); }
+
+private:
+    Context* context_ = nullptr;
+    GraphicsPipelineDesc desc_;
+    std::map<std::vector<std::string>, PipelineHandle> variants_;
+};
 
 // A full-screen triangle (glsl/common/fullscreen.vert, no vertex input) with `fragmentShader`, no depth
 // test and no culling: the image-processing passes.

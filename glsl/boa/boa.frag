@@ -47,7 +47,7 @@ layout(location = 0) out vec4 outColor;
 
 void main()
 {
-    vec3 N = bumped_normal(pc.bumpForm, uv, worldPos, worldNormal, worldTangent);
+    vec3 N = bumped_normal(uv, worldPos, worldNormal, worldTangent);
     vec3 T = tangent_along(N, worldTangent.xyz);
     vec3 V = normalize(frame.cameraPosition - worldPos);
     vec3 albedo = object.baseColor * texture(baseColorTexture, uv).rgb;

@@ -17,14 +17,12 @@ GPU_CONST float BOA_GRATING_WEIGHT = 0.08;
 GPU_CONST float BOA_HIGHLIGHT_WEIGHT = 0.5;
 
 struct BoaPush {
-    uint bumpForm;    // BUMP_SCREEN_SPACE ... (glsl/bump/bump_shared.h)
     uint orders;      // N: diffraction orders summed
     float spacingNm;  // grating spacing d
     float sharpness;  // Stam's r (1 / roughness), per micrometre of d
     float strength;   // weight of the diffraction and order-0 terms
     float roughness;  // specular lobe
     float pad0;
-    float pad1;
     // BOA_PROBE only: light angle and the swept view angles (radians, in the xz-plane), columns.
     float probeLightAngle;
     float probeFirstView;

@@ -2,12 +2,15 @@
 // (docs/bump.md). Include after common/common.glsl (displacement0/1 of set 1).
 //
 // Dispatcher (what a material calls; call it in uniform control flow: it takes derivatives):
-//   vec3 bumped_normal(uint form, vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 worldTangent)
+//   vec3 bumped_normal(vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 worldTangent)
 //   vec3 bumped_normal_grad(...): the same with the derivatives of uv and worldPos given
-//     form: BUMP_SCREEN_SPACE / BUMP_SURFACE_GRADIENT / BUMP_NORMAL_MAP (bump_shared.h; pass it
-//     as a push constant). Reads set BUMP_SET (default 2; define it before the include to move
-//     it), filled per object by medusa::BumpSets (passes/bump/bump_sets.h): the world
-//     displacement of each map, the world size of one UV
+//     The form (BUMP_FORM: BUMP_SCREEN_SPACE / BUMP_SURFACE_GRADIENT / BUMP_NORMAL_MAP,
+//     bump_shared.h) and the number of displacement maps (BUMP_MAPS, 0-2) are preprocessor
+//     defines, one pipeline per pair (medusa::bump_defines, passes/bump/bump.h): lavapipe
+//     evaluates both sides of a branch, so a form or a map count read at run time would pay for
+//     the texture taps of every form and both maps. Reads set BUMP_SET (default 2; define it
+//     before the include to move it), filled per object by medusa::BumpSets
+//     (passes/bump/bump_sets.h): the world displacement of each map, the world size of one UV
 //     unit, and the normal maps derived from the same heights. Several maps add their height
 //     differences (or surface gradients, or slopes).
 // Building blocks (pure functions):
@@ -88,16 +91,19 @@ vec2 bump_normal_slope(sampler2D slopeMap, vec2 uv, vec2 duvdx, vec2 duvdy)
                 textureGrad(slopeMap, uv - vec2(0.0, half_texel.y), duvdx, duvdy).g);
 }
 
+// The dispatcher exists where BUMP_FORM and BUMP_MAPS are defined (a shader that includes this
+// file without bumping needs neither).
+#if defined(BUMP_FORM) && defined(BUMP_MAPS)
+
 // bumped_normal with the derivatives of uv and worldPos per pixel along x and y given: the
 // texture-space lighting pass reconstructs them per triangle, having no quad of the triangle to
 // take them from. Any control flow.
-vec3 bumped_normal_grad(uint form, vec2 uv, vec2 duvdx, vec2 duvdy, vec3 dPdx, vec3 dPdy, vec3 worldNormal,
-                        vec4 worldTangent)
+vec3 bumped_normal_grad(vec2 uv, vec2 duvdx, vec2 duvdy, vec3 dPdx, vec3 dPdy, vec3 worldNormal, vec4 worldTangent)
 {
+    const uint form = BUMP_FORM, count = BUMP_MAPS;
     vec3 N = normalize(worldNormal);
     vec3 T = tangent_along(N, worldTangent.xyz);
     vec3 B = cross(N, T) * worldTangent.w;
-    uint count = bump.mapCount;
     if (count == 0u) return N;
     duvdx = safe_uv_gradient(duvdx);
     duvdy = safe_uv_gradient(duvdy);
@@ -114,9 +120,11 @@ vec3 bumped_normal_grad(uint form, vec2 uv, vec2 duvdx, vec2 duvdy, vec3 dPdx, v
     return bump_screen_space(duvdx, duvdy, dH, uvWorld, N, T, B);
 }
 
-vec3 bumped_normal(uint form, vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 worldTangent)
+vec3 bumped_normal(vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 worldTangent)
 {
-    return bumped_normal_grad(form, uv, dFdx(uv), dFdy(uv), dFdx(worldPos), dFdy(worldPos), worldNormal, worldTangent);
+    return bumped_normal_grad(uv, dFdx(uv), dFdy(uv), dFdx(worldPos), dFdy(worldPos), worldNormal, worldTangent);
 }
+
+#endif
 
 #endif

@@ -1,9 +1,8 @@
 #version 460
-// Test probe: writes the bumped world normal of bump.glsl's dispatcher for the chosen form.
+// Test probe: writes the bumped world normal of bump.glsl's dispatcher for the form it is
+// compiled with (BUMP_FORM, BUMP_MAPS).
 #include "common/common.glsl"
 #include "bump.glsl"
-
-layout(push_constant) uniform ProbePushBlock { BumpProbePush pc; };
 
 layout(location = 0) in vec3 worldPos;
 layout(location = 1) in vec3 worldNormal;
@@ -13,5 +12,5 @@ layout(location = 0) out vec4 outNormal;
 
 void main()
 {
-    outNormal = vec4(bumped_normal(pc.bumpForm, uv, worldPos, worldNormal, worldTangent), 1.0);
+    outNormal = vec4(bumped_normal(uv, worldPos, worldNormal, worldTangent), 1.0);
 }

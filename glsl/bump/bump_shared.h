@@ -9,7 +9,8 @@
 #include "shared_types.h"
 #endif
 
-// The three forms, selectable per frame (the --bump-form option).
+// The three forms, selectable per frame (the --bump-form option), compiled into each pipeline as
+// BUMP_FORM (glsl/bump/bump.glsl).
 #define BUMP_SCREEN_SPACE 0u
 #define BUMP_SURFACE_GRADIENT 1u
 #define BUMP_NORMAL_MAP 2u
@@ -26,20 +27,12 @@ GPU_SHARED_BEGIN
 struct BumpUniforms {
     float height0;  // world displacement of a height of 1 in displacement0
     float height1;  // ... in displacement1
-    uint mapCount;  // displacement maps in use (0-2)
+    uint mapCount;  // displacement maps in use (0-2); the shaders have it as BUMP_MAPS
     float pad0;
     float uvWorldU;  // world size of one UV unit along u
     float uvWorldV;  // ... along v
     float pad1;
     float pad2;
-};
-
-// Push constants of the test probe (glsl/bump/bump_probe.frag).
-struct BumpProbePush {
-    uint bumpForm;
-    uint pad0;
-    uint pad1;
-    uint pad2;
 };
 
 GPU_SHARED_END

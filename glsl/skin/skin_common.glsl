@@ -151,12 +151,13 @@ vec3 skin_mapped_normal(vec3 N, vec4 worldTangent, vec3 mapped)
     return normalize(T * t.x + B * t.y + N * t.z);
 }
 
+#if defined(BUMP_FORM) && defined(BUMP_MAPS)  // as bump.glsl's dispatcher
 // The material's normal map (if any), then the displacement maps through glsl/bump/bump.glsl.
 vec3 skin_normal(vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 worldTangent)
 {
     vec3 N = normalize(worldNormal);
     if (object.hasNormalMap != 0u) N = skin_mapped_normal(N, worldTangent, texture(normalTexture, uv).xyz);
-    return bumped_normal(skin.bumpForm, uv, worldPos, N, worldTangent);
+    return bumped_normal(uv, worldPos, N, worldTangent);
 }
 
 // skin_normal with the derivatives of uv and worldPos given (any control flow).
@@ -165,7 +166,8 @@ vec3 skin_normal_grad(vec2 uv, vec2 duvdx, vec2 duvdy, vec3 dPdx, vec3 dPdy, vec
     vec3 N = normalize(worldNormal);
     if (object.hasNormalMap != 0u)
         N = skin_mapped_normal(N, worldTangent, textureGrad(normalTexture, uv, duvdx, duvdy).xyz);
-    return bumped_normal_grad(skin.bumpForm, uv, duvdx, duvdy, dPdx, dPdy, N, worldTangent);
+    return bumped_normal_grad(uv, duvdx, duvdy, dPdx, dPdy, N, worldTangent);
 }
+#endif
 
 #endif

@@ -72,7 +72,7 @@ struct SkinPush {
     float lightFar;
     uint lightOrthographic;    // 1: directional key light
     uint facialShadowPresent;  // 0: the scene has no key light
-    uint bumpForm;             // BUMP_SCREEN_SPACE ... (glsl/bump/bump_shared.h)
+    uint pad0;                 // (the bump form is a define: glsl/bump/bump.glsl)
     uint texels;               // texels a side in use
     float normalOffset;        // world offset along the normal before the facial shadow lookup
     uint targetSize;           // texels a side of every texture-space target

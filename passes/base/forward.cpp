@@ -26,6 +26,7 @@ public:
     {
         layout_ = create_pipeline_layout(setup.context, {setup.scene.frame_layout(), setup.scene.material_layout()});
         pipeline_ = ScenePipeline(setup.context, setup.graph, scene_pipeline_desc("base/standard.frag", layout_));
+        pipeline_.check();
     }
 
     void declare(FrameGraph& graph, const FrameView& frame) override

@@ -26,6 +26,7 @@ public:
         GraphicsPipelineDesc desc = fullscreen_pipeline_desc("base/sky.frag", layout_, VK_NULL_HANDLE);
         desc.depthTest = true;  // only where nothing was drawn: the far plane passes LESS_OR_EQUAL
         pipeline_ = ScenePipeline(setup.context, setup.graph, desc);
+        pipeline_.check();
     }
 
     void declare(FrameGraph& graph, const FrameView& frame) override

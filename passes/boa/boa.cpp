@@ -14,24 +14,26 @@ namespace {
 constexpr float kDefaultBumpHeight = 0.002f;  // world units of a height of 1 (2 mm of scale relief)
 constexpr float kMinRoughness = 0.05f;        // below this the lobe is narrower than the shader resolves
 
+struct BoaObjectDraw {
+    const GpuObject* object;
+    BoaPush push;
+    VkPipeline pipeline;  // for the frame's bump form and the object's map count
+};
+
 struct BoaDraw {
-    VkPipeline pipeline;
     VkPipelineLayout layout;
     const GpuScene* scene;
     const BumpSets* bumpSets;
     ImageRef shadowMap;
-    uint32_t bumpForm;
-    std::vector<std::pair<const GpuObject*, BoaPush>> objects;
+    std::vector<BoaObjectDraw> objects;
 };
 
 void record_boa(PassContext& ctx, const BoaDraw& draw)
 {
-    vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.pipeline);
     const VkDescriptorSet set = draw.scene->frame_set(ctx, draw.shadowMap);
     vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.layout, FRAME_SET, 1, &set, 0, nullptr);
-    for (const auto& [object, params] : draw.objects) {
-        BoaPush push = params;
-        push.bumpForm = draw.bumpForm;
+    for (const auto& [object, push, pipeline] : draw.objects) {
+        vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         vkCmdPushConstants(ctx.cmd, draw.layout, VK_SHADER_STAGE_ALL, 0, sizeof push, &push);
         const VkDescriptorSet bumpSet = draw.bumpSets->set(*object);
         vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.layout, BUMP_SET, 1, &bumpSet, 0,
@@ -54,13 +56,18 @@ public:
             setup.context, {setup.scene.frame_layout(), setup.scene.material_layout(), bumpSets_->layout()},
             sizeof(BoaPush));
         pipeline_ = ScenePipeline(setup.context, setup.graph, scene_pipeline_desc("boa/boa.frag", layout_));
+        pipeline_.check(bump_check_defines());
     }
 
     void declare(FrameGraph& graph, const FrameView& frame) override
     {
         if (objects_.empty()) return;
-        const BoaDraw draw{pipeline_.get(frame.samples),       layout_, &scene_, bumpSets_.get(), frame.shadowMap,
-                           uint32_t(bump_form(frame.options)), objects_};
+        BoaDraw draw{layout_, &scene_, bumpSets_.get(), frame.shadowMap, {}};
+        for (const auto& [object, push] : objects_) {
+            const VkPipeline pipeline =
+                pipeline_.get(frame.samples, bumpSets_->defines(*object, bump_form(frame.options)));
+            draw.objects.push_back({object, push, pipeline});
+        }
         add_scene_pass(graph, frame, "boa").record(draw, record_boa);
     }
 

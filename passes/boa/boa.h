@@ -12,7 +12,7 @@
 namespace medusa {
 
 using BoaPush = glsl::BoaPush;
-static_assert(sizeof(BoaPush) == 48, "glsl/boa/boa_shared.h: BoaPush layout");
+static_assert(sizeof(BoaPush) == 40, "glsl/boa/boa_shared.h: BoaPush layout");
 
 // Reads (and so validates) the boa keys of one material; the bump keys are read too.
 BoaPush read_boa_params(const ParamReader& reader);

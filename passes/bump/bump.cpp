@@ -21,6 +21,11 @@ BumpForm bump_form(const OptionValues& options)
     return BumpForm(options.choice(bump_form_option()));
 }
 
+std::vector<std::string> bump_defines(BumpForm form, uint32_t mapCount)
+{
+    return {"BUMP_FORM=" + std::to_string(uint32_t(form)) + "u", "BUMP_MAPS=" + std::to_string(mapCount) + "u"};
+}
+
 const std::string& bump_form_name(BumpForm form)
 {
     return bump_form_option().choices.at(size_t(form));

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "engine/technique.h"
 #include "glsl/bump/bump_shared.h"
@@ -17,8 +19,16 @@ enum class BumpForm : uint32_t {
 };
 
 const Option& bump_form_option();
-// The frame's form (a push constant of every shader that bumps).
+// The frame's form.
 BumpForm bump_form(const OptionValues& options);
+// The defines that fix glsl/bump/bump.glsl's form and number of displacement maps (0-2) in a
+// pipeline ("BUMP_FORM=0u", "BUMP_MAPS=2u"), for PipelineVariants / ScenePipeline.
+std::vector<std::string> bump_defines(BumpForm form, uint32_t mapCount);
+// One such pair, for checking at start that a bumping shader compiles (PipelineVariants::check).
+inline std::vector<std::string> bump_check_defines()
+{
+    return bump_defines(BumpForm::ScreenSpace, 2);
+}
 // The option's value for `form` ("screen-space", ...).
 const std::string& bump_form_name(BumpForm form);
 

@@ -25,7 +25,7 @@ private:
     std::vector<const GpuObject*> objects_;
     std::unique_ptr<BumpSets> bumpSets_;
     PipelineLayoutHandle layout_;
-    PipelineHandle pipeline_;
+    PipelineVariants pipelines_;  // one per form and map count
 };
 
 }  // namespace medusa

@@ -12,6 +12,7 @@
 
 #include <map>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "engine/gpu_scene.h"
 #include "engine/params.h"
 #include "glsl/bump/bump_shared.h"
+#include "passes/bump/bump.h"
 
 namespace medusa {
 
@@ -55,6 +57,11 @@ public:
         return sets_.at({&object, filter});
     }
     const BumpUniforms& uniforms(const GpuObject& object) const { return uniforms_.at(&object); }
+    // The pipeline defines for `object` drawn in `form` (bump_defines with its map count).
+    std::vector<std::string> defines(const GpuObject& object, BumpForm form) const
+    {
+        return bump_defines(form, uniforms(object).mapCount);
+    }
     // Storage of the maps each form reads, mips included: R16 heights (2 B/texel) and the
     // derived RG16F slope maps (4 B/texel, as an RGBA8 normal map).
     VkDeviceSize height_bytes() const { return heightBytes_; }

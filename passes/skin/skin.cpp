@@ -86,7 +86,6 @@ SkinPush SkinTechnique::surface_push(const FrameView& frame, const GpuObject& ob
     push.lightFar = light.farPlane;
     push.lightOrthographic = light.orthographic ? 1u : 0u;
     push.facialShadowPresent = light.present ? 1u : 0u;
-    push.bumpForm = uint32_t(bump_form(frame.options));
     push.texels = texels;
     // Offset along the normal against acne: two texels of the facial map's footprint (2 r wide).
     push.normalOffset = 4.0f * object.bounds.radius / float(texels);

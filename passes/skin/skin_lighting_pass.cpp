@@ -116,7 +116,8 @@ SkinLightingPass::SkinLightingPass(Context& context, FrameGraph& graph, const Gp
         "skin/skin_lighting.frag", lightingLayout_,
         graph.compatible_render_pass({kHdrFormat, VK_FORMAT_R16G16_SFLOAT}, VK_FORMAT_UNDEFINED));
     lighting.colorAttachments = 2;
-    lightingPipeline_ = create_graphics_pipeline(context, lighting);
+    lightingPipelines_ = PipelineVariants(context, lighting);
+    lightingPipelines_.check(bump_check_defines());
 }
 
 SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
@@ -148,7 +149,8 @@ SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameVie
     declare_skin_maps(pass, frame, facial);
     if (const std::optional<BufferRef> vertices = deformed_vertices(frame, object))
         pass.fragment_storage_read(*vertices);
-    SkinSurfaceDraw draw = surface_draw(lightingPipeline_, frame, object, facial, push);
+    SkinSurfaceDraw draw =
+        surface_draw(lightingPipelines_.get(bump_defines_for(frame, object)), frame, object, facial, push);
     draw.layout = lightingLayout_;
     pass.record(LightingDraw{draw, triangleSetLayout_, triangles, gutter}, record_lighting);
     return out;

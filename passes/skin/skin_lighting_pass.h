@@ -44,7 +44,7 @@ private:
     DescriptorSetLayoutHandle triangleSetLayout_;
     PipelineLayoutHandle lightingLayout_;
     PipelineHandle trianglePipeline_;
-    PipelineHandle lightingPipeline_;
+    PipelineVariants lightingPipelines_;  // one per bump form and map count
 };
 
 }  // namespace medusa

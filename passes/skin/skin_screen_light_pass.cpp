@@ -20,7 +20,8 @@ SkinScreenLightPass::SkinScreenLightPass(Context& context, FrameGraph& graph, co
     GraphicsPipelineDesc desc = scene_pipeline_desc("skin/skin_screen_light.frag", layout_);
     desc.renderPass = graph.compatible_render_pass({kHdrFormat, VK_FORMAT_R32_SFLOAT}, kDepthFormat);
     desc.colorAttachments = 2;
-    pipeline_ = create_graphics_pipeline(context, desc);
+    pipelines_ = PipelineVariants(context, desc);
+    pipelines_.check(bump_check_defines());
 }
 
 SkinScreenLightPass::Output SkinScreenLightPass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
@@ -43,7 +44,8 @@ SkinScreenLightPass::Output SkinScreenLightPass::add(FrameGraph& graph, const Fr
         .color(out.viewDepth, LoadOp::Clear, glm::vec4(0.0f))
         .depth(out.zbuffer, LoadOp::Clear, 1.0f);
     declare_skin_inputs(pass, frame, facial);
-    pass.record(surface_draw(pipeline_, frame, object, facial, push), record_screen_light);
+    const VkPipeline pipeline = pipelines_.get(bump_defines_for(frame, object));
+    pass.record(surface_draw(pipeline, frame, object, facial, push), record_screen_light);
     return out;
 }
 

@@ -25,7 +25,7 @@ public:
                const FacialMaps& facial, const SkinPush& push);
 
 private:
-    PipelineHandle pipeline_;
+    PipelineVariants pipelines_;  // one per bump form and map count
 };
 
 }  // namespace medusa

@@ -68,6 +68,11 @@ protected:
     SkinSurfacePass(Context& context, const GpuScene& scene, const SkinShared& shared, uint32_t set3Samplers);
     SkinSurfaceDraw surface_draw(VkPipeline pipeline, const FrameView& frame, const GpuObject& object,
                                  const FacialMaps& facial, const SkinPush& push) const;
+    // The defines of the surface's pipeline: the frame's bump form and the surface's map count.
+    std::vector<std::string> bump_defines_for(const FrameView& frame, const GpuObject& object) const
+    {
+        return shared_.bump.defines(object, bump_form(frame.options));
+    }
 
     const GpuScene& scene_;
     SkinShared shared_;

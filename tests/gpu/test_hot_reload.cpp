@@ -1,12 +1,15 @@
 // Shader hot reload (reload_shaders, the demo's R key): the shaders are copied to a temporary
 // MEDUSA_GLSL_DIR, edited between frames and reloaded. An edit shows in the next frame, an edit of
 // an #include'd file too (the SPIR-V cache must not serve the old code), and a syntax error keeps
-// the previous pipelines and names the file and line.
+// the previous pipelines and names the file and line, also in a shader whose pipelines are made
+// on first use.
 #include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
 #include <optional>
+#include <sstream>
+#include <string>
 
 #include "harness.h"
 
@@ -60,6 +63,12 @@ struct ShaderCopy {
     }
     ~ShaderCopy() { std::filesystem::remove_all(root); }
     void write(const std::string& name, const std::string& text) const { std::ofstream(glsl / name) << text; }
+    std::string read(const std::string& name) const
+    {
+        std::ostringstream text;
+        text << std::ifstream(glsl / name).rdbuf();
+        return text.str();
+    }
 };
 
 // The tone-mapping shader with its main() replaced by `body` (the rest kept so the interface stays).
@@ -74,8 +83,21 @@ std::string tonemap_with_body(const std::string& head, const std::string& body)
            body + "\n}\n";
 }
 
+// A boa (its pipelines are made on first use, one per bump form and map count) before the tile.
+const char* kBoaScene = R"({"shots": [{"name": "a", "position": [0, 0.5, 3], "target": [0, 0, 0], "fov": 40}],
+    "environment": {"type": "sky", "zenith": [0.1, 0.2, 0.4], "horizon": [0.5, 0.5, 0.5], "ground": [0.1, 0.1, 0.1]},
+    "objects": [{"name": "tile", "mesh": {"generator": "plane", "params": {"size": [2, 2], "facing": "z"}},
+                 "material": {"type": "standard", "baseColor": [0.8, 0.3, 0.2]}},
+                {"name": "boa", "mesh": {"generator": "sphere", "params": {"radius": 0.5}},
+                 "material": {"type": "boa", "baseColor": [0.35, 0.18, 0.08],
+                              "displacement": [{"generator": "scales", "params": {"size": [128, 32]}}]}}]})";
+
 struct Frames {
-    Scene scene = parse_scene(kScene, "hot-reload.json", scene_schema(technique_registry()));
+    explicit Frames(const char* json = kScene)
+        : scene(parse_scene(json, "hot-reload.json", scene_schema(technique_registry())))
+    {
+    }
+    Scene scene;
     GpuScene gpuScene{gpu(), scene};
     FrameGraph graph{gpu()};
     std::unique_ptr<Renderer> renderer =
@@ -139,5 +161,27 @@ TEST_CASE("hot reload: an edited shader shows in the next frame; a broken one ke
     copy.write("base/reload_colour.glsl", "#define RELOAD_COLOUR vec3(0.0, 0.0, 1.0)\n");
     REQUIRE(frames.reload().ok);
     CHECK(uniform_colour(frames.render(), glm::vec3(0.0f, 0.0f, 1.0f)));
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("hot reload: a broken shader whose pipelines are made on first use fails the reload, not the next frame")
+{
+    const ShaderCopy copy;
+    const ScopedEnv glslDir("MEDUSA_GLSL_DIR", copy.glsl.string());
+    const ScopedEnv cacheDir("MEDUSA_SHADER_CACHE", (copy.root / "cache").string());
+    Frames frames(kBoaScene);
+    const ImageData original = frames.render();
+    for (const char* name : {"bump/bump.glsl", "base/standard.frag"}) {
+        CAPTURE(name);
+        const std::string source = copy.read(name);
+        copy.write(name, source + "\nthis is not glsl\n");
+        const ReloadResult broken = frames.reload();
+        CHECK_FALSE(broken.ok);
+        CHECK_MESSAGE(broken.message.find(name) != std::string::npos, broken.message);
+        CHECK(frames.render().pixels == original.pixels);
+        copy.write(name, source);
+    }
+    REQUIRE(frames.reload().ok);
+    CHECK(frames.render().pixels == original.pixels);
     EXPECT_NO_VALIDATION();
 }

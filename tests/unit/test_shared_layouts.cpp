@@ -13,6 +13,7 @@
 #include "glsl/common/frame_shared.h"
 #include "glsl/crystal/crystal_shared.h"
 #include "glsl/skin/skin_shared.h"
+#include "passes/bump/bump.h"
 
 using namespace medusa;
 
@@ -29,7 +30,8 @@ void check_block(const std::string& shader, const std::string& blockName, size_t
 {
     CAPTURE(shader);
     CAPTURE(blockName);
-    const std::vector<BlockLayout> blocks = reflect_blocks(shader);
+    // The bump form and map count are defines (bump.glsl); any pair has the same blocks.
+    const std::vector<BlockLayout> blocks = reflect_blocks(shader, bump_defines(BumpForm::ScreenSpace, 2));
     const BlockLayout* block = nullptr;
     for (const BlockLayout& b : blocks)
         if (b.name == blockName) block = &b;
