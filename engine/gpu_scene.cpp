@@ -111,7 +111,6 @@ GpuScene::GpuScene(Context& context, const Scene& scene) : context_(context), sc
     white_ = upload_texture(context, solid("white", glm::vec4(1.0f)), VK_FORMAT_R8G8B8A8_UNORM, false);
     flatNormal_ = upload_texture(context, solid("flat-normal", glm::vec4(0.5f, 0.5f, 1.0f, 1.0f)),
                                  VK_FORMAT_R8G8B8A8_UNORM, false);
-    flatHeight_ = upload_texture(context, solid("flat-height", glm::vec4(0.0f)), VK_FORMAT_R16_UNORM, false);
     upload_environment();
     create_dummy_depth();
 
@@ -254,11 +253,10 @@ void GpuScene::create_layouts()
     frameLayout_ = create_set_layout(
         context_, {uniform_binding(FRAME_BINDING_UNIFORMS, all), sampler_binding(FRAME_BINDING_SHADOW_MAP, all),
                    sampler_binding(FRAME_BINDING_ENVIRONMENT, all), sampler_binding(FRAME_BINDING_SHADOW_DEPTH, all)});
-    materialLayout_ = create_set_layout(
-        context_, {uniform_binding(MATERIAL_BINDING_UNIFORMS, all), sampler_binding(MATERIAL_BINDING_BASE_COLOR, all),
-                   sampler_binding(MATERIAL_BINDING_NORMAL, all), sampler_binding(MATERIAL_BINDING_DISPLACEMENT0, all),
-                   sampler_binding(MATERIAL_BINDING_DISPLACEMENT1, all)});
-    constexpr uint32_t kMaterialSamplers = 4;
+    materialLayout_ = create_set_layout(context_, {uniform_binding(MATERIAL_BINDING_UNIFORMS, all),
+                                                   sampler_binding(MATERIAL_BINDING_BASE_COLOR, all),
+                                                   sampler_binding(MATERIAL_BINDING_NORMAL, all)});
+    constexpr uint32_t kMaterialSamplers = 2;
     // Both filters, in every frame slot.
     const uint32_t sets = 2 * kMaxFramesInFlight * static_cast<uint32_t>(std::max<size_t>(1, scene_.objects.size()));
     materialPool_ = create_descriptor_pool(context_, sets,
@@ -313,18 +311,12 @@ VkDescriptorSet GpuScene::create_material_set(const Object& object, VkDeviceSize
     const Material& m = object.material;
     const Image& base = texture_for(m.baseColorTexture.get(), VK_FORMAT_R8G8B8A8_SRGB, white_);
     const Image& normal = texture_for(m.normalTexture.get(), VK_FORMAT_R8G8B8A8_UNORM, flatNormal_);
-    const ImageData* d0 = m.displacementTextures.size() > 0 ? m.displacementTextures[0].get() : nullptr;
-    const ImageData* d1 = m.displacementTextures.size() > 1 ? m.displacementTextures[1].get() : nullptr;
-    const Image& disp0 = texture_for(d0, VK_FORMAT_R16_UNORM, flatHeight_);
-    const Image& disp1 = texture_for(d1, VK_FORMAT_R16_UNORM, flatHeight_);
 
     const VkDescriptorSet set = allocate_descriptor_set(context_.device(), materialPool_, materialLayout_);
     DescriptorWriter(set)
         .buffer(MATERIAL_BINDING_UNIFORMS, objectBuffer_.get(), uniformOffset, sizeof(ObjectUniforms))
         .image(MATERIAL_BINDING_BASE_COLOR, base.view(), filtered)
         .image(MATERIAL_BINDING_NORMAL, normal.view(), filtered)
-        .image(MATERIAL_BINDING_DISPLACEMENT0, disp0.view(), filtered)
-        .image(MATERIAL_BINDING_DISPLACEMENT1, disp1.view(), filtered)
         .update(context_.device());
     return set;
 }

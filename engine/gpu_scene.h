@@ -138,7 +138,7 @@ private:
     std::map<const MeshData*, GpuMesh*> meshOf_;
     std::vector<std::unique_ptr<Image>> textures_;
     std::map<const ImageData*, const Image*> textureOf_;
-    Image white_, flatNormal_, flatHeight_, dummyDepth_;
+    Image white_, flatNormal_, dummyDepth_;
     Image environment_;
     std::array<glm::vec3, 9> irradianceSH_{};
     Buffer objectBuffer_;  // [slot][object], objectStride_ apart

@@ -1,18 +1,19 @@
 // Bump mapping from one or two displacement maps, three forms selectable at run time
-// (docs/bump.md). Include after common/common.glsl (displacement0/1 of set 1).
+// (docs/bump.md). Include after common/common.glsl.
 //
 // Dispatcher (what a material calls; call it in uniform control flow: it takes derivatives):
 //   vec3 bumped_normal(vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 worldTangent)
 //   vec3 bumped_normal_grad(...): the same with the derivatives of uv and worldPos given
 //     The form (BUMP_FORM: BUMP_SCREEN_SPACE / BUMP_SURFACE_GRADIENT / BUMP_NORMAL_MAP,
-//     bump_shared.h) and the number of displacement maps (BUMP_MAPS, 0-2) are preprocessor
+//     bump_shared.h) and the number of height maps (BUMP_MAPS, 0-2) are preprocessor
 //     defines, one pipeline per pair (medusa::bump_defines, passes/bump/bump.h): lavapipe
 //     evaluates both sides of a branch, so a form or a map count read at run time would pay for
 //     the texture taps of every form and both maps. Reads set BUMP_SET (default 2; define it
 //     before the include to move it), filled per object by medusa::BumpSets
-//     (passes/bump/bump_sets.h): the world displacement of each map, the world size of one UV
-//     unit, and the normal maps derived from the same heights. Several maps add their height
-//     differences (or surface gradients, or slopes).
+//     (passes/bump/bump_sets.h): the height maps and the world displacement of each, the world
+//     size of one UV unit, and the normal maps derived from the same heights. Two displacement
+//     maps of one size arrive summed into one height map (BumpSets); otherwise several maps add
+//     their height differences (or surface gradients, or slopes).
 // Building blocks (pure functions):
 //   vec2 bump_height_differences(sampler2D h, vec2 uv, vec2 duvdx, vec2 duvdy)
 //   vec2 bump_normal_slope(sampler2D slopeMap, vec2 uv, vec2 duvdx, vec2 duvdy)
@@ -28,6 +29,8 @@
 layout(set = BUMP_SET, binding = BUMP_BINDING_UNIFORMS) uniform BumpBlock { BumpUniforms bump; };
 layout(set = BUMP_SET, binding = BUMP_BINDING_NORMAL0) uniform sampler2D bumpNormal0;  // slope maps
 layout(set = BUMP_SET, binding = BUMP_BINDING_NORMAL1) uniform sampler2D bumpNormal1;
+layout(set = BUMP_SET, binding = BUMP_BINDING_HEIGHT0) uniform sampler2D bumpHeight0;  // height maps
+layout(set = BUMP_SET, binding = BUMP_BINDING_HEIGHT1) uniform sampler2D bumpHeight1;
 
 // h(uv + dFdx(uv)) - h(uv) and h(uv + dFdy(uv)) - h(uv): the talk's three taps, all at the
 // footprint's LOD so that the differences do not mix mip levels.
@@ -114,8 +117,8 @@ vec3 bumped_normal_grad(vec2 uv, vec2 duvdx, vec2 duvdy, vec3 dPdx, vec3 dPdy, v
         if (count > 1u) slope += bump_normal_slope(bumpNormal1, uv, duvdx, duvdy);
         return bump_normal_map(slope / uvWorld, N, T, B);
     }
-    vec2 dH = bump.height0 * bump_height_differences(displacement0, uv, duvdx, duvdy);
-    if (count > 1u) dH += bump.height1 * bump_height_differences(displacement1, uv, duvdx, duvdy);
+    vec2 dH = bump.height0 * bump_height_differences(bumpHeight0, uv, duvdx, duvdy);
+    if (count > 1u) dH += bump.height1 * bump_height_differences(bumpHeight1, uv, duvdx, duvdy);
     if (form == BUMP_SURFACE_GRADIENT) return bump_surface_gradient(dPdx, dPdy, dH, N);
     return bump_screen_space(duvdx, duvdy, dH, uvWorld, N, T, B);
 }

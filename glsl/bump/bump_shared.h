@@ -19,15 +19,17 @@
 #define BUMP_SET 2
 #endif
 #define BUMP_BINDING_UNIFORMS 0
-#define BUMP_BINDING_NORMAL0 1  // slope (two-channel normal) map derived from displacement0
+#define BUMP_BINDING_NORMAL0 1  // slope (two-channel normal) map derived from height map 0
 #define BUMP_BINDING_NORMAL1 2
+#define BUMP_BINDING_HEIGHT0 3  // the displacement maps (R16), or one map that sums two of one size
+#define BUMP_BINDING_HEIGHT1 4
 
 GPU_SHARED_BEGIN
 
 struct BumpUniforms {
-    float height0;  // world displacement of a height of 1 in displacement0
-    float height1;  // ... in displacement1
-    uint mapCount;  // displacement maps in use (0-2); the shaders have it as BUMP_MAPS
+    float height0;  // world displacement of a height of 1 in height map 0
+    float height1;  // ... in height map 1
+    uint mapCount;  // height maps in use (0-2); the shaders have it as BUMP_MAPS
     float pad0;
     float uvWorldU;  // world size of one UV unit along u
     float uvWorldV;  // ... along v

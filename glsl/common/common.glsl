@@ -19,8 +19,6 @@ layout(set = FRAME_SET, binding = FRAME_BINDING_SHADOW_DEPTH) uniform sampler2D 
 layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_UNIFORMS) uniform ObjectBlock { ObjectUniforms object; };
 layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_BASE_COLOR) uniform sampler2D baseColorTexture;
 layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_NORMAL) uniform sampler2D normalTexture;
-layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_DISPLACEMENT0) uniform sampler2D displacement0;
-layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_DISPLACEMENT1) uniform sampler2D displacement1;
 
 // The unit tangent of the shading frame: `tangent` made perpendicular to the unit normal N. Where
 // the interpolated tangent vanishes or lies along N (degenerate UVs, a multisampled pixel's centre

@@ -20,9 +20,7 @@
 #define MATERIAL_BINDING_BASE_COLOR 1
 #define MATERIAL_BINDING_NORMAL 2
 // Set 1 exists with each filter (medusa::TextureFilter): its textures all read anisotropic or
-// all trilinear.
-#define MATERIAL_BINDING_DISPLACEMENT0 3
-#define MATERIAL_BINDING_DISPLACEMENT1 4
+// all trilinear. The displacement maps are the bump's, in its own set (glsl/bump/bump_shared.h).
 
 #define MAX_LIGHTS 4
 #define LIGHT_DIRECTIONAL 0

@@ -21,6 +21,39 @@ ImageData flat_slopes()
     return image;
 }
 
+ImageData flat_height()
+{
+    ImageData image;
+    image.name = "flat-height";
+    image.width = image.height = 1;
+    image.channels = 1;
+    image.pixels = {0.0f};
+    return image;
+}
+
+// (worldA A + worldB B) / (worldA + worldB): two height maps of one size as one, in [0, 1] like
+// each of them, displacing worldA + worldB per unit. Filtering is linear, so the one map filters to
+// the sum of the two filtered maps (up to the 16-bit rounding) with half the texture taps.
+ImageData summed_heights(const ImageData& a, float worldA, const ImageData& b, float worldB)
+{
+    ImageData out;
+    out.name = a.name + " + " + b.name;
+    out.width = a.width;
+    out.height = a.height;
+    out.channels = 1;
+    out.pixels.resize(size_t(a.width) * a.height);
+    const float total = worldA + worldB;
+    for (size_t i = 0; i < out.pixels.size(); ++i)
+        out.pixels[i] = (worldA * a.pixels[i * a.channels] + worldB * b.pixels[i * b.channels]) / total;
+    return out;
+}
+
+bool summable(const std::vector<std::shared_ptr<ImageData>>& maps, const BumpUniforms& u)
+{
+    return maps.size() == 2 && maps[0]->width == maps[1]->width && maps[0]->height == maps[1]->height &&
+           u.height0 + u.height1 > 0.0f;
+}
+
 VkDeviceSize mip_chain_texels(const ImageData& image)
 {
     VkDeviceSize total = 0;
@@ -108,57 +141,86 @@ BumpSets::BumpSets(Context& context, const GpuScene& scene, const std::vector<co
     : context_(context)
 {
     constexpr VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT;
-    layout_ = create_set_layout(context, {uniform_binding(BUMP_BINDING_UNIFORMS, stages),
-                                          sampler_binding(BUMP_BINDING_NORMAL0, stages),
-                                          sampler_binding(BUMP_BINDING_NORMAL1, stages)});
+    layout_ = create_set_layout(
+        context, {uniform_binding(BUMP_BINDING_UNIFORMS, stages), sampler_binding(BUMP_BINDING_NORMAL0, stages),
+                  sampler_binding(BUMP_BINDING_NORMAL1, stages), sampler_binding(BUMP_BINDING_HEIGHT0, stages),
+                  sampler_binding(BUMP_BINDING_HEIGHT1, stages)});
     const uint32_t slots = uint32_t(std::max<size_t>(1, objects.size()));
     const uint32_t sets = 2 * slots;  // one per texture filter
     pool_ = create_descriptor_pool(
         context, sets,
-        {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets * 2}});
+        {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets * 4}});
 
     const VkDeviceSize alignment = context.properties().limits.minUniformBufferOffsetAlignment;
     const VkDeviceSize stride = (sizeof(BumpUniforms) + alignment - 1) / alignment * alignment;
     uniformBuffer_ = Buffer(context, slots * stride, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
     flatSlopes_ = upload_texture(context, flat_slopes(), VK_FORMAT_R16G16_SFLOAT, false);
+    flatHeight_ = upload_texture(context, flat_height(), VK_FORMAT_R16_UNORM, false);
 
-    std::map<std::pair<const ImageData*, float>, const Image*> cache;
-    std::set<const ImageData*> heightsSeen;
     const std::pair<TextureFilter, VkSampler> filters[] = {
         {TextureFilter::Anisotropic, scene.sampler(SamplerKind::TrilinearAnisoRepeat)},
         {TextureFilter::Trilinear, scene.sampler(SamplerKind::LinearRepeat)}};
     const std::string file = scene.scene().file.string();
     for (size_t i = 0; i < objects.size(); ++i) {
         const GpuObject& object = *objects[i];
-        const BumpUniforms u = read_bump_params(ParamReader(file, *object.object), defaultHeight);
-        const auto& maps = object.object->material.displacementTextures;
-        const Image* slopes[2] = {&flatSlopes_, &flatSlopes_};
-        for (size_t m = 0; m < std::min<size_t>(maps.size(), 2); ++m) {
-            const ImageData& height = *maps[m];
-            if (heightsSeen.insert(&height).second) heightBytes_ += 2 * mip_chain_texels(height);
-            const float heightWorld = m == 0 ? u.height0 : u.height1;
-            const Image*& cached = cache[{&height, heightWorld}];
-            if (!cached) {
-                slopeMaps_.push_back(std::make_unique<Image>(upload_texture(
-                    context, slope_map_from_height(height, heightWorld), VK_FORMAT_R16G16_SFLOAT, true)));
-                normalBytes_ += 4 * mip_chain_texels(height);
-                cached = slopeMaps_.back().get();
-            }
-            slopes[m] = cached;
-        }
+        BumpUniforms u = read_bump_params(ParamReader(file, *object.object), defaultHeight);
+        const std::array<MapImages, 2> maps = upload_maps(object.object->material.displacementTextures, u);
         const VkDeviceSize offset = i * stride;
         uniformBuffer_.write(&u, sizeof u, offset);
         for (const auto& [filter, sampler] : filters) {
             const VkDescriptorSet set = allocate_descriptor_set(context.device(), pool_, layout_);
             DescriptorWriter(set)
                 .buffer(BUMP_BINDING_UNIFORMS, uniformBuffer_.get(), offset, sizeof(BumpUniforms))
-                .image(BUMP_BINDING_NORMAL0, slopes[0]->view(), sampler)
-                .image(BUMP_BINDING_NORMAL1, slopes[1]->view(), sampler)
+                .image(BUMP_BINDING_NORMAL0, maps[0].slopes->view(), sampler)
+                .image(BUMP_BINDING_NORMAL1, maps[1].slopes->view(), sampler)
+                .image(BUMP_BINDING_HEIGHT0, maps[0].height->view(), sampler)
+                .image(BUMP_BINDING_HEIGHT1, maps[1].height->view(), sampler)
                 .update(context.device());
             sets_[{&object, filter}] = set;
         }
         uniforms_[&object] = u;
     }
+    summed_.clear();  // uploaded; the CPU copies are not needed again
+}
+
+std::array<BumpSets::MapImages, 2> BumpSets::upload_maps(const std::vector<std::shared_ptr<ImageData>>& maps,
+                                                         BumpUniforms& u)
+{
+    std::array<MapImages, 2> images{MapImages{&flatHeight_, &flatSlopes_}, MapImages{&flatHeight_, &flatSlopes_}};
+    if (summable(maps, u)) {
+        const float world = u.height0 + u.height1;
+        auto& summed = summed_[{maps[0].get(), maps[1].get(), u.height0, u.height1}];
+        if (!summed) summed = std::make_unique<ImageData>(summed_heights(*maps[0], u.height0, *maps[1], u.height1));
+        images[0] = {&height_image(*summed), &slope_image(*summed, world)};
+        u.height0 = world;
+        u.height1 = 0.0f;
+        u.mapCount = 1;
+        return images;
+    }
+    for (size_t m = 0; m < std::min<size_t>(maps.size(), 2); ++m)
+        images[m] = {&height_image(*maps[m]), &slope_image(*maps[m], m == 0 ? u.height0 : u.height1)};
+    return images;
+}
+
+const Image& BumpSets::height_image(const ImageData& height)
+{
+    std::unique_ptr<Image>& image = heightMaps_[&height];
+    if (!image) {
+        image = std::make_unique<Image>(upload_texture(context_, height, VK_FORMAT_R16_UNORM, true));
+        heightBytes_ += 2 * mip_chain_texels(height);
+    }
+    return *image;
+}
+
+const Image& BumpSets::slope_image(const ImageData& height, float heightWorld)
+{
+    std::unique_ptr<Image>& image = slopeMaps_[{&height, heightWorld}];
+    if (!image) {
+        image = std::make_unique<Image>(
+            upload_texture(context_, slope_map_from_height(height, heightWorld), VK_FORMAT_R16G16_SFLOAT, true));
+        normalBytes_ += 4 * mip_chain_texels(height);
+    }
+    return *image;
 }
 
 }  // namespace medusa

@@ -3,16 +3,19 @@
 //    stored as its slopes, so that the normal-map form can be compared with the two height-based
 //    forms in one run;
 //  - BumpSets: descriptor set BUMP_SET (2 by default) of glsl/bump/bump.glsl for each object with
-//    displacement maps: the bump uniforms (world displacement per map, mean world size of one UV
-//    unit) and the derived slope maps.
+//    displacement maps: the height maps (two of one size summed into one: half the taps), the
+//    bump uniforms (world displacement per map, mean world size of one UV unit) and the derived
+//    slope maps.
 // Material keys (read by read_bump_params, through the technique's ParamReader):
 //   "bumpHeight": world displacement of a height of 1, a number or one number per displacement map;
 //   "uvScale":    world size of one UV unit, a number or [u, v]; default: measured on the mesh.
 #pragma once
 
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -68,12 +71,24 @@ public:
     VkDeviceSize normal_map_bytes() const { return normalBytes_; }
 
 private:
+    // One height map on the GPU and the slope map derived from it.
+    struct MapImages {
+        const Image* height;
+        const Image* slopes;
+    };
+    // The object's maps (two of one size summed into one, `u` updated to match), flat where absent.
+    std::array<MapImages, 2> upload_maps(const std::vector<std::shared_ptr<ImageData>>& maps, BumpUniforms& u);
+    const Image& height_image(const ImageData& height);
+    const Image& slope_image(const ImageData& height, float heightWorld);
+
     Context& context_;
     DescriptorSetLayoutHandle layout_;
     DescriptorPoolHandle pool_;
     Buffer uniformBuffer_;
-    std::vector<std::unique_ptr<Image>> slopeMaps_;
-    Image flatSlopes_;
+    std::map<const ImageData*, std::unique_ptr<Image>> heightMaps_;
+    std::map<std::pair<const ImageData*, float>, std::unique_ptr<Image>> slopeMaps_;
+    std::map<std::tuple<const ImageData*, const ImageData*, float, float>, std::unique_ptr<ImageData>> summed_;
+    Image flatSlopes_, flatHeight_;
     std::map<std::pair<const GpuObject*, TextureFilter>, VkDescriptorSet> sets_;
     std::map<const GpuObject*, BumpUniforms> uniforms_;
     VkDeviceSize heightBytes_ = 0, normalBytes_ = 0;

@@ -132,17 +132,26 @@ TEST_CASE("bump: a linear ramp gives normalize(-s/L, 0, 1)")
     EXPECT_NO_VALIDATION();
 }
 
-TEST_CASE("bump: two displacement maps add (ramps along u and v)")
+TEST_CASE("bump: two displacement maps add (ramps along u and v), summed into one map or not")
 {
     const float s0 = 0.2f, s1 = 0.35f;
-    const Scene scene = plane_scene({height_map(256, 256, [](float u, float) { return u; }),
-                                     height_map(256, 256, [](float, float v) { return v; })},
-                                    {s0, s1});
-    // v runs down the screen (world -y), so the second ramp tilts the normal towards +y.
-    const glm::vec3 expected = glm::normalize(glm::vec3(-s0, s1, 1.0f));
-    for (BumpForm form : kForms) {
-        CAPTURE(form_name(form));
-        CHECK(max_angle(probe(scene, form, 64), expected, 4) < 0.1);
+    // Maps of one size are summed into one height map (one set of taps); of two sizes they stay two.
+    for (const auto& [secondSize, maps] : {std::pair{256, 1u}, std::pair{128, 2u}}) {
+        CAPTURE(secondSize);
+        const Scene scene = plane_scene({height_map(256, 256, [](float u, float) { return u; }),
+                                         height_map(secondSize, secondSize, [](float, float v) { return v; })},
+                                        {s0, s1});
+        {
+            GpuScene gpuScene(gpu(), scene);
+            const BumpSets sets(gpu(), gpuScene, {&gpuScene.objects()[0]}, 0.0f);
+            CHECK(sets.uniforms(gpuScene.objects()[0]).mapCount == maps);
+        }
+        // v runs down the screen (world -y), so the second ramp tilts the normal towards +y.
+        const glm::vec3 expected = glm::normalize(glm::vec3(-s0, s1, 1.0f));
+        for (BumpForm form : kForms) {
+            CAPTURE(form_name(form));
+            CHECK(max_angle(probe(scene, form, 64), expected, 4) < 0.1);
+        }
     }
     EXPECT_NO_VALIDATION();
 }
