@@ -4,14 +4,14 @@ namespace medusa {
 
 VkPipeline ScenePipeline::get(VkSampleCountFlagBits samples, const std::vector<std::string>& defines)
 {
-    auto key = std::make_pair(samples, defines);
-    auto found = variants_.find(key);
-    if (found != variants_.end()) return found->second;
-    GraphicsPipelineDesc desc = desc_;
-    desc.samples = samples;
-    desc.renderPass = graph_->compatible_render_pass({kHdrFormat}, kDepthFormat, samples);
-    desc.defines.insert(desc.defines.end(), defines.begin(), defines.end());
-    return variants_.emplace(std::move(key), create_graphics_pipeline(*context_, desc)).first->second;
+    auto found = variants_.find(samples);
+    if (found == variants_.end()) {
+        GraphicsPipelineDesc desc = desc_;
+        desc.samples = samples;
+        desc.renderPass = graph_->compatible_render_pass({kHdrFormat}, kDepthFormat, samples);
+        found = variants_.emplace(samples, PipelineVariants(*context_, std::move(desc))).first;
+    }
+    return found->second.get(defines);
 }
 
 }  // namespace medusa

@@ -75,8 +75,8 @@ inline GraphicsPipelineDesc scene_pipeline_desc(const std::string& fragmentShade
     return desc;
 }
 
-// A pipeline that draws into the frame's hdr and depth targets, in one variant per sample count
-// (the frame's --msaa), each created the first time a frame asks for it.
+// A pipeline that draws into the frame's hdr and depth targets: PipelineVariants (one per set of
+// defines) for each sample count (the frame's --msaa), each created the first time a frame asks.
 class ScenePipeline {
 public:
     ScenePipeline() = default;
@@ -93,7 +93,7 @@ private:
     Context* context_ = nullptr;
     FrameGraph* graph_ = nullptr;
     GraphicsPipelineDesc desc_;
-    std::map<std::pair<VkSampleCountFlagBits, std::vector<std::string>>, PipelineHandle> variants_;
+    std::map<VkSampleCountFlagBits, PipelineVariants> variants_;
 };
 
 }  // namespace medusa
