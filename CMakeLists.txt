@@ -22,6 +22,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 # OpenImageIO through pkg-config: Debian's CMake export names tool binaries (iconvert, ...) that
 # only openimageio-tools installs, and an /usr/include/opencv4 that does not exist.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(ZLIB REQUIRED)      # the PNG writer (engine/png_writer.h)
 
 # ASan + UBSan for the CI's sanitizer run (.ci/run, docs/engine.md). vptr is off: Debian's glslang
 # is built without RTTI. Any UBSan finding aborts, so a test cannot pass over one.
@@ -46,7 +47,7 @@ target_compile_definitions(medusa_engine PUBLIC
   GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(medusa_engine PUBLIC
   Vulkan::Vulkan glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
-  glm::glm TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS})
+  glm::glm TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json ZLIB::ZLIB Threads::Threads ${CMAKE_DL_LIBS})
 
 # engine/codec/: OpenImageIO's code, a module the engine loads when it first reads or writes an
 # image (engine/image_io.h): OpenImageIO's 260 shared libraries then cost nothing at start-up.

@@ -8,7 +8,7 @@ PACKAGES=(
   mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers vulkan-tools
   glslang-dev glslang-tools spirv-tools
   libglm-dev libglfw3-dev libtinygltf-dev libopenimageio-dev libimgui-dev
-  libcli11-dev nlohmann-json3-dev doctest-dev
+  libcli11-dev nlohmann-json3-dev doctest-dev zlib1g-dev
   openimageio-tools curl ca-certificates
   xvfb xauth xdotool
 )

@@ -51,7 +51,9 @@ void check_sequence_time(const Scene& scene, double t, const std::string& option
 // Everything needed to render frames offscreen into an sRGB image and read it back.
 class Headless {
 public:
-    Headless(const CommonOptions& common, uint32_t width, uint32_t height);
+    // `writesExr`: the image codec module (needed for EXR, not for PNG) starts loading on another
+    // thread once the device exists, so that it is ready when the frame is written.
+    Headless(const CommonOptions& common, uint32_t width, uint32_t height, bool writesExr = false);
     ~Headless();
 
     struct FrameResult {

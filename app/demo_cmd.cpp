@@ -114,7 +114,6 @@ public:
           screenshotFile_(demo.screenshot), context_(demo_context_options(common)), surface_(context_, window_),
           swapchain_(context_, surface_.get())
     {
-        preload_image_codec();  // for the screenshot, on another thread while the pipelines build
         swapchain_.create({1280, 720});
         gpuScene_ = std::make_unique<GpuScene>(context_, scene_);
         graph_ = std::make_unique<FrameGraph>(context_, demo.framesInFlight);

@@ -59,7 +59,7 @@ ContextOptions context_options(const CommonOptions& common)
 
 }  // namespace
 
-Headless::Headless(const CommonOptions& common, uint32_t width, uint32_t height)
+Headless::Headless(const CommonOptions& common, uint32_t width, uint32_t height, bool writesExr)
     : scene_(load_registered_scene(common.scene)), width_(width), height_(height)
 {
     const Shot& shot = scene_.shots[find_shot(scene_, common.shot)];
@@ -78,7 +78,7 @@ Headless::Headless(const CommonOptions& common, uint32_t width, uint32_t height)
     // scene file wait 0.3 s for the device with --validation).
     context_ = std::make_unique<Context>(context_options(common));
     // After the device: the Vulkan loader's own library loading would otherwise wait for it.
-    preload_image_codec();
+    if (writesExr) preload_image_codec();
 
     gpuScene_ = std::make_unique<GpuScene>(*context_, scene_);
     graph_ = std::make_unique<FrameGraph>(*context_);

@@ -57,7 +57,10 @@ int run_render(const CommonOptions& common, uint32_t width, uint32_t height, con
     if (ext != ".png" && ext != ".exr") throw InputError(out + ": --out must end in .png or .exr");
     check_output_folder(out);  // fail before rendering, not after the dumps were written
     if (!dumpDir.empty()) check_folder_can_be_made(dumpDir, "--dump-passes");
-    Headless headless(common, width, height);
+    // EXR images (the frame or the pass dumps) need the image codec module: it loads on another
+    // thread while the device and pipelines are made. PNG needs no module (engine/png_writer.h).
+    const bool writesExr = ext == ".exr" || !dumpDir.empty();
+    Headless headless(common, width, height, writesExr);
     const Headless::FrameResult frame = headless.render(!dumpDir.empty());
     const fs::path madeDumps = dumpDir.empty() ? fs::path() : first_missing(dumpDir);
     try {

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "install_paths.h"
+#include "png_writer.h"
 
 namespace medusa {
 
@@ -73,6 +74,7 @@ std::shared_ptr<ImageData> decode_image(const std::string& name, const std::stri
 
 void write_image(const fs::path& file, const ImageData& image)
 {
+    if (lower_extension(file) == ".png") return write_png(file, image);
     codec().write(file, image);
 }
 

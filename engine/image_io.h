@@ -1,7 +1,7 @@
-// Reading and writing images through OpenImageIO. The OpenImageIO code is a module of its own
-// (engine/codec/, medusa_image_codec.so), loaded the first time an image is read or written, or
-// ahead of that on another thread by preload_image_codec(): OpenImageIO pulls in some 260 shared
-// libraries, and loading them with the program cost 0.4-0.6 s of every start.
+// Reading and writing images through OpenImageIO, except PNG output (engine/png_writer.h). The
+// OpenImageIO code is a module of its own (engine/codec/, medusa_image_codec.so), loaded the first
+// time it is needed, or ahead of that on another thread by preload_image_codec(): OpenImageIO
+// pulls in some 260 shared libraries, and loading them with the program cost 0.4-0.6 s of every start.
 #pragma once
 
 #include <algorithm>
@@ -55,9 +55,9 @@ std::shared_ptr<ImageData> decode_image(const std::string& name, const std::stri
 // must point towards -v (glTF's +Y, the tangent frame's bitangent) after it.
 ImageData flipped_vertically(const ImageData& image, bool normalMap);
 
-// Writes an image; the format comes from the extension (.png: 8-bit, values are already encoded;
-// .exr: half float). Writes to a temporary file beside `file` and renames it, so no half-written
-// file is ever left. Throws InputError on failure.
+// Writes an image; the format comes from the extension (.png: 8-bit, values are already encoded,
+// written by engine/png_writer.h without the codec module; .exr: half float). Writes to a temporary file beside `file`
+// and renames it, so no half-written file is ever left. Throws InputError on failure.
 void write_image(const std::filesystem::path& file, const ImageData& image);
 
 // Starts loading the image codec module on another thread (once), so that it is loaded when the

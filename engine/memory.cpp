@@ -1,6 +1,9 @@
 #include "memory.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
+#include <cstdint>
 #include <stdexcept>
 
 #include "vk_check.h"
@@ -12,6 +15,18 @@ VkDeviceSize align_up(VkDeviceSize value, VkDeviceSize alignment)
 {
     return (value + alignment - 1) / alignment * alignment;
 }
+
+// On a CPU device (lavapipe) device memory is the process's own anonymous memory, and the first
+// write to each 4 KiB page faults: at start-up the uploads and the first frame took some 80,000
+// faults, expensive in a virtual machine. Transparent huge pages (where the system allows them on
+// request) make that 2 MiB a fault. A hint: where the kernel refuses, nothing changes.
+void advise_huge_pages(void* mapped, VkDeviceSize size)
+{
+    constexpr uintptr_t kHugePage = 2u << 20;
+    const uintptr_t begin = (reinterpret_cast<uintptr_t>(mapped) + kHugePage - 1) & ~(kHugePage - 1);
+    const uintptr_t end = (reinterpret_cast<uintptr_t>(mapped) + size) & ~(kHugePage - 1);
+    if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
 }  // namespace
 
 Allocator::Allocator(VkPhysicalDevice physical, VkDevice device) : device_(device)
@@ -20,6 +35,7 @@ Allocator::Allocator(VkPhysicalDevice physical, VkDevice device) : device_(devic
     VkPhysicalDeviceProperties props;
     vkGetPhysicalDeviceProperties(physical, &props);
     granularity_ = std::max<VkDeviceSize>(1, props.limits.bufferImageGranularity);
+    hostIsDevice_ = props.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
 }
 
 Allocator::~Allocator()
@@ -50,6 +66,7 @@ int Allocator::create_block(uint32_t memoryType, VkDeviceSize size)
     block.size = size;
     if (properties_.memoryTypes[memoryType].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
         VK_CHECK(vkMapMemory(device_, block.memory, 0, VK_WHOLE_SIZE, 0, &block.mapped));
+    if (hostIsDevice_ && block.mapped) advise_huge_pages(block.mapped, size);
     block.freeRanges[0] = size;
     blocks_.push_back(std::move(block));
     return static_cast<int>(blocks_.size() - 1);

@@ -48,6 +48,7 @@ private:
     VkDevice device_;
     VkPhysicalDeviceMemoryProperties properties_{};
     VkDeviceSize granularity_ = 1;
+    bool hostIsDevice_ = false;  // a CPU device (lavapipe): device memory is the process's own
     std::vector<Block> blocks_;
     VkDeviceSize inUse_ = 0;
 };

@@ -167,29 +167,41 @@ uint32_t mip_count(uint32_t width, uint32_t height)
     return 1 + static_cast<uint32_t>(std::floor(std::log2(std::max(width, height))));
 }
 
-// Converts linear float pixels (1-4 channels) into the texel bytes of `format`.
-std::vector<uint8_t> encode_pixels(const ImageData& image, VkFormat format)
+// The 8-bit sRGB code of a linear value in [0, 1], rounded to nearest: code k covers the linear
+// values from the decoded (k - 0.5) / 255 up to the decoded (k + 0.5) / 255. A search in that
+// table instead of a pow() per channel: the pow took most of a texture upload's time.
+uint8_t linear_to_srgb8(float v)
+{
+    static const std::array<float, 255> upper = [] {
+        std::array<float, 255> t{};
+        for (int k = 0; k < 255; ++k) {
+            const double c = (k + 0.5) / 255.0;
+            t[k] = float(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+        }
+        return t;
+    }();
+    return uint8_t(std::upper_bound(upper.begin(), upper.end(), v) - upper.begin());
+}
+
+// Converts linear float pixels (1-4 channels) into the texel bytes of `format` at `out`
+// (bytes_per_texel(format) a pixel).
+void encode_pixels(const ImageData& image, VkFormat format, uint8_t* out)
 {
     const size_t count = static_cast<size_t>(image.width) * image.height;
-    const uint32_t texel = bytes_per_texel(format);
-    std::vector<uint8_t> out(count * texel);
     auto channel = [&](size_t i, int c) -> float {
         if (c < image.channels) return image.pixels[i * image.channels + c];
         if (c == 3) return 1.0f;
         return image.channels == 1 ? image.pixels[i * image.channels] : 0.0f;
-    };
-    auto to_srgb = [](float v) {
-        v = std::clamp(v, 0.0f, 1.0f);
-        return v <= 0.0031308f ? v * 12.92f : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
     };
     for (size_t i = 0; i < count; ++i) {
         switch (format) {
         case VK_FORMAT_R8G8B8A8_UNORM:
         case VK_FORMAT_R8G8B8A8_SRGB:
             for (int c = 0; c < 4; ++c) {
-                float v = channel(i, c);
-                if (format == VK_FORMAT_R8G8B8A8_SRGB && c < 3) v = to_srgb(v);
-                out[i * 4 + c] = static_cast<uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+                const float v = channel(i, c);
+                out[i * 4 + c] = format == VK_FORMAT_R8G8B8A8_SRGB && c < 3
+                                     ? linear_to_srgb8(v)
+                                     : static_cast<uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
             }
             break;
         case VK_FORMAT_R16_UNORM: {
@@ -217,7 +229,6 @@ std::vector<uint8_t> encode_pixels(const ImageData& image, VkFormat format)
         default: throw std::logic_error("upload_texture: unsupported format");
         }
     }
-    return out;
 }
 
 void barrier(VkCommandBuffer cmd, VkImage image, VkImageSubresourceRange range, VkImageLayout from, VkImageLayout to,
@@ -241,50 +252,106 @@ void barrier(VkCommandBuffer cmd, VkImage image, VkImageSubresourceRange range, 
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-// Copies staged layers into mip 0, builds the mip chain by blits and leaves every level in
-// SHADER_READ_ONLY_OPTIMAL. Upload-time barriers live here, outside the frame's passes.
-void record_upload(VkCommandBuffer cmd, const Image& image, VkBuffer staging, VkDeviceSize layerBytes)
+// Where each mip level starts in the staging buffer: level by level, a level's layers one after
+// another, as one copy region per level reads them; the last entry is the total size.
+std::vector<VkDeviceSize> level_offsets(const ImageDesc& desc)
+{
+    std::vector<VkDeviceSize> offsets{0};
+    for (uint32_t level = 0; level < desc.mipLevels; ++level) {
+        const VkDeviceSize texels =
+            VkDeviceSize(std::max(1u, desc.width >> level)) * std::max(1u, desc.height >> level);
+        offsets.push_back(offsets.back() + texels * bytes_per_texel(desc.format) * desc.layers);
+    }
+    return offsets;
+}
+
+// Encodes every mip level of every layer straight into the mapped staging memory.
+void stage_mip_chain(const std::vector<const ImageData*>& layers, const ImageDesc& desc,
+                     const std::vector<VkDeviceSize>& offsets, uint8_t* staging)
+{
+    std::vector<ImageData> smaller(layers.size());
+    for (uint32_t level = 0; level < desc.mipLevels; ++level) {
+        const VkDeviceSize layerBytes = (offsets[level + 1] - offsets[level]) / desc.layers;
+        for (size_t i = 0; i < layers.size(); ++i) {
+            if (level > 0) smaller[i] = next_mip(level == 1 ? *layers[i] : smaller[i]);
+            encode_pixels(level == 0 ? *layers[i] : smaller[i], desc.format, staging + offsets[level] + i * layerBytes);
+        }
+    }
+}
+
+// Copies every staged level into the image and leaves it in SHADER_READ_ONLY_OPTIMAL.
+// Upload-time barriers live here, outside the frame's passes.
+void record_upload(VkCommandBuffer cmd, const Image& image, VkBuffer staging, const std::vector<VkDeviceSize>& offsets)
 {
     const ImageDesc& d = image.desc();
     const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, d.mipLevels, 0, d.layers};
     barrier(cmd, image.get(), all, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
             VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
     std::vector<VkBufferImageCopy> copies;
-    for (uint32_t layer = 0; layer < d.layers; ++layer) {
+    for (uint32_t level = 0; level < d.mipLevels; ++level) {
         VkBufferImageCopy copy{};
-        copy.bufferOffset = layer * layerBytes;
-        copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, layer, 1};
-        copy.imageExtent = {d.width, d.height, 1};
+        copy.bufferOffset = offsets[level];
+        copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, d.layers};
+        copy.imageExtent = {std::max(1u, d.width >> level), std::max(1u, d.height >> level), 1};
         copies.push_back(copy);
     }
     vkCmdCopyBufferToImage(cmd, staging, image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                            static_cast<uint32_t>(copies.size()), copies.data());
-    int32_t w = static_cast<int32_t>(d.width), h = static_cast<int32_t>(d.height);
-    for (uint32_t level = 1; level < d.mipLevels; ++level) {
-        const VkImageSubresourceRange src{VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 1, 0, d.layers};
-        barrier(cmd, image.get(), src, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
-                VK_ACCESS_2_TRANSFER_READ_BIT);
-        VkImageBlit blit{};
-        blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, d.layers};
-        blit.srcOffsets[1] = {w, h, 1};
-        w = std::max(1, w / 2);
-        h = std::max(1, h / 2);
-        blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, d.layers};
-        blit.dstOffsets[1] = {w, h, 1};
-        vkCmdBlitImage(cmd, image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image.get(),
-                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
-        barrier(cmd, image.get(), src, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                VK_PIPELINE_STAGE_2_TRANSFER_BIT, 0, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    }
-    const VkImageSubresourceRange last{VK_IMAGE_ASPECT_COLOR_BIT, d.mipLevels - 1, 1, 0, d.layers};
-    barrier(cmd, image.get(), last, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+    barrier(cmd, image.get(), all, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
             VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
             VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
 }
 
+// Makes the image, stages its mip chain and waits for the copy.
+Image upload_layers(Context& context, const ImageDesc& desc, const std::string& name,
+                    const std::vector<const ImageData*>& layers)
+{
+    Image image(context, desc, name);
+    const std::vector<VkDeviceSize> offsets = level_offsets(desc);
+    Buffer staging(context, offsets.back(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+    auto* mapped = static_cast<uint8_t*>(staging.mapped());
+    if (!mapped) throw std::logic_error("upload: staging buffer for '" + name + "' is not host-visible");
+    stage_mip_chain(layers, desc, offsets, mapped);
+    context.submit_and_wait([&](VkCommandBuffer cmd) { record_upload(cmd, image, staging.get(), offsets); });
+    return image;
+}
+
 }  // namespace
+
+// Made on the CPU rather than by blits: lavapipe compiles a blit shader with LLVM on the first
+// blit of a format, which cost 0.1-0.4 s of every start-up.
+ImageData next_mip(const ImageData& level)
+{
+    ImageData out;
+    out.name = level.name;
+    out.channels = level.channels;
+    out.width = std::max(1, level.width / 2);
+    out.height = std::max(1, level.height / 2);
+    out.pixels.resize(size_t(out.width) * out.height * out.channels);
+    struct Tap {
+        int lo, hi;
+        float t;
+    };
+    auto tap = [](int dst, int dstSize, int srcSize) {
+        const float x = (float(dst) + 0.5f) * float(srcSize) / float(dstSize) - 0.5f;
+        const int lo = std::clamp(int(std::floor(x)), 0, srcSize - 1);
+        return Tap{lo, std::min(lo + 1, srcSize - 1), std::clamp(x - float(lo), 0.0f, 1.0f)};
+    };
+    const int c = level.channels;
+    auto at = [&](int x, int y, int ch) { return level.pixels[(size_t(y) * level.width + x) * c + ch]; };
+    for (int y = 0; y < out.height; ++y) {
+        const Tap ty = tap(y, out.height, level.height);
+        for (int x = 0; x < out.width; ++x) {
+            const Tap tx = tap(x, out.width, level.width);
+            for (int ch = 0; ch < c; ++ch) {
+                const float top = std::lerp(at(tx.lo, ty.lo, ch), at(tx.hi, ty.lo, ch), tx.t);
+                const float bottom = std::lerp(at(tx.lo, ty.hi, ch), at(tx.hi, ty.hi, ch), tx.t);
+                out.pixels[(size_t(y) * out.width + x) * c + ch] = std::lerp(top, bottom, ty.t);
+            }
+        }
+    }
+    return out;
+}
 
 Image upload_texture(Context& context, const ImageData& pixels, VkFormat format, bool mipmapped)
 {
@@ -297,24 +364,16 @@ Image upload_texture(Context& context, const ImageData& pixels, VkFormat format,
     desc.height = static_cast<uint32_t>(pixels.height);
     desc.mipLevels = mipmapped ? mip_count(desc.width, desc.height) : 1;
     desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    Image image(context, desc, pixels.name);
-    const std::vector<uint8_t> bytes = encode_pixels(pixels, format);
-    Buffer staging(context, bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
-    staging.write(bytes.data(), bytes.size());
-    context.submit_and_wait([&](VkCommandBuffer cmd) { record_upload(cmd, image, staging.get(), bytes.size()); });
-    return image;
+    return upload_layers(context, desc, pixels.name, {&pixels});
 }
 
 Image upload_cube(Context& context, const std::array<const ImageData*, 6>& faces)
 {
     const int size = faces[0]->width;
-    std::vector<uint8_t> bytes;
     for (const ImageData* face : faces) {
         if (face->width != size || face->height != size)
             throw InputError(face->name + ": cube map faces must be square and of one size (" + std::to_string(size) +
                              ")");
-        const std::vector<uint8_t> faceBytes = encode_pixels(*face, VK_FORMAT_R16G16B16A16_SFLOAT);
-        bytes.insert(bytes.end(), faceBytes.begin(), faceBytes.end());
     }
     ImageDesc desc;
     desc.format = VK_FORMAT_R16G16B16A16_SFLOAT;
@@ -323,11 +382,7 @@ Image upload_cube(Context& context, const std::array<const ImageData*, 6>& faces
     desc.layers = 6;
     desc.cube = true;
     desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    Image image(context, desc, "environment");
-    Buffer staging(context, bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
-    staging.write(bytes.data(), bytes.size());
-    context.submit_and_wait([&](VkCommandBuffer cmd) { record_upload(cmd, image, staging.get(), bytes.size() / 6); });
-    return image;
+    return upload_layers(context, desc, "environment", {faces.begin(), faces.end()});
 }
 
 SamplerHandle create_sampler(Context& context, SamplerKind kind)

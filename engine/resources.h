@@ -71,8 +71,14 @@ private:
     std::string name_;
 };
 
-// Creates a sampled image from CPU pixels, with a full mip chain when `mipmapped`, and leaves it
-// in SHADER_READ_ONLY_OPTIMAL, visible to every later shader read. `format` must be one of
+// The next mip level of linear float pixels, as vkCmdBlitImage with VK_FILTER_LINEAR makes it:
+// max(1, size / 2) a side, each texel the bilinear sample of `level` at the texel's centre,
+// clamped to the edge (for an even size, the mean of a 2x2 box).
+ImageData next_mip(const ImageData& level);
+
+// Creates a sampled image from CPU pixels, with a full mip chain when `mipmapped` (each level
+// next_mip() of the one above, filtered in linear float before encoding), and leaves it in
+// SHADER_READ_ONLY_OPTIMAL, visible to every later shader read. `format` must be one of
 // R8G8B8A8_UNORM/SRGB, R16_UNORM, R16G16B16A16_SFLOAT, R32_SFLOAT.
 Image upload_texture(Context& context, const ImageData& pixels, VkFormat format, bool mipmapped);
 

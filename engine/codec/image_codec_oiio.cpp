@@ -118,11 +118,11 @@ std::shared_ptr<ImageData> decode_bytes(const std::string& name, const std::stri
     return read_opened_image(*in, name, srgb);
 }
 
+// Writes an EXR (half float); PNG is written without this module (engine/png_writer.h).
 void write_file(const fs::path& file, const ImageData& image)
 {
     const std::string ext = lower_extension(file);
-    const bool png = ext == ".png";
-    if (!png && ext != ".exr") {
+    if (ext != ".exr") {
         throw InputError(file.string() + ": cannot write image: unknown extension '" + ext +
                          "' (expected .png or .exr)");
     }
@@ -141,25 +141,13 @@ void write_file(const fs::path& file, const ImageData& image)
 
     auto out = OIIO::ImageOutput::create(tmp.string());
     if (!out) fail_write(file, tmp, OIIO::geterror());
-    OIIO::ImageSpec spec(image.width, image.height, image.channels, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF);
+    OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::HALF);
     spec.attribute("oiio:UnassociatedAlpha", 1);  // our alpha is straight, not premultiplied
     // OpenImageIO stamps an EXR with the time it was written (capDate) unless DateTime is given:
     // an empty one keeps the same frame the same bytes.
     spec.attribute("DateTime", "");
     if (!out->open(tmp.string(), spec)) fail_write(file, tmp, out->geterror());
-
-    bool ok = false;
-    if (png) {
-        std::vector<uint8_t> bytes(image.pixels.size());
-        for (size_t i = 0; i < bytes.size(); ++i) {
-            float v = std::isfinite(image.pixels[i]) ? std::clamp(image.pixels[i], 0.0f, 1.0f) : 0.0f;
-            bytes[i] = uint8_t(std::lround(v * 255.0f));
-        }
-        ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
-    } else {
-        ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
-    }
-    if (!ok) {
+    if (!out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data())) {
         std::string why = out->geterror();
         out->close();
         fail_write(file, tmp, why);

@@ -17,11 +17,15 @@ mkdir "$WORK/elsewhere" && cd "$WORK/elsewhere" || exit 1
 "$prefix/bin/medusa" render --out x.png --width 64 --height 64 --msaa 1 || fail "the installed medusa exited $?"
 not_blank x.png || fail "the installed medusa's frame is blank"
 
-# Without the image codec module (lib/medusa/): the message names the places looked at, not the
-# build tree, and no image is left behind.
+# Without the image codec module (lib/medusa/): a PNG still renders (engine/png_writer.h needs no
+# module), byte for byte the one rendered with it; an EXR fails with a message naming the places looked at,
+# not the build tree, and no image is left behind.
 mv "$prefix/lib/medusa/medusa_image_codec.so" "$WORK/codec.so"
-expect_exit 1 "no image codec module.*looked in:" "$WORK/elsewhere/c.png" -- \
-    "$prefix/bin/medusa" render --out c.png --width 64 --height 64 --msaa 1
+"$prefix/bin/medusa" render --out nocodec.png --width 64 --height 64 --msaa 1 ||
+    fail "without the codec module a PNG render exited $?"
+cmp -s x.png nocodec.png || fail "the PNG rendered without the codec module is not the bytes of x.png"
+expect_exit 1 "no image codec module.*looked in:" "$WORK/elsewhere/c.exr" -- \
+    "$prefix/bin/medusa" render --out c.exr --width 64 --height 64 --msaa 1
 grep -qF "$prefix/lib/medusa/medusa_image_codec.so (the installed layout)" "$WORK/log.txt" ||
     fail "the message does not name the installed module: $(cat "$WORK/log.txt")"
 grep -q "build tree" "$WORK/log.txt" && fail "an installed program looked in the build tree"

@@ -3,7 +3,9 @@
 
 #include "test_util.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -11,6 +13,7 @@
 #include <unistd.h>
 
 #include "image_io.h"
+#include "png_writer.h"
 
 namespace fs = std::filesystem;
 using namespace medusa;
@@ -61,6 +64,55 @@ TEST_CASE("png clamps out-of-range values")
     auto back = load_image(dir.path / "c.png", false);
     CHECK(back->pixels[0] == 0.0f);
     CHECK(back->pixels[1] == 1.0f);
+}
+
+// A frame-sized image of every channel count, written by engine/png_writer.h and read back by
+// OpenImageIO's PNG reader: every value is the nearest of the 256 codes (so the Paeth filter and
+// the zlib stream decode exactly), not-a-number and infinities are 0, out-of-range values clamp.
+TEST_CASE("png writer: every channel count at 1280x720 decodes to the nearest 8-bit code")
+{
+    TempDir dir("png-writer");
+    for (int channels = 1; channels <= 4; ++channels) {
+        CAPTURE(channels);
+        ImageData image;
+        image.name = "noise";
+        image.width = 1280;
+        image.height = 720;
+        image.channels = channels;
+        uint32_t state = 12345u;
+        for (size_t i = 0; i < size_t(image.width) * image.height * channels; ++i) {
+            state = state * 1664525u + 1013904223u;  // noise and steps, against a filter that only fits smooth data
+            image.pixels.push_back(i % 97 < 50 ? float(state >> 8) / float(1 << 24) : float(i % 1280) / 1279.0f);
+        }
+        image.pixels[0] = std::nanf("");
+        image.pixels[1] = std::numeric_limits<float>::infinity();
+        image.pixels[2] = -0.25f;
+        image.pixels[3] = 1.5f;
+        const fs::path file = dir.path / ("c" + std::to_string(channels) + ".png");
+        write_png(file, image);
+        auto back = load_image(file, false);
+        REQUIRE(back->width == image.width);
+        REQUIRE(back->height == image.height);
+        REQUIRE(back->channels == channels);
+        size_t wrong = 0;
+        for (size_t i = 0; i < image.pixels.size(); ++i) {
+            const float v = image.pixels[i];
+            const float expected = std::isfinite(v) ? std::round(std::clamp(v, 0.0f, 1.0f) * 255.0f) : 0.0f;
+            wrong += std::round(back->pixels[i] * 255.0f) != expected;
+        }
+        CHECK(wrong == 0);
+    }
+}
+
+TEST_CASE("png writer: an inconsistent image is an error naming the file, and nothing is written")
+{
+    TempDir dir("png-bad");
+    ImageData five = gradient(2, 2, 5);
+    CHECK(contains(message_of([&] { write_png(dir.path / "five.png", five); }),
+                   "five.png: cannot write image: inconsistent size or channel count"));
+    ImageData empty;
+    CHECK_THROWS_AS(write_png(dir.path / "empty.png", empty), InputError);
+    CHECK(fs::is_empty(dir.path));
 }
 
 TEST_CASE("exr round trip keeps half-float precision and values above 1")
