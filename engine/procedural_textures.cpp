@@ -4,8 +4,8 @@
 
 #include <functional>
 #include <memory>
-#include <thread>
 
+#include "parallel.h"
 #include "procedural_common.h"
 
 namespace medusa {
@@ -33,20 +33,16 @@ std::shared_ptr<ImageData> new_image(const std::string& name, Params& p, int cha
 // captures, and each pixel depends on its own (u, v) alone, so the result is the same on any count.
 void fill(ImageData& image, const std::function<void(double, double, float*)>& fn)
 {
-    auto fill_rows = [&](int first, int step) {
-        for (int y = first; y < image.height; y += step) {
+    parallel_rows(
+        image.height,
+        [&](int y) {
             for (int x = 0; x < image.width; ++x) {
                 float* out = &image.pixels[(size_t(y) * size_t(image.width) + size_t(x)) * size_t(image.channels)];
                 fn((x + 0.5) / image.width, (y + 0.5) / image.height, out);
                 for (int c = 0; c < image.channels; ++c) out[c] = std::clamp(out[c], 0.0f, 1.0f);
             }
-        }
-    };
-    const int workers = std::clamp(int(std::thread::hardware_concurrency()), 1, 16);
-    std::vector<std::thread> threads;
-    for (int w = 1; w < workers; ++w) threads.emplace_back(fill_rows, w, workers);
-    fill_rows(0, workers);
-    for (std::thread& t : threads) t.join();
+        },
+        1);
 }
 
 std::shared_ptr<ImageData> make_skin_albedo(Params& p)

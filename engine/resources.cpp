@@ -7,6 +7,7 @@
 
 #include <glm/gtc/packing.hpp>
 
+#include "parallel.h"
 #include "vk_check.h"
 
 namespace medusa {
@@ -183,52 +184,60 @@ uint8_t linear_to_srgb8(float v)
     return uint8_t(std::upper_bound(upper.begin(), upper.end(), v) - upper.begin());
 }
 
-// Converts linear float pixels (1-4 channels) into the texel bytes of `format` at `out`
-// (bytes_per_texel(format) a pixel).
-void encode_pixels(const ImageData& image, VkFormat format, uint8_t* out)
+// Rounds a value clamped to [0, 1] to the nearest of `steps` + 1 codes.
+uint32_t unorm(float v, float steps)
 {
-    const size_t count = static_cast<size_t>(image.width) * image.height;
-    auto channel = [&](size_t i, int c) -> float {
+    return static_cast<uint32_t>(std::clamp(v, 0.0f, 1.0f) * steps + 0.5f);
+}
+
+void encode_texel(const ImageData& image, VkFormat format, size_t i, uint8_t* out)
+{
+    auto channel = [&](int c) -> float {
         if (c < image.channels) return image.pixels[i * image.channels + c];
         if (c == 3) return 1.0f;
         return image.channels == 1 ? image.pixels[i * image.channels] : 0.0f;
     };
-    for (size_t i = 0; i < count; ++i) {
-        switch (format) {
-        case VK_FORMAT_R8G8B8A8_UNORM:
-        case VK_FORMAT_R8G8B8A8_SRGB:
-            for (int c = 0; c < 4; ++c) {
-                const float v = channel(i, c);
-                out[i * 4 + c] = format == VK_FORMAT_R8G8B8A8_SRGB && c < 3
-                                     ? linear_to_srgb8(v)
-                                     : static_cast<uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
-            }
-            break;
-        case VK_FORMAT_R16_UNORM: {
-            const uint16_t v = static_cast<uint16_t>(std::lround(std::clamp(channel(i, 0), 0.0f, 1.0f) * 65535.0f));
-            std::memcpy(&out[i * 2], &v, 2);
-            break;
-        }
-        case VK_FORMAT_R32_SFLOAT: {
-            const float v = channel(i, 0);
-            std::memcpy(&out[i * 4], &v, 4);
-            break;
-        }
-        case VK_FORMAT_R16G16B16A16_SFLOAT:
-            for (int c = 0; c < 4; ++c) {
-                const uint16_t h = glm::packHalf1x16(channel(i, c));
-                std::memcpy(&out[i * 8 + c * 2], &h, 2);
-            }
-            break;
-        case VK_FORMAT_R16G16_SFLOAT:
-            for (int c = 0; c < 2; ++c) {
-                const uint16_t h = glm::packHalf1x16(channel(i, c));
-                std::memcpy(&out[i * 4 + c * 2], &h, 2);
-            }
-            break;
-        default: throw std::logic_error("upload_texture: unsupported format");
-        }
+    switch (format) {
+    case VK_FORMAT_R8G8B8A8_UNORM:
+    case VK_FORMAT_R8G8B8A8_SRGB:
+        for (int c = 0; c < 4; ++c)
+            out[c] = format == VK_FORMAT_R8G8B8A8_SRGB && c < 3 ? linear_to_srgb8(channel(c))
+                                                                : static_cast<uint8_t>(unorm(channel(c), 255.0f));
+        break;
+    case VK_FORMAT_R16_UNORM: {
+        const auto v = static_cast<uint16_t>(unorm(channel(0), 65535.0f));
+        std::memcpy(out, &v, 2);
+        break;
     }
+    case VK_FORMAT_R32_SFLOAT: {
+        const float v = channel(0);
+        std::memcpy(out, &v, 4);
+        break;
+    }
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+    case VK_FORMAT_R16G16_SFLOAT:
+        for (int c = 0; c < (format == VK_FORMAT_R16G16_SFLOAT ? 2 : 4); ++c) {
+            const uint16_t h = glm::packHalf1x16(channel(c));
+            std::memcpy(out + c * 2, &h, 2);
+        }
+        break;
+    default: break;
+    }
+}
+
+// Converts linear float pixels (1-4 channels) into the texel bytes of `format` at `out`
+// (bytes_per_texel(format) a pixel), rows shared among the cores.
+void encode_pixels(const ImageData& image, VkFormat format, uint8_t* out)
+{
+    constexpr VkFormat kFormats[] = {VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_R8G8B8A8_SRGB,       VK_FORMAT_R16_UNORM,
+                                     VK_FORMAT_R32_SFLOAT,     VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R16G16_SFLOAT};
+    if (std::find(std::begin(kFormats), std::end(kFormats), format) == std::end(kFormats))
+        throw std::logic_error("upload_texture: unsupported format");
+    const size_t texel = bytes_per_texel(format), width = size_t(image.width);
+    parallel_rows(image.height, [&](int y) {
+        for (size_t i = size_t(y) * width; i < size_t(y + 1) * width; ++i)
+            encode_texel(image, format, i, out + i * texel);
+    });
 }
 
 void barrier(VkCommandBuffer cmd, VkImage image, VkImageSubresourceRange range, VkImageLayout from, VkImageLayout to,
@@ -337,19 +346,23 @@ ImageData next_mip(const ImageData& level)
         const int lo = std::clamp(int(std::floor(x)), 0, srcSize - 1);
         return Tap{lo, std::min(lo + 1, srcSize - 1), std::clamp(x - float(lo), 0.0f, 1.0f)};
     };
-    const int c = level.channels;
-    auto at = [&](int x, int y, int ch) { return level.pixels[(size_t(y) * level.width + x) * c + ch]; };
-    for (int y = 0; y < out.height; ++y) {
-        const Tap ty = tap(y, out.height, level.height);
-        for (int x = 0; x < out.width; ++x) {
-            const Tap tx = tap(x, out.width, level.width);
-            for (int ch = 0; ch < c; ++ch) {
-                const float top = std::lerp(at(tx.lo, ty.lo, ch), at(tx.hi, ty.lo, ch), tx.t);
-                const float bottom = std::lerp(at(tx.lo, ty.hi, ch), at(tx.hi, ty.hi, ch), tx.t);
-                out.pixels[(size_t(y) * out.width + x) * c + ch] = std::lerp(top, bottom, ty.t);
+    std::vector<Tap> columns(out.width);
+    for (int x = 0; x < out.width; ++x) columns[x] = tap(x, out.width, level.width);
+    const size_t c = size_t(level.channels), srcRow = size_t(level.width) * c;
+    parallel_rows(out.height, [&](int y) {
+        const Tap row = tap(y, out.height, level.height);
+        const float* r0 = &level.pixels[size_t(row.lo) * srcRow];
+        const float* r1 = &level.pixels[size_t(row.hi) * srcRow];
+        float* dst = &out.pixels[size_t(y) * out.width * c];
+        for (const Tap& col : columns) {
+            const size_t lo = size_t(col.lo) * c, hi = size_t(col.hi) * c;
+            for (size_t ch = 0; ch < c; ++ch) {
+                const float top = r0[lo + ch] + col.t * (r0[hi + ch] - r0[lo + ch]);
+                const float bottom = r1[lo + ch] + col.t * (r1[hi + ch] - r1[lo + ch]);
+                *dst++ = top + row.t * (bottom - top);
             }
         }
-    }
+    });
     return out;
 }
 
