@@ -71,6 +71,11 @@ private:
     std::string name_;
 };
 
+// One image memory barrier (synchronization2), outside the frame graph: uploads, tests.
+void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageSubresourceRange range, VkImageLayout from,
+                   VkImageLayout to, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+
 // The next mip level of linear float pixels, as vkCmdBlitImage with VK_FILTER_LINEAR makes it:
 // max(1, size / 2) a side, each texel the bilinear sample of `level` at the texel's centre,
 // clamped to the edge (for an even size, the mean of a 2x2 box).

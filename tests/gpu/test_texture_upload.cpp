@@ -31,24 +31,6 @@ ImageDesc level_desc(const ImageDesc& desc, uint32_t level)
     return out;
 }
 
-void image_barrier(VkCommandBuffer cmd, const Image& image, VkImageLayout from, VkImageLayout to)
-{
-    VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-    b.srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-    b.srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT;
-    b.dstStageMask = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
-    b.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-    b.oldLayout = from;
-    b.newLayout = to;
-    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.image = image.get();
-    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, image.desc().mipLevels, 0, 1};
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.imageMemoryBarrierCount = 1;
-    dep.pImageMemoryBarriers = &b;
-    vkCmdPipelineBarrier2(cmd, &dep);
-}
-
 // Every mip level of a 2D image, decoded to linear float.
 std::vector<ImageData> read_levels(const Image& image)
 {
@@ -62,7 +44,10 @@ std::vector<ImageData> read_levels(const Image& image)
                                                    VK_BUFFER_USAGE_TRANSFER_DST_BIT, true));
     }
     context.submit_and_wait([&](VkCommandBuffer cmd) {
-        image_barrier(cmd, image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+        image_barrier(cmd, image.get(), {VK_IMAGE_ASPECT_COLOR_BIT, 0, desc.mipLevels, 0, 1},
+                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                      VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
         for (uint32_t level = 0; level < desc.mipLevels; ++level) {
             const ImageDesc d = level_desc(desc, level);
             VkBufferImageCopy copy{};
