@@ -1,6 +1,7 @@
 #include "resources.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -181,13 +182,14 @@ uint8_t linear_to_srgb8(float v)
         }
         return t;
     }();
+    if (!(v > 0.0f)) return 0;  // negative, zero or not a number
     return uint8_t(std::upper_bound(upper.begin(), upper.end(), v) - upper.begin());
 }
 
-// Rounds a value clamped to [0, 1] to the nearest of `steps` + 1 codes.
+// Rounds a value clamped to [0, 1] to the nearest of `steps` + 1 codes; not-a-number gives 0.
 uint32_t unorm(float v, float steps)
 {
-    return static_cast<uint32_t>(std::clamp(v, 0.0f, 1.0f) * steps + 0.5f);
+    return v > 0.0f ? static_cast<uint32_t>(std::min(v, 1.0f) * steps + 0.5f) : 0;
 }
 
 void encode_texel(const ImageData& image, VkFormat format, size_t i, uint8_t* out)

@@ -1,6 +1,7 @@
 // Texture uploads (engine/resources.h): every mip level in the image is next_mip() of the level
 // above, encoded, on an odd-sized texture whose chain runs down to 1x1; read back level by level.
 #include <cmath>
+#include <limits>
 
 #include "harness.h"
 
@@ -110,6 +111,29 @@ TEST_CASE("texture upload: a half-float texture keeps each level's values to hal
         for (size_t i = 0; i < expected.pixels.size(); ++i)
             largest = std::max(largest, std::abs(levels[level].pixels[i] - expected.pixels[i]));
         CHECK(largest <= 1.0f / 2048.0f);  // half of a half-float step below 1
+    }
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("texture upload: not-a-number, negative and over-range values encode as 0, 0 and 255")
+{
+    ImageData pixels;
+    pixels.name = "hostile";
+    pixels.width = 4;
+    pixels.height = 1;
+    pixels.channels = 1;
+    pixels.pixels = {std::numeric_limits<float>::quiet_NaN(), -1.0f, 2.0f, 0.5f};
+    for (VkFormat format : {VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_R8G8B8A8_SRGB}) {
+        CAPTURE(format);
+        const Image texture = upload_texture(gpu(), pixels, format, false);
+        const ImageData back = read_levels(texture)[0];
+        const bool srgb = format == VK_FORMAT_R8G8B8A8_SRGB;
+        const int expected[4] = {0, 0, 255, srgb ? 188 : 128};  // sRGB of 0.5 is 0.7354, code 188
+        for (int x = 0; x < 4; ++x) {
+            CAPTURE(x);
+            CHECK((srgb ? srgb_code(texel(back, x, 0, 0)) : int(std::lround(texel(back, x, 0, 0) * 255.0f))) ==
+                  expected[x]);
+        }
     }
     EXPECT_NO_VALIDATION();
 }
