@@ -1,14 +1,14 @@
 #include "png_writer.h"
 
-#include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <stdexcept>
 #include <string>
+
+#include "cache_file.h"
 
 namespace medusa {
 namespace {
@@ -74,13 +74,6 @@ std::vector<uint8_t> deflated(const std::vector<uint8_t>& data)
     return out;
 }
 
-[[noreturn]] void fail_write(const fs::path& file, const fs::path& tmp, const std::string& why)
-{
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw InputError(file.string() + ": cannot write image: " + why);
-}
-
 }  // namespace
 
 std::vector<uint8_t> encode_png(const ImageData& image)
@@ -111,21 +104,8 @@ void write_png(const fs::path& file, const ImageData& image)
     } catch (const std::exception& e) {
         throw InputError(file.string() + ": cannot write image: " + e.what());
     }
-    std::string tmpName(1, '.');  // appended piecewise: GCC 12's -Wrestrict misfires on "." + string
-    tmpName += file.filename().string();
-    tmpName += ".tmp";
-    tmpName += std::to_string(::getpid());
-    const fs::path tmp = file.parent_path() / tmpName;
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) fail_write(file, tmp, "cannot create " + tmp.string());
-        out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
-        out.close();
-        if (!out) fail_write(file, tmp, "writing " + tmp.string() + " failed");
-    }
-    std::error_code ec;
-    fs::rename(tmp, file, ec);
-    if (ec) fail_write(file, tmp, "rename from " + tmp.string() + " failed: " + ec.message());
+    const std::string why = write_whole_file(file, png.data(), png.size());
+    if (!why.empty()) throw InputError(file.string() + ": cannot write image: " + why);
 }
 
 }  // namespace medusa
