@@ -161,10 +161,11 @@ BumpSets::BumpSets(Context& context, const GpuScene& scene, const std::vector<co
         {TextureFilter::Anisotropic, scene.sampler(SamplerKind::TrilinearAnisoRepeat)},
         {TextureFilter::Trilinear, scene.sampler(SamplerKind::LinearRepeat)}};
     const std::string file = scene.scene().file.string();
+    Uploads uploads;
     for (size_t i = 0; i < objects.size(); ++i) {
         const GpuObject& object = *objects[i];
         BumpUniforms u = read_bump_params(ParamReader(file, *object.object), defaultHeight);
-        const std::array<MapImages, 2> maps = upload_maps(object.object->material.displacementTextures, u);
+        const std::array<MapImages, 2> maps = upload_maps(object.object->material.displacementTextures, u, uploads);
         const VkDeviceSize offset = i * stride;
         uniformBuffer_.write(&u, sizeof u, offset);
         for (const auto& [filter, sampler] : filters) {
@@ -180,45 +181,46 @@ BumpSets::BumpSets(Context& context, const GpuScene& scene, const std::vector<co
         }
         uniforms_[&object] = u;
     }
-    summed_.clear();  // uploaded; the CPU copies are not needed again
 }
 
 std::array<BumpSets::MapImages, 2> BumpSets::upload_maps(const std::vector<std::shared_ptr<ImageData>>& maps,
-                                                         BumpUniforms& u)
+                                                         BumpUniforms& u, Uploads& uploads)
 {
     std::array<MapImages, 2> images{MapImages{&flatHeight_, &flatSlopes_}, MapImages{&flatHeight_, &flatSlopes_}};
     if (summable(maps, u)) {
         const float world = u.height0 + u.height1;
-        auto& summed = summed_[{maps[0].get(), maps[1].get(), u.height0, u.height1}];
+        auto& summed = uploads.summed[{maps[0].get(), maps[1].get(), u.height0, u.height1}];
         if (!summed) summed = std::make_unique<ImageData>(summed_heights(*maps[0], u.height0, *maps[1], u.height1));
-        images[0] = {&height_image(*summed), &slope_image(*summed, world)};
+        images[0] = {&height_image(*summed, uploads), &slope_image(*summed, world, uploads)};
         u.height0 = world;
         u.height1 = 0.0f;
         u.mapCount = 1;
         return images;
     }
     for (size_t m = 0; m < std::min<size_t>(maps.size(), 2); ++m)
-        images[m] = {&height_image(*maps[m]), &slope_image(*maps[m], m == 0 ? u.height0 : u.height1)};
+        images[m] = {&height_image(*maps[m], uploads), &slope_image(*maps[m], m == 0 ? u.height0 : u.height1, uploads)};
     return images;
 }
 
-const Image& BumpSets::height_image(const ImageData& height)
+const Image& BumpSets::height_image(const ImageData& height, Uploads& uploads)
 {
-    std::unique_ptr<Image>& image = heightMaps_[&height];
+    const Image*& image = uploads.heights[&height];
     if (!image) {
-        image = std::make_unique<Image>(upload_texture(context_, height, VK_FORMAT_R16_UNORM, true));
+        maps_.push_back(std::make_unique<Image>(upload_texture(context_, height, VK_FORMAT_R16_UNORM, true)));
         heightBytes_ += 2 * mip_chain_texels(height);
+        image = maps_.back().get();
     }
     return *image;
 }
 
-const Image& BumpSets::slope_image(const ImageData& height, float heightWorld)
+const Image& BumpSets::slope_image(const ImageData& height, float heightWorld, Uploads& uploads)
 {
-    std::unique_ptr<Image>& image = slopeMaps_[{&height, heightWorld}];
+    const Image*& image = uploads.slopes[{&height, heightWorld}];
     if (!image) {
-        image = std::make_unique<Image>(
-            upload_texture(context_, slope_map_from_height(height, heightWorld), VK_FORMAT_R16G16_SFLOAT, true));
+        maps_.push_back(std::make_unique<Image>(
+            upload_texture(context_, slope_map_from_height(height, heightWorld), VK_FORMAT_R16G16_SFLOAT, true)));
         normalBytes_ += 4 * mip_chain_texels(height);
+        image = maps_.back().get();
     }
     return *image;
 }

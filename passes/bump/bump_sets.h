@@ -76,18 +76,24 @@ private:
         const Image* height;
         const Image* slopes;
     };
+    // What the construction looks up, so that objects sharing a map share its images; dropped
+    // when the sets are built (the summed maps' CPU copies with it).
+    struct Uploads {
+        std::map<const ImageData*, const Image*> heights;
+        std::map<std::pair<const ImageData*, float>, const Image*> slopes;
+        std::map<std::tuple<const ImageData*, const ImageData*, float, float>, std::unique_ptr<ImageData>> summed;
+    };
     // The object's maps (two of one size summed into one, `u` updated to match), flat where absent.
-    std::array<MapImages, 2> upload_maps(const std::vector<std::shared_ptr<ImageData>>& maps, BumpUniforms& u);
-    const Image& height_image(const ImageData& height);
-    const Image& slope_image(const ImageData& height, float heightWorld);
+    std::array<MapImages, 2> upload_maps(const std::vector<std::shared_ptr<ImageData>>& maps, BumpUniforms& u,
+                                         Uploads& uploads);
+    const Image& height_image(const ImageData& height, Uploads& uploads);
+    const Image& slope_image(const ImageData& height, float heightWorld, Uploads& uploads);
 
     Context& context_;
     DescriptorSetLayoutHandle layout_;
     DescriptorPoolHandle pool_;
     Buffer uniformBuffer_;
-    std::map<const ImageData*, std::unique_ptr<Image>> heightMaps_;
-    std::map<std::pair<const ImageData*, float>, std::unique_ptr<Image>> slopeMaps_;
-    std::map<std::tuple<const ImageData*, const ImageData*, float, float>, std::unique_ptr<ImageData>> summed_;
+    std::vector<std::unique_ptr<Image>> maps_;  // every height and slope map uploaded
     Image flatSlopes_, flatHeight_;
     std::map<std::pair<const GpuObject*, TextureFilter>, VkDescriptorSet> sets_;
     std::map<const GpuObject*, BumpUniforms> uniforms_;
