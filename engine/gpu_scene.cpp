@@ -190,6 +190,17 @@ VkDeviceSize GpuScene::object_uniform_offset(size_t index, uint32_t slot) const
     return (VkDeviceSize(slot) * scene_.objects.size() + index) * objectStride_;
 }
 
+std::vector<std::string> material_defines(const GpuObject& object)
+{
+    return {object.object->material.normalTexture ? "MATERIAL_NORMAL_MAP=1" : "MATERIAL_NORMAL_MAP=0"};
+}
+
+std::vector<std::string> joined_defines(std::vector<std::string> a, const std::vector<std::string>& b)
+{
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
 void GpuScene::write_object_uniforms(size_t index, const glm::mat4& transform, uint32_t slot)
 {
     const Material& material = scene_.objects[index].material;
@@ -199,8 +210,6 @@ void GpuScene::write_object_uniforms(size_t index, const glm::mat4& transform, u
     u.baseColor = material.baseColor;
     u.roughness = material.roughness;
     u.specularF0 = material.specular;
-    u.displacementCount = uint32_t(material.displacementTextures.size());
-    u.hasNormalMap = material.normalTexture ? 1u : 0u;
     objectBuffer_.write(&u, sizeof u, object_uniform_offset(index, slot));
 }
 

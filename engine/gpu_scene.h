@@ -59,6 +59,15 @@ struct GpuObject {
     VkBuffer vertex_buffer() const { return deformed ? deformed->get() : mesh->vertices.get(); }
 };
 
+// The preprocessor defines `object`'s material compiles its pipelines with: MATERIAL_NORMAL_MAP=0
+// or 1. lavapipe evaluates both sides of a branch, so a normal map behind a run-time flag would
+// cost every object without one its taps. material_check_defines(): the normal-mapped variant,
+// which PipelineVariants::check compiles at start.
+std::vector<std::string> material_defines(const GpuObject& object);
+inline std::vector<std::string> material_check_defines() { return {"MATERIAL_NORMAL_MAP=1"}; }
+// `a` followed by `b`: a pass's defines from two sources.
+std::vector<std::string> joined_defines(std::vector<std::string> a, const std::vector<std::string>& b);
+
 // An object's morphed vertices this frame, as the graph tracks them.
 struct DeformedGeometry {
     const GpuObject* object;

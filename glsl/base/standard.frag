@@ -2,7 +2,12 @@
 // The standard material: Lambert diffuse plus a normalized Blinn-Phong lobe with Schlick Fresnel,
 // shadowed by the key light, with image-based ambient from the environment. Its textures are read
 // through the material's trilinear samplers, filtered anisotropically here (texture_anisotropic).
+// MATERIAL_NORMAL_MAP (0 or 1): whether the material has a normal map (medusa::material_defines).
 #include "common/common.glsl"
+
+#ifndef MATERIAL_NORMAL_MAP
+#error "MATERIAL_NORMAL_MAP (0 or 1) must be defined: medusa::material_defines"
+#endif
 
 layout(location = 0) in vec3 worldPos;
 layout(location = 1) in vec3 worldNormal;
@@ -13,7 +18,7 @@ layout(location = 0) out vec4 outColor;
 vec3 shading_normal(vec2 duvdx, vec2 duvdy)
 {
     vec3 N = normalize(worldNormal);
-    if (object.hasNormalMap == 0u) return N;
+    if (MATERIAL_NORMAL_MAP == 0) return N;
     vec3 T = tangent_along(N, worldTangent.xyz);
     vec3 B = cross(N, T) * worldTangent.w;
     vec3 t = texture_anisotropic(normalTexture, uv, duvdx, duvdy).xyz * 2.0 - 1.0;

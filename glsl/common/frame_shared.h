@@ -63,9 +63,9 @@ struct ObjectUniforms {
     vec3 baseColor;
     float roughness;
     float specularF0;
-    uint displacementCount;
-    uint hasNormalMap;
     uint pad0;
+    uint pad1;
+    uint pad2;
 };
 
 GPU_SHARED_END

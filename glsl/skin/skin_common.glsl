@@ -152,11 +152,15 @@ vec3 skin_mapped_normal(vec3 N, vec4 worldTangent, vec3 mapped)
 }
 
 #if defined(BUMP_FORM) && defined(BUMP_MAPS)  // as bump.glsl's dispatcher
-// The material's normal map (if any), then the displacement maps through glsl/bump/bump.glsl.
+#ifndef MATERIAL_NORMAL_MAP
+#error "MATERIAL_NORMAL_MAP (0 or 1) must be defined: medusa::material_defines"
+#endif
+// The material's normal map (if MATERIAL_NORMAL_MAP), then the displacement maps through
+// glsl/bump/bump.glsl.
 vec3 skin_normal(vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 worldTangent)
 {
     vec3 N = normalize(worldNormal);
-    if (object.hasNormalMap != 0u) N = skin_mapped_normal(N, worldTangent, texture(normalTexture, uv).xyz);
+    if (MATERIAL_NORMAL_MAP != 0) N = skin_mapped_normal(N, worldTangent, texture(normalTexture, uv).xyz);
     return bumped_normal(uv, worldPos, N, worldTangent);
 }
 
@@ -164,7 +168,7 @@ vec3 skin_normal(vec2 uv, vec3 worldPos, vec3 worldNormal, vec4 worldTangent)
 vec3 skin_normal_grad(vec2 uv, vec2 duvdx, vec2 duvdy, vec3 dPdx, vec3 dPdy, vec3 worldNormal, vec4 worldTangent)
 {
     vec3 N = normalize(worldNormal);
-    if (object.hasNormalMap != 0u)
+    if (MATERIAL_NORMAL_MAP != 0)
         N = skin_mapped_normal(N, worldTangent, textureGrad(normalTexture, uv, duvdx, duvdy).xyz);
     return bumped_normal_grad(uv, duvdx, duvdy, dPdx, dPdy, N, worldTangent);
 }

@@ -5,7 +5,7 @@ namespace medusa {
 namespace {
 
 struct ForwardDraw {
-    VkPipeline pipeline;
+    std::vector<std::pair<const GpuObject*, VkPipeline>> objects;  // each with its material's pipeline
     VkPipelineLayout layout;
     const GpuScene* scene;
     ImageRef shadowMap;
@@ -13,11 +13,12 @@ struct ForwardDraw {
 
 void record_forward(PassContext& ctx, const ForwardDraw& draw)
 {
-    vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.pipeline);
     const VkDescriptorSet set = draw.scene->frame_set(ctx, draw.shadowMap);
     vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.layout, FRAME_SET, 1, &set, 0, nullptr);
-    for (const GpuObject* object : draw.scene->objects_of(kStandardMaterial))
+    for (const auto& [object, pipeline] : draw.objects) {
+        vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         draw.scene->draw(ctx.cmd, *object, draw.layout, TextureFilter::Trilinear);  // glsl/base/standard.frag filters
+    }
 }
 
 class ForwardPass final : public Technique {
@@ -26,15 +27,17 @@ public:
     {
         layout_ = create_pipeline_layout(setup.context, {setup.scene.frame_layout(), setup.scene.material_layout()});
         pipeline_ = ScenePipeline(setup.context, setup.graph, scene_pipeline_desc("base/standard.frag", layout_));
-        pipeline_.check();
+        pipeline_.check(material_check_defines());
     }
 
     void declare(FrameGraph& graph, const FrameView& frame) override
     {
         PassBuilder pass = graph.add_pass("forward");
         pass.color(frame.hdr, LoadOp::Clear).depth(frame.depth, LoadOp::Clear, 1.0f).sample(frame.shadowMap);
-        read_geometry(pass, frame)
-            .record(ForwardDraw{pipeline_.get(frame.samples), layout_, frame.scene, frame.shadowMap}, record_forward);
+        ForwardDraw draw{{}, layout_, frame.scene, frame.shadowMap};
+        for (const GpuObject* object : frame.scene->objects_of(kStandardMaterial))
+            draw.objects.emplace_back(object, pipeline_.get(frame.samples, material_defines(*object)));
+        read_geometry(pass, frame).record(std::move(draw), record_forward);
     }
 
 private:

@@ -41,7 +41,7 @@ SkinCompositePass::SkinCompositePass(Context& context, FrameGraph& graph, const 
     : SkinSurfacePass(context, scene, shared, SKIN_BINDING_BLURRED + SKIN_GAUSSIANS)
 {
     pipeline_ = ScenePipeline(context, graph, scene_pipeline_desc("skin/skin_composite.frag", layout_));
-    pipeline_.check(bump_check_defines());
+    pipeline_.check(surface_check_defines());
 }
 
 void SkinCompositePass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
@@ -52,7 +52,7 @@ void SkinCompositePass::add(FrameGraph& graph, const FrameView& frame, const Gpu
     pass.group(kSkinCompositeGroup).color(frame.hdr, LoadOp::Load).depth(frame.depth, LoadOp::Load);
     declare_skin_inputs(pass, frame, facial);
     for (ImageRef blur : blurs) pass.sample(blur);
-    const VkPipeline pipeline = pipeline_.get(frame.samples, bump_defines_for(frame, object));
+    const VkPipeline pipeline = pipeline_.get(frame.samples, surface_defines(frame, object));
     pass.record(CompositeDraw{surface_draw(pipeline, frame, object, facial, push), blurs}, record_composite);
 }
 
@@ -63,7 +63,7 @@ SkinScreenCompositePass::SkinScreenCompositePass(Context& context, FrameGraph& g
     GraphicsPipelineDesc desc = scene_pipeline_desc("skin/skin_composite.frag", layout_);
     desc.defines = {"SKIN_SCREEN_DIFFUSE"};
     pipeline_ = ScenePipeline(context, graph, desc);
-    pipeline_.check(bump_check_defines());
+    pipeline_.check(surface_check_defines());
 }
 
 void SkinScreenCompositePass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
@@ -74,7 +74,7 @@ void SkinScreenCompositePass::add(FrameGraph& graph, const FrameView& frame, con
     pass.group(kSkinCompositeGroup).color(frame.hdr, LoadOp::Load).depth(frame.depth, LoadOp::Load);
     declare_skin_inputs(pass, frame, facial);
     pass.sample(diffuse).sample(viewDepth);
-    const VkPipeline pipeline = pipeline_.get(frame.samples, bump_defines_for(frame, object));
+    const VkPipeline pipeline = pipeline_.get(frame.samples, surface_defines(frame, object));
     const SkinSurfaceDraw draw = surface_draw(pipeline, frame, object, facial, push);
     pass.record(ScreenCompositeDraw{draw, diffuse, viewDepth}, record_screen_composite);
 }

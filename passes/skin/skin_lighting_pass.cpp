@@ -117,7 +117,7 @@ SkinLightingPass::SkinLightingPass(Context& context, FrameGraph& graph, const Gp
         graph.compatible_render_pass({kHdrFormat, VK_FORMAT_R16G16_SFLOAT}, VK_FORMAT_UNDEFINED));
     lighting.colorAttachments = 2;
     lightingPipelines_ = PipelineVariants(context, lighting);
-    lightingPipelines_.check(bump_check_defines());
+    lightingPipelines_.check(surface_check_defines());
 }
 
 SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
@@ -150,7 +150,7 @@ SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameVie
     if (const std::optional<BufferRef> vertices = deformed_vertices(frame, object))
         pass.fragment_storage_read(*vertices);
     SkinSurfaceDraw draw =
-        surface_draw(lightingPipelines_.get(bump_defines_for(frame, object)), frame, object, facial, push);
+        surface_draw(lightingPipelines_.get(surface_defines(frame, object)), frame, object, facial, push);
     draw.layout = lightingLayout_;
     pass.record(LightingDraw{draw, triangleSetLayout_, triangles, gutter}, record_lighting);
     return out;

@@ -21,7 +21,7 @@ SkinScreenLightPass::SkinScreenLightPass(Context& context, FrameGraph& graph, co
     desc.renderPass = graph.compatible_render_pass({kHdrFormat, VK_FORMAT_R32_SFLOAT}, kDepthFormat);
     desc.colorAttachments = 2;
     pipelines_ = PipelineVariants(context, desc);
-    pipelines_.check(bump_check_defines());
+    pipelines_.check(surface_check_defines());
 }
 
 SkinScreenLightPass::Output SkinScreenLightPass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
@@ -44,7 +44,7 @@ SkinScreenLightPass::Output SkinScreenLightPass::add(FrameGraph& graph, const Fr
         .color(out.viewDepth, LoadOp::Clear, glm::vec4(0.0f))
         .depth(out.zbuffer, LoadOp::Clear, 1.0f);
     declare_skin_inputs(pass, frame, facial);
-    const VkPipeline pipeline = pipelines_.get(bump_defines_for(frame, object));
+    const VkPipeline pipeline = pipelines_.get(surface_defines(frame, object));
     pass.record(surface_draw(pipeline, frame, object, facial, push), record_screen_light);
     return out;
 }

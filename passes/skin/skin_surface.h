@@ -68,10 +68,16 @@ protected:
     SkinSurfacePass(Context& context, const GpuScene& scene, const SkinShared& shared, uint32_t set3Samplers);
     SkinSurfaceDraw surface_draw(VkPipeline pipeline, const FrameView& frame, const GpuObject& object,
                                  const FacialMaps& facial, const SkinPush& push) const;
-    // The defines of the surface's pipeline: the frame's bump form and the surface's map count.
-    std::vector<std::string> bump_defines_for(const FrameView& frame, const GpuObject& object) const
+    // The defines of the surface's pipeline: the frame's bump form, the surface's map count and
+    // its material's (material_defines).
+    std::vector<std::string> surface_defines(const FrameView& frame, const GpuObject& object) const
     {
-        return shared_.bump.defines(object, bump_form(frame.options));
+        return joined_defines(shared_.bump.defines(object, bump_form(frame.options)), material_defines(object));
+    }
+    // What the passes' PipelineVariants::check compiles at start.
+    static std::vector<std::string> surface_check_defines()
+    {
+        return joined_defines(bump_check_defines(), material_check_defines());
     }
 
     const GpuScene& scene_;

@@ -6,6 +6,7 @@
 
 #include <doctest/doctest.h>
 
+#include "engine/gpu_scene.h"
 #include "engine/shader.h"
 #include "glsl/base/base_shared.h"
 #include "glsl/boa/boa_shared.h"
@@ -30,8 +31,10 @@ void check_block(const std::string& shader, const std::string& blockName, size_t
 {
     CAPTURE(shader);
     CAPTURE(blockName);
-    // The bump form and map count are defines (bump.glsl); any pair has the same blocks.
-    const std::vector<BlockLayout> blocks = reflect_blocks(shader, bump_defines(BumpForm::ScreenSpace, 2));
+    // The bump form, map count and normal map are defines (bump.glsl, material_defines); any
+    // choice has the same blocks.
+    const std::vector<BlockLayout> blocks =
+        reflect_blocks(shader, joined_defines(bump_defines(BumpForm::ScreenSpace, 2), material_check_defines()));
     const BlockLayout* block = nullptr;
     for (const BlockLayout& b : blocks)
         if (b.name == blockName) block = &b;
@@ -62,7 +65,7 @@ TEST_CASE("shared layouts: the frame and object uniforms")
                  AT("frame", FrameUniforms, lightCount), AT("frame", FrameUniforms, irradianceSH)});
     check_block("base/standard.frag", "ObjectBlock", sizeof(glsl::ObjectUniforms),
                 {AT("object", ObjectUniforms, baseColor), AT("object", ObjectUniforms, roughness),
-                 AT("object", ObjectUniforms, specularF0), AT("object", ObjectUniforms, hasNormalMap)});
+                 AT("object", ObjectUniforms, specularF0)});
 }
 
 TEST_CASE("shared layouts: the techniques' push constants and uniforms")
