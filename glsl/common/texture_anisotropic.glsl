@@ -31,8 +31,14 @@ vec4 texture_anisotropic(sampler2D s, vec2 uv, vec2 duvdx, vec2 duvdy)
     // A zero footprint (0 / 0) takes one tap.
     int taps = ratio > 1.0 ? int(min(ceil(ratio), float(ANISO_TAPS))) : 1;
     vec2 step = major / float(taps);
+    // Always ANISO_TAPS lookups, the ones past `taps` weighed out: a loop of constant count is
+    // unrolled, and on lavapipe texture lookups inside a loop of varying count cost more than the
+    // lookups this skips (forward x0.95 at one sample, docs/benchmark.md).
     vec4 sum = vec4(0.0);
-    for (int i = 0; i < taps; ++i) sum += textureGrad(s, uv + step * (float(i) + 0.5 - 0.5 * float(taps)), step, minor);
+    for (int i = 0; i < ANISO_TAPS; ++i) {
+        vec4 tap = textureGrad(s, uv + step * (float(i) + 0.5 - 0.5 * float(taps)), step, minor);
+        sum += i < taps ? tap : vec4(0.0);
+    }
     return sum / float(taps);
 }
 
