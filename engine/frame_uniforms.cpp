@@ -55,7 +55,7 @@ FrameUniforms make_frame_uniforms(const GpuScene& gpuScene, const Camera& camera
     u.environmentIntensity = scene.environment.kind == EnvironmentKind::Sky ? 1.0f : scene.environment.intensity;
     u.environmentMips = float(gpuScene.environment().desc().mipLevels);
     int keyLight = -1;
-    const int count = std::min<int>(MAX_LIGHTS, static_cast<int>(scene.lights.size()));
+    const int count = int(gpuScene.light_count());
     for (int i = 0; i < count; ++i) {
         const bool key = scene.lights[i].castsShadow && keyLight < 0;
         if (key) keyLight = i;

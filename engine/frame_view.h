@@ -65,12 +65,15 @@ inline PassBuilder add_scene_pass(FrameGraph& graph, const FrameView& frame, con
 }
 
 // The pipeline of such a pass: glsl/common/mesh.vert and `fragmentShader`, depth-tested, into
-// kHdrFormat (its render pass and sample count are ScenePipeline's).
-inline GraphicsPipelineDesc scene_pipeline_desc(const std::string& fragmentShader, VkPipelineLayout layout)
+// kHdrFormat (its render pass and sample count are ScenePipeline's), with the scene's light count
+// compiled in (GpuScene::light_defines).
+inline GraphicsPipelineDesc scene_pipeline_desc(const std::string& fragmentShader, VkPipelineLayout layout,
+                                                const GpuScene& scene)
 {
     GraphicsPipelineDesc desc;
     desc.vertexShader = "common/mesh.vert";
     desc.fragmentShader = fragmentShader;
+    desc.defines = scene.light_defines();
     desc.layout = layout;
     return desc;
 }

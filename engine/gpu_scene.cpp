@@ -190,6 +190,11 @@ VkDeviceSize GpuScene::object_uniform_offset(size_t index, uint32_t slot) const
     return (VkDeviceSize(slot) * scene_.objects.size() + index) * objectStride_;
 }
 
+uint32_t GpuScene::light_count() const
+{
+    return uint32_t(std::min<size_t>(MAX_LIGHTS, scene_.lights.size()));
+}
+
 std::vector<std::string> material_defines(const GpuObject& object)
 {
     return {object.object->material.normalTexture ? "MATERIAL_NORMAL_MAP=1" : "MATERIAL_NORMAL_MAP=0"};

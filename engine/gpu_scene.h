@@ -64,7 +64,10 @@ struct GpuObject {
 // cost every object without one its taps. material_check_defines(): the normal-mapped variant,
 // which PipelineVariants::check compiles at start.
 std::vector<std::string> material_defines(const GpuObject& object);
-inline std::vector<std::string> material_check_defines() { return {"MATERIAL_NORMAL_MAP=1"}; }
+inline std::vector<std::string> material_check_defines()
+{
+    return {"MATERIAL_NORMAL_MAP=1"};
+}
 // `a` followed by `b`: a pass's defines from two sources.
 std::vector<std::string> joined_defines(std::vector<std::string> a, const std::vector<std::string>& b);
 
@@ -87,6 +90,11 @@ public:
     GpuScene& operator=(const GpuScene&) = delete;
 
     const Scene& scene() const { return scene_; }
+    // The lights the frame uniforms hold (the scene's first MAX_LIGHTS), and the define that
+    // compiles their count into a shader's loops over them (SCENE_LIGHTS=n): lavapipe runs a loop
+    // of run-time count without unrolling it, and the lookups inside cost more (docs/benchmark.md).
+    uint32_t light_count() const;
+    std::vector<std::string> light_defines() const { return {"SCENE_LIGHTS=" + std::to_string(light_count())}; }
     const std::vector<GpuObject>& objects() const { return objects_; }
     std::vector<const GpuObject*> objects_of(const std::string& materialType) const;
     Sphere bounds() const { return bounds_; }

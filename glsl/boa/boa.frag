@@ -57,7 +57,7 @@ void main()
 
     float keyShadow = shadow_at(worldPos, N);
     vec3 color = vec3(0.0);
-    for (int i = 0; i < int(frame.lightCount); ++i) {
+    for (int i = 0; i < SCENE_LIGHTS; ++i) {
         vec3 L, radiance;
         light_at(i, worldPos, L, radiance);
         float NdotL = max(dot(N, L), 0.0);

@@ -50,7 +50,7 @@ struct FrameUniforms {
     float environmentIntensity;
     float environmentMips;  // mip levels of the environment cube map
     uint shadowPresent;     // 1 when there is a key light
-    uint lightCount;
+    uint lightCount;        // the shaders loop over SCENE_LIGHTS, the same count compiled in (GpuScene::light_defines)
     uint pad0;
     uint pad1;
     GpuLight lights[MAX_LIGHTS];

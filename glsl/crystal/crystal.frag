@@ -25,7 +25,7 @@ vec3 highlight(vec3 N, vec3 V)
     float exponent = push.highlightExponent;
     float keyShadow = shadow_at(worldPos, N);
     vec3 color = vec3(0.0);
-    for (int i = 0; i < int(frame.lightCount); ++i) {
+    for (int i = 0; i < SCENE_LIGHTS; ++i) {
         vec3 L, radiance;
         light_at(i, worldPos, L, radiance);
         float NdotL = dot(N, L);

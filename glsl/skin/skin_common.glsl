@@ -123,7 +123,7 @@ vec3 skin_irradiance(vec3 worldPos, vec3 Ng, vec3 N, vec3 albedo)
     float keyShadow = skin_key_shadow(worldPos, Ng, false);
     vec3 keyTransmission = facial_transmission(worldPos);
     vec3 E = vec3(0.0);
-    for (int i = 0; i < int(frame.lightCount); ++i) {
+    for (int i = 0; i < SCENE_LIGHTS; ++i) {
         vec3 L, radiance;
         light_at(i, worldPos, L, radiance);
         float NdotL = max(dot(N, L), 0.0);

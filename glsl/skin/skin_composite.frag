@@ -80,7 +80,7 @@ void main()
     vec3 color = diffuse * pow(albedo, vec3(1.0 - mixRatio)) * (1.0 - rhoS * skin_rhod(NdotV, m)) / PI;
 
     float keyShadow = skin_key_shadow(worldPos, Ng, true);
-    for (int i = 0; i < int(frame.lightCount); ++i) {
+    for (int i = 0; i < SCENE_LIGHTS; ++i) {
         vec3 L, radiance;
         light_at(i, worldPos, L, radiance);
         color += radiance * light_shadow(i, keyShadow) * skin_specular(N, L, V, m, rhoS);

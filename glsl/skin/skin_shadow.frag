@@ -13,7 +13,7 @@ layout(location = 0) out float outEntryCos;
 void main()
 {
     outEntryCos = 0.0;
-    for (int i = 0; i < int(frame.lightCount); ++i) {
+    for (int i = 0; i < SCENE_LIGHTS; ++i) {
         if (frame.lights[i].isKey == 0u) continue;
         vec3 L, radiance;
         light_at(i, worldPos, L, radiance);

@@ -26,7 +26,8 @@ public:
     explicit ForwardPass(const TechniqueSetup& setup)
     {
         layout_ = create_pipeline_layout(setup.context, {setup.scene.frame_layout(), setup.scene.material_layout()});
-        pipeline_ = ScenePipeline(setup.context, setup.graph, scene_pipeline_desc("base/standard.frag", layout_));
+        pipeline_ =
+            ScenePipeline(setup.context, setup.graph, scene_pipeline_desc("base/standard.frag", layout_, setup.scene));
         pipeline_.check(material_check_defines());
     }
 

@@ -55,7 +55,8 @@ public:
         layout_ = create_pipeline_layout(
             setup.context, {setup.scene.frame_layout(), setup.scene.material_layout(), bumpSets_->layout()},
             sizeof(BoaPush));
-        pipeline_ = ScenePipeline(setup.context, setup.graph, scene_pipeline_desc("boa/boa.frag", layout_));
+        pipeline_ =
+            ScenePipeline(setup.context, setup.graph, scene_pipeline_desc("boa/boa.frag", layout_, setup.scene));
         pipeline_.check(bump_check_defines());
     }
 

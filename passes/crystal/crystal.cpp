@@ -72,7 +72,8 @@ public:
         if (items_.empty()) return;
         layout_ = create_pipeline_layout(setup.context, {setup.scene.frame_layout(), setup.scene.material_layout()},
                                          sizeof(CrystalPush));
-        pipeline_ = ScenePipeline(setup.context, setup.graph, scene_pipeline_desc("crystal/crystal.frag", layout_));
+        pipeline_ = ScenePipeline(setup.context, setup.graph,
+                                  scene_pipeline_desc("crystal/crystal.frag", layout_, setup.scene));
         pipeline_.check();
     }
 

@@ -40,7 +40,7 @@ SkinCompositePass::SkinCompositePass(Context& context, FrameGraph& graph, const 
                                      const SkinShared& shared)
     : SkinSurfacePass(context, scene, shared, SKIN_BINDING_BLURRED + SKIN_GAUSSIANS)
 {
-    pipeline_ = ScenePipeline(context, graph, scene_pipeline_desc("skin/skin_composite.frag", layout_));
+    pipeline_ = ScenePipeline(context, graph, scene_pipeline_desc("skin/skin_composite.frag", layout_, scene));
     pipeline_.check(surface_check_defines());
 }
 
@@ -60,8 +60,8 @@ SkinScreenCompositePass::SkinScreenCompositePass(Context& context, FrameGraph& g
                                                  const SkinShared& shared)
     : SkinSurfacePass(context, scene, shared, SKIN_BINDING_SCREEN_DEPTH + 1)
 {
-    GraphicsPipelineDesc desc = scene_pipeline_desc("skin/skin_composite.frag", layout_);
-    desc.defines = {"SKIN_SCREEN_DIFFUSE"};
+    GraphicsPipelineDesc desc = scene_pipeline_desc("skin/skin_composite.frag", layout_, scene);
+    desc.defines.push_back("SKIN_SCREEN_DIFFUSE");
     pipeline_ = ScenePipeline(context, graph, desc);
     pipeline_.check(surface_check_defines());
 }

@@ -116,6 +116,7 @@ SkinLightingPass::SkinLightingPass(Context& context, FrameGraph& graph, const Gp
         "skin/skin_lighting.frag", lightingLayout_,
         graph.compatible_render_pass({kHdrFormat, VK_FORMAT_R16G16_SFLOAT}, VK_FORMAT_UNDEFINED));
     lighting.colorAttachments = 2;
+    lighting.defines = scene.light_defines();
     lightingPipelines_ = PipelineVariants(context, lighting);
     lightingPipelines_.check(surface_check_defines());
 }

@@ -17,7 +17,7 @@ SkinScreenLightPass::SkinScreenLightPass(Context& context, FrameGraph& graph, co
                                          const SkinShared& shared)
     : SkinSurfacePass(context, scene, shared, SKIN_BINDING_RHOD + 1)
 {
-    GraphicsPipelineDesc desc = scene_pipeline_desc("skin/skin_screen_light.frag", layout_);
+    GraphicsPipelineDesc desc = scene_pipeline_desc("skin/skin_screen_light.frag", layout_, scene);
     desc.renderPass = graph.compatible_render_pass({kHdrFormat, VK_FORMAT_R32_SFLOAT}, kDepthFormat);
     desc.colorAttachments = 2;
     pipelines_ = PipelineVariants(context, desc);

@@ -40,6 +40,7 @@ SkinShadowPass::SkinShadowPass(Context& context, FrameGraph& graph, const GpuSce
     GraphicsPipelineDesc desc;
     desc.vertexShader = "skin/skin_shadow.vert";
     desc.fragmentShader = "skin/skin_shadow.frag";
+    desc.defines = scene.light_defines();
     desc.layout = layout_;
     desc.renderPass = graph.compatible_render_pass({kEntryFormat}, kDepthFormat);
     desc.vertexAttributes = kVertexPosition | kVertexNormal;

@@ -63,8 +63,8 @@ public:
             objects_.emplace_back(object, read_flat_params(ParamReader("test", *object->object)));
         layout_ = create_pipeline_layout(setup.context, {setup.scene.frame_layout(), setup.scene.material_layout()},
                                          sizeof(glsl::FlatPush));
-        pipeline_ =
-            ScenePipeline(setup.context, setup.graph, scene_pipeline_desc(kShaderDir + "/flat/flat.frag", layout_));
+        pipeline_ = ScenePipeline(setup.context, setup.graph,
+                                  scene_pipeline_desc(kShaderDir + "/flat/flat.frag", layout_, setup.scene));
     }
 
     void declare(FrameGraph& graph, const FrameView& frame) override
