@@ -6,10 +6,7 @@
 #include <cstdio>
 #include <string>
 
-#include "harness.h"
-
-#include "engine/renderer.h"
-#include "passes/registry.h"
+#include "skin_frame.h"
 
 using namespace medusa;
 using namespace medusa::test;
@@ -31,24 +28,13 @@ std::string floor_scene(const std::string& normalTexture)
            normal + "}}]}";
 }
 
-// The mean red of the 8x8 pixels at the centre of a 64x64 render of `json`'s HDR target.
+// The mean red of the 8x8 pixels at the centre of a 64x64 render of `json`'s HDR target (the
+// skin tests' fixture: its techniques include the standard material).
 float centre_radiance(const std::string& json)
 {
-    const TechniqueList& list = technique_registry();
-    const Scene scene = parse_scene(json, "standard-test.json", scene_schema(list));
-    GpuScene gpuScene(gpu(), scene);
-    FrameGraph graph(gpu());
-    Renderer renderer(gpu(), graph, gpuScene, VK_FORMAT_R8G8B8A8_SRGB, list);
-    const OptionValues options(all_options(list));
+    SkinFrame frame(parse_test_scene(json, "standard-test.json"));
     const int size = 64;
-    const ImageData hdr = run_frame(graph, [&](FrameGraph& g) {
-        ImageDesc desc;
-        desc.format = VK_FORMAT_R8G8B8A8_SRGB;
-        desc.width = desc.height = size;
-        renderer.build_frame(
-            g, FrameRequest{Camera::from_shot(scene.shots[0]), size, size, g.create("output", desc), options, ""});
-        return std::vector<ImageRef>{g.find("hdr")};
-    })[0];
+    const ImageData hdr = frame.render(Camera::from_shot(frame.scene.shots[0]), size, size, OptionSettings{})[0];
     double sum = 0.0;
     for (int y = size / 2 - 4; y < size / 2 + 4; ++y)
         for (int x = size / 2 - 4; x < size / 2 + 4; ++x) sum += texel(hdr, x, y, 0);
