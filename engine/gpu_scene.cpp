@@ -200,12 +200,6 @@ std::vector<std::string> material_defines(const GpuObject& object)
     return {object.object->material.normalTexture ? "MATERIAL_NORMAL_MAP=1" : "MATERIAL_NORMAL_MAP=0"};
 }
 
-std::vector<std::string> joined_defines(std::vector<std::string> a, const std::vector<std::string>& b)
-{
-    a.insert(a.end(), b.begin(), b.end());
-    return a;
-}
-
 void GpuScene::write_object_uniforms(size_t index, const glm::mat4& transform, uint32_t slot)
 {
     const Material& material = scene_.objects[index].material;

@@ -68,8 +68,6 @@ inline std::vector<std::string> material_check_defines()
 {
     return {"MATERIAL_NORMAL_MAP=1"};
 }
-// `a` followed by `b`: a pass's defines from two sources.
-std::vector<std::string> joined_defines(std::vector<std::string> a, const std::vector<std::string>& b);
 
 // An object's morphed vertices this frame, as the graph tracks them.
 struct DeformedGeometry {

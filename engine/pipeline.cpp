@@ -117,10 +117,15 @@ PipelineHandle create_graphics_pipeline(Context& context, const GraphicsPipeline
     return PipelineHandle(context.device(), pipeline);
 }
 
+std::vector<std::string> joined_defines(std::vector<std::string> a, const std::vector<std::string>& b)
+{
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
 void check_shaders(const GraphicsPipelineDesc& desc, const std::vector<std::string>& defines)
 {
-    std::vector<std::string> all = desc.defines;
-    all.insert(all.end(), defines.begin(), defines.end());
+    const std::vector<std::string> all = joined_defines(desc.defines, defines);
     compile_glsl(desc.vertexShader, all);
     compile_glsl(desc.fragmentShader, all);
 }
@@ -130,7 +135,7 @@ VkPipeline PipelineVariants::get(const std::vector<std::string>& defines)
     auto found = variants_.find(defines);
     if (found != variants_.end()) return found->second;
     GraphicsPipelineDesc desc = desc_;
-    desc.defines.insert(desc.defines.end(), defines.begin(), defines.end());
+    desc.defines = joined_defines(desc.defines, defines);
     return variants_.emplace(defines, create_graphics_pipeline(*context_, desc)).first->second;
 }
 

@@ -37,6 +37,9 @@ struct GraphicsPipelineDesc {
 };
 
 PipelineHandle create_graphics_pipeline(Context& context, const GraphicsPipelineDesc& desc);
+// `a` followed by `b`: preprocessor defines from two sources.
+std::vector<std::string> joined_defines(std::vector<std::string> a, const std::vector<std::string>& b);
+
 // Compiles `desc`'s shaders to SPIR-V with `defines` added to its own; throws ShaderError.
 void check_shaders(const GraphicsPipelineDesc& desc, const std::vector<std::string>& defines);
 
