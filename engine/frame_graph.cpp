@@ -106,6 +106,13 @@ ImageRef FrameGraph::create(const std::string& name, ImageDesc desc)
     return ImageRef{static_cast<uint32_t>(images_.size() - 1)};
 }
 
+ImageRef FrameGraph::create_cleared(const std::string& name, ImageDesc desc, VkClearValue clear)
+{
+    const ImageRef image = create(name, desc);
+    images_[image.index].firstUseClear = clear;
+    return image;
+}
+
 ImageRef FrameGraph::import(const std::string& name, VkImage image, VkImageView view, const ImageDesc& desc,
                             const ImportOptions& options)
 {
@@ -224,6 +231,22 @@ void FrameGraph::add_dump_passes()
         }
         dump.record(copies, record_dump_copies);
     }
+}
+
+void FrameGraph::apply_first_use_clears()
+{
+    std::vector<bool> used(images_.size(), false);
+    for (PassDecl& pass : passes_)
+        for (ImageUse& use : pass.uses) {
+            const uint32_t i = use.image.index;
+            if (used[i]) continue;
+            used[i] = true;
+            const bool attachment = use.use == Use::ColorAttachment || use.use == Use::DepthAttachment;
+            if (images_[i].firstUseClear && attachment && use.load == LoadOp::Load) {
+                use.load = LoadOp::Clear;
+                use.clear = *images_[i].firstUseClear;
+            }
+        }
 }
 
 std::vector<Lifetime> FrameGraph::lifetimes(std::vector<VkImageUsageFlags>& usage) const
@@ -487,6 +510,7 @@ void FrameGraph::record_pass(VkCommandBuffer cmd, const PassDecl& pass, uint32_t
 
 void FrameGraph::execute(VkCommandBuffer cmd)
 {
+    apply_first_use_clears();
     if (dump_) add_dump_passes();
     check_buffer_reads();
     plan_slots();

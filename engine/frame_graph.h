@@ -189,6 +189,10 @@ public:
     uint32_t frame_slots() const { return static_cast<uint32_t>(slots_.size()); }
 
     ImageRef create(const std::string& name, ImageDesc desc);
+    // An image whose first use in the frame, an attachment, clears it to `clear` whatever load op
+    // that pass declares: the scene's HDR target and depth, which the first of the techniques that
+    // draw into them clears. Any other first use is the usual error of a read before a write.
+    ImageRef create_cleared(const std::string& name, ImageDesc desc, VkClearValue clear);
     ImageRef import(const std::string& name, VkImage image, VkImageView view, const ImageDesc& desc,
                     const ImportOptions& options = {});
     ImageRef import(const Image& image, const ImportOptions& options = {});
@@ -251,6 +255,7 @@ private:
         VkImage image = VK_NULL_HANDLE;
         VkImageView view = VK_NULL_HANDLE;
         ImportOptions importOptions;
+        std::optional<VkClearValue> firstUseClear;
         int slot = -1;
     };
     struct PoolImage {
@@ -260,6 +265,7 @@ private:
         bool usedThisFrame = false;
     };
 
+    void apply_first_use_clears();
     void add_dump_passes();
     static std::string dump_file_name(int number, const std::string& pass, const std::string& image);
     std::vector<Lifetime> lifetimes(std::vector<VkImageUsageFlags>& usage) const;

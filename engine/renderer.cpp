@@ -44,8 +44,11 @@ void Renderer::build_frame(FrameGraph& graph, const FrameRequest& request)
     frame.width = request.width;
     frame.height = request.height;
     frame.shadowMap = graph.create("shadow-map", shadowDesc);
-    frame.hdr = graph.create(multisampled ? "hdr/msaa" : "hdr", hdrDesc);
-    frame.depth = graph.create(multisampled ? "depth/msaa" : "depth", depthDesc);
+    // Cleared by whichever technique draws into them first (technique_registry's order).
+    VkClearValue black{}, far{};
+    far.depthStencil.depth = 1.0f;
+    frame.hdr = graph.create_cleared(multisampled ? "hdr/msaa" : "hdr", hdrDesc, black);
+    frame.depth = graph.create_cleared(multisampled ? "depth/msaa" : "depth", depthDesc, far);
     frame.output = request.output;
     frame.options = request.options;
     frame.time = request.time;

@@ -34,7 +34,7 @@ public:
     void declare(FrameGraph& graph, const FrameView& frame) override
     {
         PassBuilder pass = graph.add_pass("forward");
-        pass.color(frame.hdr, LoadOp::Clear).depth(frame.depth, LoadOp::Clear, 1.0f).sample(frame.shadowMap);
+        pass.color(frame.hdr, LoadOp::Load).depth(frame.depth, LoadOp::Load).sample(frame.shadowMap);
         ForwardDraw draw{{}, layout_, frame.scene, frame.shadowMap};
         for (const GpuObject* object : frame.scene->objects_of(kStandardMaterial))
             draw.objects.emplace_back(object, pipeline_.get(frame.samples, material_defines(*object)));

@@ -29,6 +29,33 @@ TEST_CASE("frame graph: a cleared attachment reads back its clear colour")
     EXPECT_NO_VALIDATION();
 }
 
+TEST_CASE("frame graph: a create_cleared image is cleared by its first attachment use only")
+{
+    VkClearValue quarter{};
+    quarter.color = {{0.25f, 0.25f, 0.25f, 1.0f}};
+    FrameGraph graph(gpu());
+    const auto images = run_frame(graph, [&](FrameGraph& g) {
+        const ImageRef loaded = g.create_cleared("loaded-first", color_desc(16), quarter);
+        g.add_pass("first-load").color(loaded, LoadOp::Load);
+        g.add_pass("second-load").color(loaded, LoadOp::Load);
+        // A declared clear is kept, and the Load after it does not clear again.
+        const ImageRef cleared = g.create_cleared("cleared-first", color_desc(16), quarter);
+        g.add_pass("first-clear").color(cleared, LoadOp::Clear, glm::vec4(0.75f));
+        g.add_pass("then-load").color(cleared, LoadOp::Load);
+        return std::vector<ImageRef>{loaded, cleared};
+    });
+    CHECK(texel(images[0], 5, 9, 0) == doctest::Approx(0.25f));
+    CHECK(texel(images[1], 5, 9, 0) == doctest::Approx(0.75f));
+    EXPECT_NO_VALIDATION();
+
+    graph.begin_frame();
+    const ImageRef sampledFirst = graph.create_cleared("sampled-first", color_desc(8), quarter);
+    const ImageRef out = graph.create("out", color_desc(8));
+    graph.add_pass("reader").sample(sampledFirst).color(out, LoadOp::Clear);
+    CHECK_THROWS_WITH_AS(gpu().submit_and_wait([&](VkCommandBuffer cmd) { graph.execute(cmd); }),
+                         doctest::Contains("sampled-first"), std::logic_error);
+}
+
 TEST_CASE("frame graph: transients of one shape with disjoint lifetimes share one image")
 {
     FrameGraph graph(gpu());

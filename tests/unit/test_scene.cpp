@@ -274,7 +274,7 @@ TEST_CASE("unknown material type names the key path")
         {"name": "c", "mesh": {"generator": "sphere"}, "material": {"type": "foo"}})"));
     CHECK(
         msg ==
-        "scenes/x.json: objects[2].material.type: unknown material type 'foo' (expected standard, skin, boa, crystal)");
+        "scenes/x.json: objects[2].material.type: unknown material type 'foo' (expected skin, boa, crystal, standard)");
 }
 
 TEST_CASE("wrong types name the key")

@@ -123,11 +123,11 @@ TEST_CASE("schema: the registry's material types and shot options reach the pars
     const SceneSchema schema = scene_schema(technique_registry());
     std::vector<std::string> types;
     for (const MaterialSchema& material : schema.materials) types.push_back(material.type);
-    CHECK(types == std::vector<std::string>{"standard", "skin", "boa", "crystal"});
+    CHECK(types == std::vector<std::string>{"skin", "boa", "crystal", "standard"});
     REQUIRE(schema.shotOptions.size() == 1);
     CHECK(schema.shotOptions[0]->shotKey == "skinDetailScale");
     CHECK(contains(message_of([] { parse(scene_with("", R"({"type": "velvet"})")); }),
-                   "objects[0].material.type: unknown material type 'velvet' (expected standard, skin, boa, crystal)"));
+                   "objects[0].material.type: unknown material type 'velvet' (expected skin, boa, crystal, standard)"));
     CHECK(contains(message_of([] { parse(scene_with(R"(, "skinDetailScale": "fine")", R"({"type": "skin"})")); }),
                    "shots[0].skinDetailScale: must be in (0, 1] or auto, got \"fine\""));
     const Scene scene = parse(scene_with(R"(, "skinDetailScale": "auto")", R"({"type": "skin"})"));
