@@ -60,6 +60,9 @@ public:
     // screen method's targets (0 where the other method ran).
     VkDeviceSize texture_space_bytes(const FrameGraph& graph) const;
     VkDeviceSize screen_space_bytes(const FrameGraph& graph) const;
+    // Bytes of the triangle-id images, one per surface that the texture method has lit, kept
+    // across frames (skin_lighting_pass.h); not part of the shared targets above.
+    VkDeviceSize triangle_id_bytes() const;
     // The last frame's scale of the surface named `surface`, or the largest over the surfaces.
     float last_detail_scale(const std::string& surface = "") const;
 

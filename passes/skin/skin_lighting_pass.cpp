@@ -89,7 +89,7 @@ GutterMesh upload_gutter(Context& context, const SeamGutter& gutter)
 }
 
 SkinLightingPass::SkinLightingPass(Context& context, FrameGraph& graph, const GpuScene& scene, const SkinShared& shared)
-    : SkinSurfacePass(context, scene, shared, SKIN_BINDING_RHOD + 1)
+    : SkinSurfacePass(context, scene, shared, SKIN_BINDING_RHOD + 1), context_(context)
 {
     constexpr VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
     triangleSetLayout_ =
@@ -125,18 +125,12 @@ SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameVie
                                                const std::string& surface, const FacialMaps& facial,
                                                const SkinPush& push, uint32_t size, const GutterMesh* gutter)
 {
-    ImageDesc desc;
-    desc.format = VK_FORMAT_R32_UINT;
-    desc.width = desc.height = size;
     Output out;
-    out.triangles = graph.create("skin/triangles/" + surface, desc);
+    out.triangles = import_triangles(graph, object, surface, push, size, gutter);
     const ImageRef triangles = out.triangles;
-    graph.add_pass("skin-triangles/" + surface)
-        .group(kSkinTextureSpaceGroup)
-        .render_area(push.texels, push.texels)             // skinDetailScale: the used sub-rectangle only
-        .color(triangles, LoadOp::Clear, glm::vec4(0.0f))  // 0: no triangle
-        .record(TriangleDraw{trianglePipeline_, lightingLayout_, push, object.mesh, gutter}, record_triangles);
 
+    ImageDesc desc;
+    desc.width = desc.height = size;
     desc.format = kHdrFormat;
     out.irradiance = graph.create("skin/irradiance/" + surface, desc);
     desc.format = VK_FORMAT_R16G16_SFLOAT;
@@ -155,6 +149,41 @@ SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameVie
     draw.layout = lightingLayout_;
     pass.record(LightingDraw{draw, triangleSetLayout_, triangles, gutter}, record_lighting);
     return out;
+}
+
+ImageRef SkinLightingPass::import_triangles(FrameGraph& graph, const GpuObject& object, const std::string& surface,
+                                            const SkinPush& push, uint32_t size, const GutterMesh* gutter)
+{
+    TriangleCache& cache = triangleCaches_[&object];
+    if (cache.image.get() == VK_NULL_HANDLE) {
+        ImageDesc desc;
+        desc.format = VK_FORMAT_R32_UINT;
+        desc.width = desc.height = size;
+        desc.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+        cache.image = Image(context_, desc, "skin/triangles/" + surface);
+    }
+    const TriangleKey key{push.texels, push.texspaceBorder, gutter};
+    const bool current = cache.drawn == key;
+    // Every frame that uses the ids ends with the lighting pass sampling them.
+    ImportOptions options;
+    options.discard = !current;
+    options.layout = current ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED;
+    const ImageRef triangles = graph.import(cache.image, options);
+    if (current) return triangles;
+    graph.add_pass("skin-triangles/" + surface)
+        .group(kSkinTextureSpaceGroup)
+        .render_area(push.texels, push.texels)             // skinDetailScale: the used sub-rectangle only
+        .color(triangles, LoadOp::Clear, glm::vec4(0.0f))  // 0: no triangle
+        .record(TriangleDraw{trianglePipeline_, lightingLayout_, push, object.mesh, gutter}, record_triangles);
+    cache.drawn = key;
+    return triangles;
+}
+
+VkDeviceSize SkinLightingPass::triangle_cache_bytes() const
+{
+    VkDeviceSize bytes = 0;
+    for (const auto& [object, cache] : triangleCaches_) bytes += cache.image.bytes();
+    return bytes;
 }
 
 }  // namespace medusa

@@ -1,7 +1,10 @@
 // Texture-space lighting of one skin surface, in two passes over the used sub-rectangle:
 // - "skin-triangles/<surface>": the mesh rasterized at its UVs, writing only which triangle covers
 //   each texel ("skin/triangles/<surface>", R32_UINT). The surface's seam copies (seam_gutter.h)
-//   are drawn first, so the mesh wins where they overlap a chart.
+//   are drawn first, so the mesh wins where they overlap a chart. The ids depend only on where the
+//   UVs land, not on the view or the morph: each surface keeps its own image of them across
+//   frames, and the pass runs only in a frame whose used texels, texture-space border or seam
+//   copies differ from those it was last drawn with.
 // - "skin-light/<surface>": a full-screen pass that rebuilds each covered texel's surface point
 //   from its triangle and lights it, into "skin/irradiance/<surface>" (RGBA16F: irradiance from
 //   every light, shadowed by the facial shadow map, times 1 - rho_s rhodTex(N.L), times the
@@ -11,6 +14,8 @@
 // touches, and the bust's triangles cover a few texels each (docs/skin.md, "Lighting texture
 // space once per texel").
 #pragma once
+
+#include <map>
 
 #include "seam_gutter.h"
 #include "skin_surface.h"
@@ -40,7 +45,26 @@ public:
     Output add(FrameGraph& graph, const FrameView& frame, const GpuObject& object, const std::string& surface,
                const FacialMaps& facial, const SkinPush& push, uint32_t size, const GutterMesh* gutter);
 
+    // Bytes of the surfaces' triangle-id images (kept across frames, one per surface).
+    VkDeviceSize triangle_cache_bytes() const;
+
 private:
+    // What a surface's triangle ids were drawn with; texels 0: not drawn yet.
+    struct TriangleKey {
+        uint32_t texels = 0;
+        float border = 0.0f;
+        const GutterMesh* gutter = nullptr;
+        bool operator==(const TriangleKey&) const = default;
+    };
+    struct TriangleCache {
+        Image image;
+        TriangleKey drawn;
+    };
+    ImageRef import_triangles(FrameGraph& graph, const GpuObject& object, const std::string& surface,
+                              const SkinPush& push, uint32_t size, const GutterMesh* gutter);
+
+    Context& context_;
+    std::map<const GpuObject*, TriangleCache> triangleCaches_;
     DescriptorSetLayoutHandle triangleSetLayout_;
     PipelineLayoutHandle lightingLayout_;
     PipelineHandle trianglePipeline_;

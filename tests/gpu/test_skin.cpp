@@ -1,6 +1,7 @@
 // Skin (texture-space diffusion): the blur chain against the profile's variances, the seam mask,
 // the stretch map of known mappings, the projected-sphere coverage, detail scales, energy, the
 // reuse of one set of targets, and whole frames of the demo scenes (docs/techniques.md section 1).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -311,6 +312,52 @@ TEST_CASE("skin: two skin surfaces use the same texture-space bytes as one")
         shared += a && b ? 1 : 0;
     }
     CHECK(shared >= 9);
+    // Outside the shared targets, each surface keeps its own triangle ids (R32_UINT, 128^2).
+    CHECK(one.skin().triangle_id_bytes() >= 128 * 128 * 4);
+    CHECK(two.skin().triangle_id_bytes() == 2 * one.skin().triangle_id_bytes());
+    EXPECT_NO_VALIDATION();
+}
+
+namespace {
+
+// The top-left `texels` x `texels` of a texture-space target: what a frame at that many used texels
+// writes (the rest keeps what an earlier frame left there).
+std::vector<float> used_texels(const ImageData& image, int texels)
+{
+    std::vector<float> out;
+    for (int y = 0; y < texels; ++y) {
+        const auto row = image.pixels.begin() + size_t(y) * image.width * image.channels;
+        out.insert(out.end(), row, row + size_t(texels) * image.channels);
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("skin: the triangle ids are drawn again only when the used texels change")
+{
+    const std::string scene = scene_json(
+        R"({"name": "a", "mesh": {"generator": "sphere", "params": {"radius": 0.5}}, "material": {"type": "skin"}})",
+        R"({"type": "directional", "direction": [0, -1, -1], "intensity": 1, "shadow": true})");
+    SkinFrame frame(parse(scene), 128);
+    auto triangle_passes = [&] {
+        return std::count_if(frame.graph->passes().begin(), frame.graph->passes().end(),
+                             [](const PassDecl& p) { return p.name == "skin-triangles/a"; });
+    };
+    const std::vector<std::string> irradiance = {"skin/irradiance/a"};
+    const auto full = frame.render(Camera{}, 32, 32, 1.0f, irradiance);
+    CHECK(triangle_passes() == 1);
+    const auto again = frame.render(Camera{}, 32, 32, 1.0f, irradiance);
+    CHECK(triangle_passes() == 0);
+    CHECK(again[2].pixels == full[2].pixels);
+    const auto half = frame.render(Camera{}, 32, 32, 0.5f, irradiance);
+    CHECK(triangle_passes() == 1);
+    SkinFrame fresh(parse(scene), 128);
+    const auto halfFresh = fresh.render(Camera{}, 32, 32, 0.5f, irradiance);
+    CHECK(used_texels(half[2], 64) == used_texels(halfFresh[2], 64));
+    const auto back = frame.render(Camera{}, 32, 32, 1.0f, irradiance);
+    CHECK(triangle_passes() == 1);
+    CHECK(back[2].pixels == full[2].pixels);
     EXPECT_NO_VALIDATION();
 }
 
