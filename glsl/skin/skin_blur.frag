@@ -10,7 +10,15 @@
 //    the spacing comes from a table over sigma_t (tap_spacing()).
 // RGBA is blurred alike: alpha, the coverage, is the denominator of the normalized convolution
 // the composite divides by (the seam mask).
+// SKIN_BLUR_SKIP_OUTER (0 or 1, medusa::SkinBlurPass): 1 for a pass expected to be narrow nearly
+// everywhere. Its taps +-2, +-3 then sit in a loop that narrow texels do not enter: lavapipe skips
+// a loop no lane of a vector enters, but a loop costs more than the same taps unrolled, so a pass
+// of wide texels is faster without it. The sum is the same either way.
 #include "skin_shared.h"
+
+#ifndef SKIN_BLUR_SKIP_OUTER
+#error "SKIN_BLUR_SKIP_OUTER (0 or 1) must be defined: medusa::SkinBlurPass"
+#endif
 
 layout(set = 0, binding = SKIN_BLUR_BINDING_SOURCE) uniform sampler2D source;
 layout(set = 0, binding = SKIN_BLUR_BINDING_STRETCH) uniform sampler2D stretchMap;
@@ -55,8 +63,10 @@ void main()
     bool narrow = sigma < 1.0;
     vec4 weights = narrow ? vec4(1.0 - sigma * sigma, 0.5 * sigma * sigma, 0.0, 0.0) : blur.tapWeights;
     vec2 delta = direction * ((narrow ? 1.0 : tap_spacing(sigma)) * invSize);
-    vec4 sum = weights.x * textureLod(source, coord, 0.0);
-    for (int k = 1; k <= 3; ++k) {
+    vec4 sum = weights.x * textureLod(source, coord, 0.0) +
+               weights.y * (textureLod(source, clamp(coord + delta, lo, hi), 0.0) +
+                            textureLod(source, clamp(coord - delta, lo, hi), 0.0));
+    for (int k = SKIN_BLUR_SKIP_OUTER != 0 && narrow ? 4 : 2; k <= 3; ++k) {
         sum += weights[k] * (textureLod(source, clamp(coord + float(k) * delta, lo, hi), 0.0) +
                              textureLod(source, clamp(coord - float(k) * delta, lo, hi), 0.0));
     }

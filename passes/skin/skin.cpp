@@ -33,7 +33,7 @@ SkinTechnique::SkinTechnique(const TechniqueSetup& setup)
     const std::string file = setup.scene.scene().file.string();
     for (const GpuObject* object : objects_) {
         params_.push_back(read_skin_params(ParamReader(file, *object->object)));
-        densestStretch_.push_back(densest_stretch(*object->object));
+        stretch_.push_back(surface_stretch(*object->object));
         const SeamGutter gutter = build_seam_gutter(*object->object->mesh, object->object->transform,
                                                     kSeamReachMm / params_.back().mmPerUnit);
         gutters_.push_back(upload_gutter(setup.context, gutter));
@@ -129,9 +129,10 @@ void SkinTechnique::add_texture_space(FrameGraph& graph, const FrameView& frame,
     s.irradiance = lit.irradiance;
     s.stretch = lit.stretch;
     // The border shrinks UV onto 1 - 2 border of texture space: stretch in texture-space units.
-    const float densest = densestStretch_[i] * (1.0f - 2.0f * push.texspaceBorder);
+    const float border = 1.0f - 2.0f * push.texspaceBorder;
+    const SurfaceStretch stretch{stretch_[i].densest * border, stretch_[i].typical * border};
     const SkinBlurPass::Chain chain = blur_->add(graph, lit.irradiance, lit.stretch, s.name, params_[i].mmPerUnit,
-                                                 densest, size_, push.texels, kernel_);
+                                                 stretch, size_, push.texels, kernel_);
     s.temp = chain.temp;
     s.blurs = chain.blurs;
     composite_->add(graph, frame, *s.object, s.name, s.facial, s.blurs, push);

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "engine/technique.h"
+#include "skin_blur_pass.h"
 #include "skin_lighting_pass.h"
 #include "skin_profile.h"
 #include "skin_surface.h"
@@ -29,7 +30,6 @@ namespace medusa {
 class BumpSets;
 class SkinShadowPass;
 class SkinLightingPass;
-class SkinBlurPass;
 class SkinCompositePass;
 class SkinScreenLightPass;
 class SkinScreenBlurPass;
@@ -93,10 +93,10 @@ private:
 
     const GpuScene& scene_;
     std::vector<const GpuObject*> objects_;
-    std::vector<SkinParams> params_;     // per skin object, validated once
-    std::vector<float> densestStretch_;  // per skin object (SkinBlurPass), in UV units
-    std::vector<GutterMesh> gutters_;    // per skin object: its seam copies
-    std::vector<float> borders_;         // per skin object: the texture-space border its copies need
+    std::vector<SkinParams> params_;       // per skin object, validated once
+    std::vector<SurfaceStretch> stretch_;  // per skin object (SkinBlurPass), in UV units
+    std::vector<GutterMesh> gutters_;      // per skin object: its seam copies
+    std::vector<float> borders_;           // per skin object: the texture-space border its copies need
     std::unique_ptr<BumpSets> bump_;
     Image beckmann_, rhod_;
     std::unique_ptr<SkinShared> shared_;

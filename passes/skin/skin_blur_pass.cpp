@@ -49,14 +49,17 @@ SkinBlurPass::SkinBlurPass(Context& context, FrameGraph& graph, const GpuScene& 
                                              sampler_binding(SKIN_BLUR_BINDING_STRETCH),
                                              uniform_binding(SKIN_BLUR_BINDING_SPACING, VK_SHADER_STAGE_FRAGMENT_BIT)});
     layout_ = create_pipeline_layout(context, {setLayout_}, sizeof(glsl::SkinBlurPush));
-    pipeline_ = create_graphics_pipeline(
-        context, fullscreen_pipeline_desc("skin/skin_blur.frag", layout_,
-                                          graph.compatible_render_pass({kHdrFormat}, VK_FORMAT_UNDEFINED)));
+    GraphicsPipelineDesc desc = fullscreen_pipeline_desc(
+        "skin/skin_blur.frag", layout_, graph.compatible_render_pass({kHdrFormat}, VK_FORMAT_UNDEFINED));
+    for (int skip = 0; skip < 2; ++skip) {
+        desc.defines = {"SKIN_BLUR_SKIP_OUTER=" + std::to_string(skip)};
+        pipelines_[skip] = create_graphics_pipeline(context, desc);
+    }
 }
 
 SkinBlurPass::Chain SkinBlurPass::add(FrameGraph& graph, ImageRef irradiance, ImageRef stretch,
-                                      const std::string& surface, float mmPerUnit, float densestStretch, uint32_t size,
-                                      uint32_t texels, KernelKind kind)
+                                      const std::string& surface, float mmPerUnit, SurfaceStretch surfaceStretch,
+                                      uint32_t size, uint32_t texels, KernelKind kind)
 {
     ImageDesc desc;
     desc.format = kHdrFormat;
@@ -71,8 +74,9 @@ SkinBlurPass::Chain SkinBlurPass::add(FrameGraph& graph, ImageRef irradiance, Im
     Chain chain;
     chain.temp = graph.create("skin/temp/" + surface, desc);
     // Blur 1 at the densest texels, in texels^2: below kSubTexelVariance it is the irradiance.
-    const float texelsPerMm = densestStretch * float(texels) / mmPerUnit;
-    const bool skipFirst = densestStretch > 0.0f && kSkinVariances[0] * texelsPerMm * texelsPerMm < kSubTexelVariance;
+    const float texelsPerMm = surfaceStretch.densest * float(texels) / mmPerUnit;
+    const bool skipFirst =
+        surfaceStretch.densest > 0.0f && kSkinVariances[0] * texelsPerMm * texelsPerMm < kSubTexelVariance;
     ImageRef source = irradiance;
     float realized = 0.0f;  // the variance (mm^2) of `source`
     for (int i = 0; i < SKIN_GAUSSIANS; ++i) {
@@ -83,25 +87,32 @@ SkinBlurPass::Chain SkinBlurPass::add(FrameGraph& graph, ImageRef irradiance, Im
         const std::string step = std::to_string(i + 1);
         chain.blurs[i] = graph.create("skin/blur" + step + "/" + surface, desc);
         push.sigmaWorld = std::sqrt(kSkinVariances[i] - realized) / mmPerUnit;
+        // Narrow (below one texel) on at least three quarters of the surface: measured faster with
+        // the outer taps skipped where narrow, and slower when fewer texels are (docs/benchmark.md).
+        const float typicalSigma = push.sigmaWorld * surfaceStretch.typical * float(texels);
+        const bool narrow = surfaceStretch.typical > 0.0f && typicalSigma < 1.0f;
         push.directionU = 1.0f;
         push.directionV = 0.0f;
-        add_direction(graph, "skin-blur" + step + "-h/" + surface, {source, stretch, chain.temp, kind}, push, texels);
+        add_direction(graph, "skin-blur" + step + "-h/" + surface, {source, stretch, chain.temp, kind, narrow}, push,
+                      texels);
         push.directionU = 0.0f;
         push.directionV = 1.0f;
-        add_direction(graph, "skin-blur" + step + "-v/" + surface, {chain.temp, stretch, chain.blurs[i], kind}, push,
-                      texels);
+        add_direction(graph, "skin-blur" + step + "-v/" + surface, {chain.temp, stretch, chain.blurs[i], kind, narrow},
+                      push, texels);
         source = chain.blurs[i];
         realized = kSkinVariances[i];
     }
     return chain;
 }
 
-float densest_stretch(const Object& object)
+namespace {
+
+// Each triangle's stretch and world area, sorted by stretch.
+std::vector<std::pair<float, float>> stretch_by_area(const Object& object)
 {
     const MeshData& mesh = *object.mesh;
     const glm::mat3 model(object.transform);
     std::vector<std::pair<float, float>> stretchAndArea;
-    double totalArea = 0.0;
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         const Vertex& a = mesh.vertices[mesh.indices[t]];
         const Vertex& b = mesh.vertices[mesh.indices[t + 1]];
@@ -113,22 +124,36 @@ float densest_stretch(const Object& object)
         if (std::abs(det) < 1e-20f || area <= 0.0f) continue;
         const glm::vec3 dPdu = (e1 * d2.y - e2 * d1.y) / det, dPdv = (e2 * d1.x - e1 * d2.x) / det;
         stretchAndArea.push_back({1.0f / std::min(glm::length(dPdu), glm::length(dPdv)), area});
-        totalArea += area;
     }
-    if (stretchAndArea.empty()) return 0.0f;
     std::sort(stretchAndArea.begin(), stretchAndArea.end());
-    double below = 0.0;
-    for (const auto& [stretch, area] : stretchAndArea) {
+    return stretchAndArea;
+}
+
+// The stretch below which `share` of the area of `sorted` (stretch_by_area) lies; 0 for none.
+float stretch_percentile(const std::vector<std::pair<float, float>>& sorted, double share)
+{
+    if (sorted.empty()) return 0.0f;
+    double total = 0.0, below = 0.0;
+    for (const auto& entry : sorted) total += entry.second;
+    for (const auto& [stretch, area] : sorted) {
         below += area;
-        if (below >= 0.99 * totalArea) return stretch;
+        if (below >= share * total) return stretch;
     }
-    return stretchAndArea.back().first;
+    return sorted.back().first;
+}
+
+}  // namespace
+
+SurfaceStretch surface_stretch(const Object& object)
+{
+    const std::vector<std::pair<float, float>> sorted = stretch_by_area(object);
+    return {stretch_percentile(sorted, 0.99), stretch_percentile(sorted, 0.75)};
 }
 
 void SkinBlurPass::add_direction(FrameGraph& graph, const std::string& name, const Direction& images,
                                  const glsl::SkinBlurPush& push, uint32_t texels)
 {
-    const BlurDraw draw{pipeline_,
+    const BlurDraw draw{pipelines_[images.narrow ? 1 : 0].get(),
                         layout_,
                         setLayout_,
                         scene_.sampler(SamplerKind::LinearClamp),

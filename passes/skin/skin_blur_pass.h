@@ -19,9 +19,15 @@ namespace medusa {
 // allows (docs/skin.md): blur 1 is then skipped. A texel's own footprint has 1/12.
 inline constexpr float kSubTexelVariance = 0.05f;
 
-// The stretch (UV units per world unit) at the surface's densest texels: the 99th percentile by
-// area over its triangles of 1 / |dP/du| and 1 / |dP/dv|. Decides whether blur 1 can be skipped.
-float densest_stretch(const Object& object);
+// How far a surface's texture space is stretched (UV units per world unit, the larger of
+// 1 / |dP/du| and 1 / |dP/dv| of each triangle), by area: `densest`, the 99th percentile, decides
+// whether blur 1 can be skipped; `typical`, the 75th, which steps take glsl/skin/skin_blur.frag's
+// SKIN_BLUR_SKIP_OUTER form (a step whose sigma is below one texel there). 0: unknown.
+struct SurfaceStretch {
+    float densest = 0.0f;
+    float typical = 0.0f;
+};
+SurfaceStretch surface_stretch(const Object& object);
 
 class SkinBlurPass {
 public:
@@ -32,16 +38,21 @@ public:
         std::array<ImageRef, SKIN_GAUSSIANS> blurs;
     };
     // Declares "skin-blur<i>-h/<surface>" and "skin-blur<i>-v/<surface>" for i = 1..6 on targets
-    // of `size` texels a side, of which the top-left `texels` are used. `densestStretch` is the
-    // surface's densest_stretch() (0: unknown, blur 1 always runs).
+    // of `size` texels a side, of which the top-left `texels` are used. `surfaceStretch` is the
+    // surface's surface_stretch() in texture-space units (zeros: unknown, blur 1 always runs and
+    // no step skips its outer taps).
     Chain add(FrameGraph& graph, ImageRef irradiance, ImageRef stretch, const std::string& surface, float mmPerUnit,
-              float densestStretch, uint32_t size, uint32_t texels, KernelKind kernel = KernelKind::ExactGaussian);
+              SurfaceStretch surfaceStretch, uint32_t size, uint32_t texels,
+              KernelKind kernel = KernelKind::ExactGaussian);
 
 private:
-    // One direction's images and the kernel whose spacing table it reads.
+    // One direction's images, the kernel whose spacing table it reads, and whether its texels
+    // are expected narrow (sigma below one texel) nearly everywhere: glsl/skin/skin_blur.frag's
+    // SKIN_BLUR_SKIP_OUTER.
     struct Direction {
         ImageRef source, stretch, target;
         KernelKind kind;
+        bool narrow;
     };
     void add_direction(FrameGraph& graph, const std::string& name, const Direction& images,
                        const glsl::SkinBlurPush& push, uint32_t texels);
@@ -50,7 +61,7 @@ private:
     std::array<Buffer, 2> spacing_;  // the spacing tables of KernelKind::ExactGaussian and Reference7Tap
     DescriptorSetLayoutHandle setLayout_;
     PipelineLayoutHandle layout_;
-    PipelineHandle pipeline_;
+    std::array<PipelineHandle, 2> pipelines_;  // SKIN_BLUR_SKIP_OUTER 0 and 1
 };
 
 }  // namespace medusa

@@ -84,9 +84,10 @@ Spread spread(const ImageData& image, int texels)
 }
 
 // Runs the blur chain on an injected irradiance with a uniform stretch (UV units per world unit
-// along u and v) and mmPerUnit 1; returns the six blurs.
+// along u and v; `stretchFills` overwrite parts of it) and mmPerUnit 1; returns the six blurs.
 std::vector<ImageData> blur_chain(GpuScene& scene, uint32_t size, uint32_t texels, glm::vec2 stretch, KernelKind kind,
-                                  const std::vector<RectFill>& inject, float densestStretch = 0.0f)
+                                  const std::vector<RectFill>& inject, SurfaceStretch surfaceStretch = {},
+                                  const std::vector<RectFill>& stretchFills = {})
 {
     FrameGraph graph(gpu());
     SkinBlurPass blur(gpu(), graph, scene);
@@ -97,9 +98,11 @@ std::vector<ImageData> blur_chain(GpuScene& scene, uint32_t size, uint32_t texel
         d.format = VK_FORMAT_R16G16_SFLOAT;
         const ImageRef stretchMap = g.create("skin/stretch/test", d);
         g.add_pass("inject").color(irradiance, LoadOp::Clear, glm::vec4(0.0f)).record(inject, record_fills);
-        g.add_pass("stretch").color(stretchMap, LoadOp::Clear, glm::vec4(stretch, 0.0f, 0.0f));
+        g.add_pass("stretch")
+            .color(stretchMap, LoadOp::Clear, glm::vec4(stretch, 0.0f, 0.0f))
+            .record(stretchFills, record_fills);
         const SkinBlurPass::Chain chain =
-            blur.add(g, irradiance, stretchMap, "test", 1.0f, densestStretch, size, texels, kind);
+            blur.add(g, irradiance, stretchMap, "test", 1.0f, surfaceStretch, size, texels, kind);
         return std::vector<ImageRef>(chain.blurs.begin(), chain.blurs.end());
     });
 }
@@ -157,7 +160,7 @@ TEST_CASE("skin: each blur step adds the profile's variance at 0.1, 0.5 and 2 mm
             const auto blurs = blur_chain(scene, kSize, texels, stretch, KernelKind::ExactGaussian,
                                           {{{0, 0, int(texels), int(texels)}, glm::vec4(0, 0, 0, 1)},
                                            {{c, c, 1, 1}, glm::vec4(1000.0f, 1000.0f, 1000.0f, 1.0f)}},
-                                          std::max(stretch.x, stretch.y));
+                                          {std::max(stretch.x, stretch.y), std::max(stretch.x, stretch.y)});
             const glm::dvec2 texelsPerMm = glm::dvec2(stretch) * double(texels);
             glm::dvec2 before(0.0);
             for (int i = 0; i < 6; ++i) {
@@ -171,6 +174,35 @@ TEST_CASE("skin: each blur step adds the profile's variance at 0.1, 0.5 and 2 mm
                 before = now;
             }
         }
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("skin: the blur that skips the outer taps of narrow texels gives the same blurs")
+{
+    // Texels 0.5 mm along u and 1 mm along v on the left half, 4 times smaller on the right: every
+    // step has narrow and wide texels, side by side. A typical stretch of 1e-6 picks the skipping
+    // form for every step, 0 the plain form (a densest stretch of 0: both run blur 1).
+    Scene s = parse(scene_json(std::string(kPlaneSkin) + "}", ""));
+    GpuScene scene(gpu(), s);
+    constexpr uint32_t kSize = 128;
+    const glm::vec2 coarse = glm::vec2(1.0f, 0.5f) / (0.5f * float(kSize)), fine = 4.0f * coarse;
+    std::vector<RectFill> inject{{{0, 0, int(kSize), int(kSize)}, glm::vec4(0, 0, 0, 1)}};
+    for (int i = 0; i < 40; ++i)  // points of irradiance scattered over both halves
+        inject.push_back({{(i * 37) % int(kSize), (i * 61) % int(kSize), 1, 1}, glm::vec4(100.0f, 50.0f, 25.0f, 1.0f)});
+    const std::vector<RectFill> halves{{{int(kSize) / 2, 0, int(kSize) / 2, int(kSize)}, glm::vec4(fine, 0, 0)}};
+    const auto plain = blur_chain(scene, kSize, kSize, coarse, KernelKind::ExactGaussian, inject, {}, halves);
+    const auto skipping =
+        blur_chain(scene, kSize, kSize, coarse, KernelKind::ExactGaussian, inject, {0.0f, 1e-6f}, halves);
+    for (int i = 0; i < 6; ++i) {
+        float worst = 0.0f, largest = 0.0f;
+        for (size_t k = 0; k < plain[i].pixels.size(); ++k) {
+            worst = std::max(worst, std::abs(plain[i].pixels[k] - skipping[i].pixels[k]));
+            largest = std::max(largest, std::abs(plain[i].pixels[k]));
+        }
+        INFO("blur " << i + 1 << ": largest difference " << worst << " of values up to " << largest);
+        CHECK(largest > 0.0f);
+        CHECK(worst <= 1e-6f * largest);
+    }
     EXPECT_NO_VALIDATION();
 }
 

@@ -31,10 +31,11 @@ void check_block(const std::string& shader, const std::string& blockName, size_t
 {
     CAPTURE(shader);
     CAPTURE(blockName);
-    // The bump form, map count, normal map and light count are defines (bump.glsl,
-    // material_defines, GpuScene::light_defines); any choice has the same blocks.
-    const std::vector<std::string> defines = joined_defines(
-        joined_defines(bump_defines(BumpForm::ScreenSpace, 2), material_check_defines()), {"SCENE_LIGHTS=1"});
+    // The bump form, map count, normal map, light count and blur form are defines (bump.glsl,
+    // material_defines, GpuScene::light_defines, SkinBlurPass); any choice has the same blocks.
+    const std::vector<std::string> defines =
+        joined_defines(joined_defines(bump_defines(BumpForm::ScreenSpace, 2), material_check_defines()),
+                       {"SCENE_LIGHTS=1", "SKIN_BLUR_SKIP_OUTER=1"});
     const std::vector<BlockLayout> blocks = reflect_blocks(shader, defines);
     const BlockLayout* block = nullptr;
     for (const BlockLayout& b : blocks)
