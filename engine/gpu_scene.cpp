@@ -233,6 +233,7 @@ void GpuScene::set_time(double t)
             std::vector<float> weights(gpu.mesh->targetCount, 0.0f);
             std::copy_n(pose.weights.begin(), std::min(pose.weights.size(), weights.size()), weights.begin());
             gpu.weights[slot_]->write(weights.data(), weights.size() * sizeof(float));
+            gpu.poseWeights = std::move(weights);
         }
         gpu.bounds = posed_bounding_sphere(*gpu.object, pose, gpu.mesh->largestOffsets);
         lo = glm::min(lo, gpu.bounds.center - glm::vec3(gpu.bounds.radius));

@@ -55,6 +55,7 @@ struct GpuObject {
     // Objects whose mesh has morph targets: each slot's weights (host-written; GpuScene::weights())
     // and the vertices the morph pass writes from them, which every pass draws instead of the mesh's.
     std::array<std::unique_ptr<Buffer>, kMaxFramesInFlight> weights;
+    std::vector<float> poseWeights;  // the weights at the scene's time, one per morph target
     const Buffer* deformed = nullptr;
     VkBuffer vertex_buffer() const { return deformed ? deformed->get() : mesh->vertices.get(); }
 };

@@ -158,17 +158,17 @@ VkDeviceSize SkinTechnique::texture_space_bytes(const FrameGraph& graph) const
 {
     std::vector<ImageRef> images;
     for (const Surface& s : surfaces_) {
-        // Not the triangle ids: each surface keeps its own (triangle_id_bytes).
-        images.insert(images.end(), {s.facial.depth, s.facial.entry, s.irradiance, s.stretch, s.temp});
+        // Not the facial maps and triangle ids: each surface keeps its own (kept_bytes).
+        images.insert(images.end(), {s.irradiance, s.stretch, s.temp});
         images.insert(images.end(), s.blurs.begin(), s.blurs.end());
     }
     std::erase_if(images, [](ImageRef image) { return !image.valid(); });  // the screen method has none
     return graph.pool_bytes(images);
 }
 
-VkDeviceSize SkinTechnique::triangle_id_bytes() const
+VkDeviceSize SkinTechnique::kept_bytes() const
 {
-    return lighting_ ? lighting_->triangle_cache_bytes() : 0;
+    return (lighting_ ? lighting_->triangle_cache_bytes() : 0) + shadow_->kept_bytes();
 }
 
 VkDeviceSize SkinTechnique::screen_space_bytes(const FrameGraph& graph) const
@@ -200,9 +200,9 @@ std::vector<ReportLine> SkinTechnique::report(const FrameGraph& graph) const
                       object->bounds.center.x, object->bounds.center.y, object->bounds.center.z, object->bounds.radius);
         bounds += (bounds.empty() ? "" : "; ") + std::string(line);
     }
-    char bytes[64], idBytes[64], screenBytes[64];
+    char bytes[64], keptBytes[64], screenBytes[64];
     std::snprintf(bytes, sizeof bytes, "%.1f MiB", double(texture_space_bytes(graph)) / (1 << 20));
-    std::snprintf(idBytes, sizeof idBytes, "%.1f MiB", double(triangle_id_bytes()) / (1 << 20));
+    std::snprintf(keptBytes, sizeof keptBytes, "%.1f MiB", double(kept_bytes()) / (1 << 20));
     std::snprintf(screenBytes, sizeof screenBytes, "%.1f MiB", double(screen_space_bytes(graph)) / (1 << 20));
     const bool screen = !surfaces_.empty() && !surfaces_.front().screenImages.empty();
     return {{"skin method", screen ? "screen" : "texture"},
@@ -211,7 +211,7 @@ std::vector<ReportLine> SkinTechnique::report(const FrameGraph& graph) const
             {"skin surfaces", std::to_string(objects_.size())},
             {"bounding spheres", bounds},
             {"texture-space targets", bytes},
-            {"triangle-id images", idBytes},
+            {"kept per surface (facial maps, triangle ids)", keptBytes},
             {"screen-space targets", screenBytes}};
 }
 

@@ -60,9 +60,10 @@ public:
     // screen method's targets (0 where the other method ran).
     VkDeviceSize texture_space_bytes(const FrameGraph& graph) const;
     VkDeviceSize screen_space_bytes(const FrameGraph& graph) const;
-    // Bytes of the triangle-id images, one per surface that the texture method has lit, kept
-    // across frames (skin_lighting_pass.h); not part of the shared targets above.
-    VkDeviceSize triangle_id_bytes() const;
+    // Bytes of the images each surface keeps across frames, outside the shared targets above:
+    // its facial maps (skin_shadow_pass.h) and, once the texture method has lit it, its
+    // triangle ids (skin_lighting_pass.h).
+    VkDeviceSize kept_bytes() const;
     // The last frame's scale of the surface named `surface`, or the largest over the surfaces.
     float last_detail_scale(const std::string& surface = "") const;
 

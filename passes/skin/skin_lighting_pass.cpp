@@ -155,20 +155,11 @@ ImageRef SkinLightingPass::import_triangles(FrameGraph& graph, const GpuObject& 
                                             const SkinPush& push, uint32_t size, const GutterMesh* gutter)
 {
     TriangleCache& cache = triangleCaches_[&object];
-    if (cache.image.get() == VK_NULL_HANDLE) {
-        ImageDesc desc;
-        desc.format = VK_FORMAT_R32_UINT;
-        desc.width = desc.height = size;
-        desc.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-        cache.image = Image(context_, desc, "skin/triangles/" + surface);
-    }
+    if (cache.image.get() == VK_NULL_HANDLE)
+        cache.image = kept_image(context_, VK_FORMAT_R32_UINT, size, "skin/triangles/" + surface);
     const TriangleKey key{push.texels, push.texspaceBorder, gutter};
     const bool current = cache.drawn == key;
-    // Every frame that uses the ids ends with the lighting pass sampling them.
-    ImportOptions options;
-    options.discard = !current;
-    options.layout = current ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED;
-    const ImageRef triangles = graph.import(cache.image, options);
+    const ImageRef triangles = import_kept_image(graph, cache.image, current);
     if (current) return triangles;
     graph.add_pass("skin-triangles/" + surface)
         .group(kSkinTextureSpaceGroup)

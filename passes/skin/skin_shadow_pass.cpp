@@ -33,7 +33,7 @@ void record_facial_shadow(PassContext& ctx, const FacialShadowDraw& draw)
 
 }  // namespace
 
-SkinShadowPass::SkinShadowPass(Context& context, FrameGraph& graph, const GpuScene& scene)
+SkinShadowPass::SkinShadowPass(Context& context, FrameGraph& graph, const GpuScene& scene) : context_(context)
 {
     layout_ =
         create_pipeline_layout(context, {scene.frame_layout(), scene.material_layout()}, sizeof(glsl::SkinShadowPush));
@@ -86,13 +86,17 @@ FacialLight SkinShadowPass::facial_light(const Scene& scene, const Sphere& bound
 FacialMaps SkinShadowPass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
                                const std::string& surface, const FacialLight& light, uint32_t size, uint32_t texels)
 {
-    ImageDesc desc;
-    desc.format = kDepthFormat;
-    desc.width = desc.height = size;
-    FacialMaps out;
-    out.depth = graph.create("skin/shadow/" + surface, desc);
-    desc.format = kEntryFormat;
-    out.entry = graph.create("skin/entry/" + surface, desc);
+    FacialCache& cache = caches_[&object];
+    if (cache.depth.get() == VK_NULL_HANDLE) {
+        cache.depth = kept_image(context_, kDepthFormat, size, "skin/shadow/" + surface);
+        cache.entry = kept_image(context_, kEntryFormat, size, "skin/entry/" + surface);
+    }
+    const FacialKey key{light.present, light.viewProj, object.transform, object.poseWeights, texels};
+    const bool current = cache.drawn == key;
+    const FacialMaps out{import_kept_image(graph, cache.depth, current),
+                         import_kept_image(graph, cache.entry, current)};
+    if (current) return out;
+    cache.drawn = key;
     FacialShadowDraw draw{pipeline_, layout_, frame.scene, &object, light.present, {light.viewProj}};
     PassBuilder pass = graph.add_pass("skin-shadow/" + surface);
     pass.group(kSkinTextureSpaceGroup)
@@ -101,6 +105,13 @@ FacialMaps SkinShadowPass::add(FrameGraph& graph, const FrameView& frame, const 
         .depth(out.depth, LoadOp::Clear, 1.0f);
     read_geometry(pass, frame).record(draw, record_facial_shadow);
     return out;
+}
+
+VkDeviceSize SkinShadowPass::kept_bytes() const
+{
+    VkDeviceSize bytes = 0;
+    for (const auto& [object, cache] : caches_) bytes += cache.depth.bytes() + cache.entry.bytes();
+    return bytes;
 }
 
 }  // namespace medusa

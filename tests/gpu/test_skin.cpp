@@ -343,10 +343,11 @@ TEST_CASE("skin: two skin surfaces use the same texture-space bytes as one")
         CHECK(a == b);
         shared += a && b ? 1 : 0;
     }
-    CHECK(shared >= 9);
-    // Outside the shared targets, each surface keeps its own triangle ids (R32_UINT, 128^2).
-    CHECK(one.skin().triangle_id_bytes() >= 128 * 128 * 4);
-    CHECK(two.skin().triangle_id_bytes() == 2 * one.skin().triangle_id_bytes());
+    CHECK(shared >= 8);  // the irradiance, the temp, blurs 2-6 (blur 1 is the irradiance here), the stretch
+    // Outside the shared targets, each surface keeps its own facial maps (D32 and R16F) and
+    // triangle ids (R32_UINT), 128^2 each.
+    CHECK(one.skin().kept_bytes() >= 128 * 128 * (4 + 2 + 4));
+    CHECK(two.skin().kept_bytes() == 2 * one.skin().kept_bytes());
     EXPECT_NO_VALIDATION();
 }
 
@@ -365,6 +366,50 @@ std::vector<float> used_texels(const ImageData& image, int texels)
 }
 
 }  // namespace
+
+TEST_CASE("skin: the facial maps are drawn again only when the pose or the used texels change")
+{
+    // The bust turning (its transform changes with time, and with it its bounds and the light's
+    // frustum fitted to them) and smiling then frowning (its morph
+    // weights change; their magnitude does not, so neither do its bounds nor the light's frustum
+    // fitted to them): each frame must equal a fresh renderer's frame of the same time and scale.
+    const std::string light =
+        R"({"type": "directional", "direction": [0.5, -0.7, -0.5], "intensity": 3, "shadow": true})";
+    const std::string turning = R"({"name": "a", "mesh": {"generator": "bust"}, "material": {"type": "skin"},
+        "animation": {"rotation": {"keys": [[0, [0, 0, 0]], [2, [0, 60, 0]]]}}})";
+    const std::string smiling = R"({"name": "a", "mesh": {"generator": "bust"}, "material": {"type": "skin"},
+        "animation": {"weights": {"keys": [[0, {"smile": 0.8}], [1, {"smile": -0.8}]]}}})";
+    Camera camera;
+    camera.position = glm::vec3(0.0f, 0.25f, 1.6f);
+    camera.target = glm::vec3(0.0f, 0.23f, 0.0f);
+    for (const std::string& object : {turning, smiling}) {
+        const std::string scene = scene_json(object, light);
+        SkinFrame frame(parse(scene), 128);
+        auto facial_passes = [&] {
+            return std::count_if(frame.graph->passes().begin(), frame.graph->passes().end(),
+                                 [](const PassDecl& p) { return p.name == "skin-shadow/a"; });
+        };
+        auto fresh_hdr = [&](double time, float scale) {
+            SkinFrame fresh(parse(scene), 128);
+            fresh.time = time;
+            return fresh.render(camera, 64, 64, scale)[0].pixels;
+        };
+        INFO(object);
+        const auto first = frame.render(camera, 64, 64, 1.0f);
+        CHECK(facial_passes() == 1);
+        CHECK(frame.render(camera, 64, 64, 1.0f)[0].pixels == first[0].pixels);
+        CHECK(facial_passes() == 0);
+        frame.time = 1.0;
+        const auto later = frame.render(camera, 64, 64, 1.0f);
+        CHECK(facial_passes() == 1);
+        CHECK(later[0].pixels != first[0].pixels);
+        CHECK(later[0].pixels == fresh_hdr(1.0, 1.0f));
+        const auto smaller = frame.render(camera, 64, 64, 0.5f);
+        CHECK(facial_passes() == 1);
+        CHECK(smaller[0].pixels == fresh_hdr(1.0, 0.5f));
+    }
+    EXPECT_NO_VALIDATION();
+}
 
 TEST_CASE("skin: the triangle ids are drawn again only when the used texels change")
 {
