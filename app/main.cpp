@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -122,6 +123,22 @@ void add_common(CLI::App& command, CommonOptions& options)
     add_technique_options(command, options);
     command.add_flag("--validation", options.validation,
                      "Khronos validation with synchronization validation; any message makes the exit code 3");
+}
+
+// Freed memory stays in the process for reuse. lavapipe allocates and frees large blocks every
+// frame (vertex and binning data of the passes with many triangles); with glibc's default
+// thresholds, which adapt only after a large block has been freed, each frame's blocks came from
+// and went back to the system, and their pages were faulted in again every frame. That was the
+// "slow mode" of docs/benchmark.md: the shadow map 31 ms against 7.5, the frame 189 against 155
+// at one sample, in any process that had not happened to free a large block first (one that
+// generated its procedural textures instead of reading them from the cache did). For the
+// commands that render many frames; it keeps about 10-20 MB more resident.
+void keep_freed_memory()
+{
+#ifdef __GLIBC__
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);   // blocks below this come from the heap (32 MiB: glibc's most)
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);  // and the heap keeps this much free memory
+#endif
 }
 
 // Vulkan's window-system code prints an error line when XDG_RUNTIME_DIR is unset (as in CI and
@@ -274,6 +291,8 @@ int main(int argc, char** argv)
         return kUsage;
     }
 
+    // A single frame gains nothing from it: its pages are faulted in once either way.
+    if (!render->parsed() || !renderArgs.sequence.dir.empty()) keep_freed_memory();
     bool validation = false;
     try {
         if (render->parsed()) {
