@@ -197,7 +197,9 @@ uint32_t GpuScene::light_count() const
 
 std::vector<std::string> material_defines(const GpuObject& object)
 {
-    return {object.object->material.normalTexture ? "MATERIAL_NORMAL_MAP=1" : "MATERIAL_NORMAL_MAP=0"};
+    const Material& material = object.object->material;
+    return {material.baseColorTexture ? "MATERIAL_BASE_COLOR_MAP=1" : "MATERIAL_BASE_COLOR_MAP=0",
+            material.normalTexture ? "MATERIAL_NORMAL_MAP=1" : "MATERIAL_NORMAL_MAP=0"};
 }
 
 void GpuScene::write_object_uniforms(size_t index, const glm::mat4& transform, uint32_t slot)

@@ -60,14 +60,16 @@ struct GpuObject {
     VkBuffer vertex_buffer() const { return deformed ? deformed->get() : mesh->vertices.get(); }
 };
 
-// The preprocessor defines `object`'s material compiles its pipelines with: MATERIAL_NORMAL_MAP=0
-// or 1. lavapipe evaluates both sides of a branch, so a normal map behind a run-time flag would
-// cost every object without one its taps. material_check_defines(): the normal-mapped variant,
-// which PipelineVariants::check compiles at start.
+// The preprocessor defines `object`'s material compiles its pipelines with: whether it has a
+// base-colour texture (MATERIAL_BASE_COLOR_MAP=0 or 1; without one, the colour is baseColor and
+// nothing is looked up) and a normal map (MATERIAL_NORMAL_MAP=0 or 1). lavapipe evaluates both
+// sides of a branch, so a map behind a run-time flag would cost every object without one its
+// taps. material_check_defines(): the variant with both, which PipelineVariants::check compiles
+// at start.
 std::vector<std::string> material_defines(const GpuObject& object);
 inline std::vector<std::string> material_check_defines()
 {
-    return {"MATERIAL_NORMAL_MAP=1"};
+    return {"MATERIAL_BASE_COLOR_MAP=1", "MATERIAL_NORMAL_MAP=1"};
 }
 
 // An object's morphed vertices this frame, as the graph tracks them.

@@ -2,11 +2,12 @@
 // The standard material: Lambert diffuse plus a normalized Blinn-Phong lobe with Schlick Fresnel,
 // shadowed by the key light, with image-based ambient from the environment. Its textures are read
 // through the material's trilinear samplers, filtered anisotropically here (texture_anisotropic).
-// MATERIAL_NORMAL_MAP (0 or 1): whether the material has a normal map (medusa::material_defines).
+// MATERIAL_NORMAL_MAP, MATERIAL_BASE_COLOR_MAP (0 or 1): whether the material has a normal map and a
+// base-colour texture (medusa::material_defines).
 #include "common/common.glsl"
 
-#ifndef MATERIAL_NORMAL_MAP
-#error "MATERIAL_NORMAL_MAP (0 or 1) must be defined: medusa::material_defines"
+#if !defined(MATERIAL_NORMAL_MAP) || !defined(MATERIAL_BASE_COLOR_MAP)
+#error "MATERIAL_NORMAL_MAP and MATERIAL_BASE_COLOR_MAP (0 or 1) must be defined: medusa::material_defines"
 #endif
 
 layout(location = 0) in vec3 worldPos;
@@ -28,7 +29,8 @@ vec3 shading_normal(vec2 duvdx, vec2 duvdy)
 void main()
 {
     vec2 duvdx = dFdx(uv), duvdy = dFdy(uv);
-    vec3 albedo = object.baseColor * texture_anisotropic(baseColorTexture, uv, duvdx, duvdy).rgb;
+    vec3 albedo = object.baseColor *
+                  (MATERIAL_BASE_COLOR_MAP != 0 ? texture_anisotropic(baseColorTexture, uv, duvdx, duvdy).rgb : vec3(1.0));
     float roughness = clamp(object.roughness, 0.05, 1.0);
     float F0 = object.specularF0;
     vec3 N = shading_normal(duvdx, duvdy);

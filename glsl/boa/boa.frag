@@ -39,6 +39,9 @@ void main()
     outTerms = vec4(diffraction, highlight);
 }
 #else
+#ifndef MATERIAL_BASE_COLOR_MAP
+#error "MATERIAL_BASE_COLOR_MAP (0 or 1) must be defined: medusa::material_defines"
+#endif
 layout(location = 0) in vec3 worldPos;
 layout(location = 1) in vec3 worldNormal;
 layout(location = 2) in vec2 uv;
@@ -50,7 +53,7 @@ void main()
     vec3 N = bumped_normal(uv, worldPos, worldNormal, worldTangent);
     vec3 T = tangent_along(N, worldTangent.xyz);
     vec3 V = normalize(frame.cameraPosition - worldPos);
-    vec3 albedo = object.baseColor * texture(baseColorTexture, uv).rgb;
+    vec3 albedo = object.baseColor * (MATERIAL_BASE_COLOR_MAP != 0 ? texture(baseColorTexture, uv).rgb : vec3(1.0));
     float F0 = object.specularF0;
     float r = clamp(pc.roughness, 0.05, 1.0);
     float exponent = 2.0 / (r * r * r * r) - 2.0;

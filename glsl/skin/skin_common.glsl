@@ -152,8 +152,8 @@ vec3 skin_mapped_normal(vec3 N, vec4 worldTangent, vec3 mapped)
 }
 
 #if defined(BUMP_FORM) && defined(BUMP_MAPS)  // as bump.glsl's dispatcher
-#ifndef MATERIAL_NORMAL_MAP
-#error "MATERIAL_NORMAL_MAP (0 or 1) must be defined: medusa::material_defines"
+#if !defined(MATERIAL_NORMAL_MAP) || !defined(MATERIAL_BASE_COLOR_MAP)
+#error "MATERIAL_NORMAL_MAP and MATERIAL_BASE_COLOR_MAP (0 or 1) must be defined: medusa::material_defines"
 #endif
 // The material's normal map (if MATERIAL_NORMAL_MAP), then the displacement maps through
 // glsl/bump/bump.glsl.

@@ -57,7 +57,7 @@ public:
             sizeof(BoaPush));
         pipeline_ =
             ScenePipeline(setup.context, setup.graph, scene_pipeline_desc("boa/boa.frag", layout_, setup.scene));
-        pipeline_.check(bump_check_defines());
+        pipeline_.check(joined_defines(bump_check_defines(), material_check_defines()));
     }
 
     void declare(FrameGraph& graph, const FrameView& frame) override
@@ -66,7 +66,8 @@ public:
         BoaDraw draw{layout_, &scene_, bumpSets_.get(), frame.shadowMap, {}};
         for (const auto& [object, push] : objects_) {
             const VkPipeline pipeline =
-                pipeline_.get(frame.samples, bumpSets_->defines(*object, bump_form(frame.options)));
+                pipeline_.get(frame.samples, joined_defines(bumpSets_->defines(*object, bump_form(frame.options)),
+                                                            material_defines(*object)));
             draw.objects.push_back({object, push, pipeline});
         }
         add_scene_pass(graph, frame, "boa").record(draw, record_boa);
