@@ -161,7 +161,8 @@ std::vector<std::string> FrameGraph::written_image_names() const
             if (is_write(use.use)) written[use.image.index] = true;
     std::vector<std::string> names;
     for (uint32_t i = 0; i < images_.size(); ++i)
-        if (written[i] && !images_[i].imported && images_[i].desc.samples == VK_SAMPLE_COUNT_1_BIT)
+        if ((images_[i].imported ? images_[i].importOptions.listed : written[i]) &&
+            images_[i].desc.samples == VK_SAMPLE_COUNT_1_BIT)
             names.push_back(images_[i].name);
     return names;
 }

@@ -172,6 +172,7 @@ struct ImportOptions {
     VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
     VkPipelineStageFlags2 waitStage = VK_PIPELINE_STAGE_2_NONE;  // a semaphore wait stage to chain from
     std::optional<Use> finalUse;                                 // state to leave the image in at the end of the frame
+    bool listed = false;  // among written_image_names() though imported (an image a pass keeps across frames)
 };
 
 class FrameGraph {
@@ -203,8 +204,9 @@ public:
     ImageRef find(const std::string& name) const;
     // What an image of this frame was created or imported with.
     const ImageDesc& desc(ImageRef image) const { return images_.at(image.index).desc; }
-    // Names of this frame's single-sampled images that some pass writes, in creation order (what
-    // can be shown or dumped: a multisampled image is seen through its resolve).
+    // Names of this frame's single-sampled images that some pass writes, and of those imported as
+    // `listed` (written in an earlier frame), in creation order (what can be shown or dumped: a
+    // multisampled image is seen through its resolve).
     std::vector<std::string> written_image_names() const;
 
     // Plans the frame (aliasing, barriers) and records it. Throws std::logic_error on a read of

@@ -18,6 +18,7 @@ ImageRef import_kept_image(FrameGraph& graph, const Image& image, bool current)
     ImportOptions options;
     options.discard = !current;
     options.layout = current ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED;
+    options.listed = true;  // the demo's image viewer shows it in every frame
     return graph.import(image, options);
 }
 

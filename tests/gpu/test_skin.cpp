@@ -427,6 +427,11 @@ TEST_CASE("skin: the triangle ids are drawn again only when the used texels chan
     const auto again = frame.render(Camera{}, 32, 32, 1.0f, irradiance);
     CHECK(triangle_passes() == 0);
     CHECK(again[2].pixels == full[2].pixels);
+    // Kept from the frame before, the ids and facial maps are still among the images the demo's
+    // viewer lists.
+    const std::vector<std::string> listed = frame.graph->written_image_names();
+    for (const char* name : {"skin/triangles/a", "skin/shadow/a", "skin/entry/a"})
+        CHECK(std::find(listed.begin(), listed.end(), name) != listed.end());
     const auto half = frame.render(Camera{}, 32, 32, 0.5f, irradiance);
     CHECK(triangle_passes() == 1);
     SkinFrame fresh(parse(scene), 128);
