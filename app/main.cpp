@@ -132,7 +132,8 @@ void add_common(CLI::App& command, CommonOptions& options)
 // "slow mode" of docs/benchmark.md: the shadow map 31 ms against 7.5, the frame 189 against 155
 // at one sample, in any process that had not happened to free a large block first (one that
 // generated its procedural textures instead of reading them from the cache did). For the
-// commands that render many frames; it keeps about 10-20 MB more resident.
+// commands that render many frames; it keeps about 30 MB more resident (a short bench at one
+// sample: 391 against 361 MB).
 void keep_freed_memory()
 {
 #ifdef __GLIBC__
