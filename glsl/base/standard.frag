@@ -29,8 +29,7 @@ vec3 shading_normal(vec2 duvdx, vec2 duvdy)
 void main()
 {
     vec2 duvdx = dFdx(uv), duvdy = dFdy(uv);
-    vec3 albedo = object.baseColor *
-                  (MATERIAL_BASE_COLOR_MAP != 0 ? texture_anisotropic(baseColorTexture, uv, duvdx, duvdy).rgb : vec3(1.0));
+    vec3 albedo = MATERIAL_ALBEDO(texture_anisotropic(baseColorTexture, uv, duvdx, duvdy));
     float roughness = clamp(object.roughness, 0.05, 1.0);
     float F0 = object.specularF0;
     vec3 N = shading_normal(duvdx, duvdy);

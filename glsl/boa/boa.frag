@@ -53,7 +53,7 @@ void main()
     vec3 N = bumped_normal(uv, worldPos, worldNormal, worldTangent);
     vec3 T = tangent_along(N, worldTangent.xyz);
     vec3 V = normalize(frame.cameraPosition - worldPos);
-    vec3 albedo = object.baseColor * (MATERIAL_BASE_COLOR_MAP != 0 ? texture(baseColorTexture, uv).rgb : vec3(1.0));
+    vec3 albedo = MATERIAL_ALBEDO(texture(baseColorTexture, uv));
     float F0 = object.specularF0;
     float r = clamp(pc.roughness, 0.05, 1.0);
     float exponent = 2.0 / (r * r * r * r) - 2.0;

@@ -18,9 +18,10 @@ layout(set = FRAME_SET, binding = FRAME_BINDING_SHADOW_DEPTH) uniform sampler2D 
 
 layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_UNIFORMS) uniform ObjectBlock { ObjectUniforms object; };
 layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_BASE_COLOR) uniform sampler2D baseColorTexture;
-// MATERIAL_BASE_COLOR_MAP (0 or 1, medusa::material_defines): whether the material has a
-// base-colour texture. Without one the texture is white: a shader skips the lookup with
-// `MATERIAL_BASE_COLOR_MAP != 0 ? texture(...) : vec4(1.0)`, a constant choice the compiler folds.
+// The material's albedo from `lookup`, the shader's own read of baseColorTexture. Without a
+// texture (MATERIAL_BASE_COLOR_MAP 0, medusa::material_defines) the stand-in is white and the
+// lookup is not made: the choice is a constant the compiler folds.
+#define MATERIAL_ALBEDO(lookup) (object.baseColor * (MATERIAL_BASE_COLOR_MAP != 0 ? (lookup).rgb : vec3(1.0)))
 layout(set = MATERIAL_SET, binding = MATERIAL_BINDING_NORMAL) uniform sampler2D normalTexture;
 
 // The unit tangent of the shading frame: `tangent` made perpendicular to the unit normal N. Where

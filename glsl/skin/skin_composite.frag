@@ -75,7 +75,7 @@ void main()
                    SKIN_WEIGHTS[2] * blurred_irradiance(blurred2, coord) + SKIN_WEIGHTS[3] * blurred_irradiance(blurred3, coord) +
                    SKIN_WEIGHTS[4] * blurred_irradiance(blurred4, coord) + SKIN_WEIGHTS[5] * blurred_irradiance(blurred5, coord);
 #endif
-    vec3 albedo = object.baseColor * (MATERIAL_BASE_COLOR_MAP != 0 ? texture(baseColorTexture, uv).rgb : vec3(1.0));
+    vec3 albedo = MATERIAL_ALBEDO(texture(baseColorTexture, uv));
     float NdotV = max(dot(N, V), 0.0);
     vec3 color = diffuse * pow(albedo, vec3(1.0 - mixRatio)) * (1.0 - rhoS * skin_rhod(NdotV, m)) / PI;
 

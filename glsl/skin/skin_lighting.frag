@@ -99,8 +99,7 @@ void main()
     vec2 stretch = vec2(1.0 / max(length(dPdx) * texels, 1e-20), 1.0 / max(length(dPdy) * texels, 1e-20));
 
     vec3 N = skin_normal_grad(uv, duvdx, duvdy, dPdx, dPdy, worldNormal, worldTangent);
-    vec3 albedo = object.baseColor *
-                    (MATERIAL_BASE_COLOR_MAP != 0 ? textureGrad(baseColorTexture, uv, duvdx, duvdy).rgb : vec3(1.0));
+    vec3 albedo = MATERIAL_ALBEDO(textureGrad(baseColorTexture, uv, duvdx, duvdy));
     vec3 E = skin_irradiance(worldPos, normalize(worldNormal), N, albedo);
     outIrradiance = covered ? vec4(E, 1.0) : vec4(0.0);
     outStretch = covered ? stretch : vec2(0.0);

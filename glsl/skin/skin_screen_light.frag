@@ -15,6 +15,6 @@ void main()
 {
     outViewDepth = -(frame.view * vec4(worldPos, 1.0)).z;
     vec3 N = skin_normal(uv, worldPos, worldNormal, worldTangent);
-    vec3 albedo = object.baseColor * (MATERIAL_BASE_COLOR_MAP != 0 ? texture(baseColorTexture, uv).rgb : vec3(1.0));
+    vec3 albedo = MATERIAL_ALBEDO(texture(baseColorTexture, uv));
     outIrradiance = vec4(skin_irradiance(worldPos, normalize(worldNormal), N, albedo), 1.0);
 }

@@ -125,7 +125,6 @@ void SkinTechnique::add_texture_space(FrameGraph& graph, const FrameView& frame,
 {
     const GutterMesh* gutter = stitched(frame, i) ? &gutters_[i] : nullptr;
     const SkinLightingPass::Output lit = lighting_->add(graph, frame, *s.object, s.name, s.facial, push, size_, gutter);
-    s.triangles = lit.triangles;
     s.irradiance = lit.irradiance;
     s.stretch = lit.stretch;
     // The border shrinks UV onto 1 - 2 border of texture space: stretch in texture-space units.

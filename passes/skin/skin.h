@@ -68,7 +68,9 @@ public:
     float last_detail_scale(const std::string& surface = "") const;
 
     // Test and documentation switches.
-    void set_texture_size(uint32_t size) { size_ = size; }  // side of every texture-space target
+    // Side of every texture-space target; before the first frame (the images a surface keeps
+    // across frames are made at the size of their first frame).
+    void set_texture_size(uint32_t size) { size_ = size; }
     float surface_border(size_t surface) const
     {
         return borders_.at(surface);
@@ -81,7 +83,7 @@ private:
         const GpuObject* object = nullptr;
         float detailScale = 1.0f;
         FacialMaps facial;
-        ImageRef triangles, irradiance, stretch, temp;  // texture method
+        ImageRef irradiance, stretch, temp;  // texture method
         std::array<ImageRef, SKIN_GAUSSIANS> blurs;
         std::vector<ImageRef> screenImages;  // screen method: its targets, the blurred irradiance last
     };

@@ -125,9 +125,8 @@ SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameVie
                                                const std::string& surface, const FacialMaps& facial,
                                                const SkinPush& push, uint32_t size, const GutterMesh* gutter)
 {
+    const ImageRef triangles = import_triangles(graph, object, surface, push, size, gutter);
     Output out;
-    out.triangles = import_triangles(graph, object, surface, push, size, gutter);
-    const ImageRef triangles = out.triangles;
 
     ImageDesc desc;
     desc.width = desc.height = size;

@@ -37,7 +37,7 @@ public:
     SkinLightingPass(Context& context, FrameGraph& graph, const GpuScene& scene, const SkinShared& shared);
 
     struct Output {
-        ImageRef triangles, irradiance, stretch;
+        ImageRef irradiance, stretch;
     };
     // Declares "skin-triangles/<surface>" and "skin-light/<surface>"; `facial` holds the surface's facial maps (cleared
     // ones when the scene has no key light, push.facialShadowPresent = 0); `gutter` may be null (no seams, or

@@ -2,6 +2,7 @@
 // frames of it rendered at one sample per pixel and read back: the skin tests' common fixture.
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <utility>
@@ -44,6 +45,12 @@ struct SkinFrame {
         skin().set_texture_size(textureSize);
     }
     SkinTechnique& skin() { return dynamic_cast<SkinTechnique&>(*renderer->technique("skin")); }
+    // How many passes of the last frame have this name.
+    long passes_named(const std::string& name) const
+    {
+        return std::count_if(graph->passes().begin(), graph->passes().end(),
+                             [&](const PassDecl& p) { return p.name == name; });
+    }
 
     // One frame with `settings` over the defaults (one sample per pixel, so that the depth can be
     // read back); returns hdr, depth, then the images named `extra`.

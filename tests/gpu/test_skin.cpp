@@ -385,10 +385,7 @@ TEST_CASE("skin: the facial maps are drawn again only when the pose or the used 
     for (const std::string& object : {turning, smiling}) {
         const std::string scene = scene_json(object, light);
         SkinFrame frame(parse(scene), 128);
-        auto facial_passes = [&] {
-            return std::count_if(frame.graph->passes().begin(), frame.graph->passes().end(),
-                                 [](const PassDecl& p) { return p.name == "skin-shadow/a"; });
-        };
+        auto facial_passes = [&] { return frame.passes_named("skin-shadow/a"); };
         auto fresh_hdr = [&](double time, float scale) {
             SkinFrame fresh(parse(scene), 128);
             fresh.time = time;
@@ -417,10 +414,7 @@ TEST_CASE("skin: the triangle ids are drawn again only when the used texels chan
         R"({"name": "a", "mesh": {"generator": "sphere", "params": {"radius": 0.5}}, "material": {"type": "skin"}})",
         R"({"type": "directional", "direction": [0, -1, -1], "intensity": 1, "shadow": true})");
     SkinFrame frame(parse(scene), 128);
-    auto triangle_passes = [&] {
-        return std::count_if(frame.graph->passes().begin(), frame.graph->passes().end(),
-                             [](const PassDecl& p) { return p.name == "skin-triangles/a"; });
-    };
+    auto triangle_passes = [&] { return frame.passes_named("skin-triangles/a"); };
     const std::vector<std::string> irradiance = {"skin/irradiance/a"};
     const auto full = frame.render(Camera{}, 32, 32, 1.0f, irradiance);
     CHECK(triangle_passes() == 1);
