@@ -294,11 +294,12 @@ void FrameGraph::plan_slots()
         if (images_[i].imported || lives[i].first < 0) continue;  // unused transients get no memory
         // A canonical usage per format class, so that images used in different ways can still
         // share: only storage use (not allowed on every format) makes a separate shape.
-        const VkImageUsageFlags common = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-        images_[i].desc.usage = is_depth_format(images_[i].desc.format)
-                                    ? common | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT
-                                    : common | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
-                                          (usage[i] & VK_IMAGE_USAGE_STORAGE_BIT);
+        const VkImageUsageFlags common =
+            VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+        images_[i].desc.usage =
+            is_depth_format(images_[i].desc.format)
+                ? common | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT
+                : common | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (usage[i] & VK_IMAGE_USAGE_STORAGE_BIT);
         transient.push_back(i);
         toAssign.push_back({shape_key(images_[i].desc), lives[i].first, lives[i].last});
     }

@@ -84,6 +84,14 @@ struct ImageResolve {
 };
 void record_image_resolve(PassContext& ctx, const ImageResolve& resolve);
 
+// Copies mip 0 of `source` (declared transfer_src) into `target` (declared transfer_dst) of the
+// same format and size.
+struct ImageToImageCopy {
+    ImageRef source;
+    ImageRef target;
+};
+void record_image_to_image_copy(PassContext& ctx, const ImageToImageCopy& copy);
+
 struct ImageUse {
     ImageRef image;
     Use use;

@@ -25,6 +25,14 @@ glm::mat4 key_light_matrix(const Light& light, const Sphere& bounds)
     return glm::ortho(-r, r, -r, r, 0.5f * r, 2.5f * r) * glm::lookAt(eye, bounds.center, up);
 }
 
+std::optional<glm::mat4> key_light_view_proj(const GpuScene& gpuScene)
+{
+    const Scene& scene = gpuScene.scene();
+    for (size_t i = 0; i < gpuScene.light_count(); ++i)
+        if (scene.lights[i].castsShadow) return key_light_matrix(scene.lights[i], gpuScene.bounds());
+    return std::nullopt;
+}
+
 namespace {
 
 glsl::GpuLight gpu_light(const Light& light, bool key)
@@ -63,8 +71,8 @@ FrameUniforms make_frame_uniforms(const GpuScene& gpuScene, const Camera& camera
     }
     u.lightCount = uint32_t(count);
     for (int i = 0; i < 9; ++i) u.irradianceSH[i] = glm::vec4(gpuScene.irradiance_sh()[i], 0.0f);
-    if (keyLight >= 0) {
-        u.shadowViewProj = key_light_matrix(scene.lights[keyLight], gpuScene.bounds());
+    if (const std::optional<glm::mat4> shadow = key_light_view_proj(gpuScene)) {
+        u.shadowViewProj = *shadow;
         u.shadowTexel = 1.0f / float(kShadowMapSize);
         u.shadowPresent = 1u;
     }

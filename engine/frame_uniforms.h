@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include <glm/glm.hpp>
 
@@ -17,5 +18,9 @@ FrameUniforms make_frame_uniforms(const GpuScene& scene, const Camera& camera, u
 // The view-projection of `light` covering `bounds`: orthographic for directional lights,
 // perspective (the light's cone) for spots.
 glm::mat4 key_light_matrix(const Light& light, const Sphere& bounds);
+
+// The key light's (the first shadow-casting light's) view-projection over the scene's bounds at
+// its time, which the shadow map is drawn with; none without a key light.
+std::optional<glm::mat4> key_light_view_proj(const GpuScene& scene);
 
 }  // namespace medusa

@@ -60,6 +60,16 @@ void record_image_resolve(PassContext& ctx, const ImageResolve& resolve)
                       ctx.image(resolve.target), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
 }
 
+void record_image_to_image_copy(PassContext& ctx, const ImageToImageCopy& copy)
+{
+    const ImageDesc& d = ctx.desc(copy.source);
+    VkImageCopy region{};
+    region.srcSubresource = region.dstSubresource = {aspect_of(d.format), 0, 0, 1};
+    region.extent = {d.width, d.height, 1};
+    vkCmdCopyImage(ctx.cmd, ctx.image(copy.source), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, ctx.image(copy.target),
+                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+}
+
 VkBuffer PassContext::buffer(BufferRef buffer) const
 {
     const std::string& name = graph.buffers_.at(buffer.index).name;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "engine/frame_view.h"
+#include "engine/kept_image.h"
 #include "glsl/skin/skin_shared.h"
 #include "passes/bump/bump_sets.h"
 
@@ -59,14 +60,6 @@ void draw_skin_surface(PassContext& ctx, const SkinSurfaceDraw& draw, VkDescript
 void declare_skin_maps(PassBuilder& pass, const FrameView& frame, const FacialMaps& facial);
 // declare_skin_maps, and the frame's morphed vertices as vertex input (a pass that draws meshes).
 void declare_skin_inputs(PassBuilder& pass, const FrameView& frame, const FacialMaps& facial);
-
-// Images a skin surface keeps across frames (its triangle ids, its facial maps), redrawn only when
-// what they were drawn from changes. `kept_image` makes one that can be drawn, sampled and dumped;
-// `import_kept_image` brings it into this frame: with its contents when `current` (every frame
-// that uses it ends with shaders sampling it, so it is in SHADER_READ_ONLY_OPTIMAL then), to be
-// redrawn otherwise.
-Image kept_image(Context& context, VkFormat format, uint32_t size, const std::string& name);
-ImageRef import_kept_image(FrameGraph& graph, const Image& image, bool current);
 
 // The common part of the two pass objects: set 3 has `set3Samplers` samplers from binding 0 on
 // (the facial maps, the two tables, and what the pass adds); the derived pass creates its pipeline
