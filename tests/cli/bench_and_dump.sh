@@ -12,7 +12,7 @@ for key in ("device", "width", "height", "frames", "passes", "frame_ms_median"):
     assert key in b, key
 assert b["width"] == 160 and b["frames"] == 2
 names = [p["name"] for p in b["passes"]]
-assert "shadow" in names and "forward" in names and "msaa-resolve" in names and "tonemap" in names, names
+assert "shadow-copy" in names and "forward" in names and "msaa-resolve" in names and "tonemap" in names, names
 msaa = [s for s in b["sweeps"] if s["option"] == "msaa"]
 assert len(msaa) == 1 and [v["value"] for v in msaa[0]["variants"]] == ["1", "4"], msaa
 # Both skin methods, each with its own skin passes measured and reported.
@@ -43,7 +43,9 @@ PY
 python3 -c 'import json, sys; s = json.load(open(sys.argv[1]))["sweeps"]; assert [x["option"] for x in s] == ["skin-method"], s' \
     "$WORK/one.json" || fail "bench --sweeps skin-method ran other sweeps"
 "$MEDUSA" render --validation --width 96 --height 54 --out "$WORK/f.png" --dump-passes "$WORK/dump" || fail "dump exited $?"
-ls "$WORK/dump" | grep -qE '^[0-9]{2}-shadow-shadow-map\.exr$' || fail "no shadow map dump: $(ls "$WORK/dump")"
+# The key light's map: its still casters drawn into the kept map, copied into the frame's.
+ls "$WORK/dump" | grep -qE '^[0-9]{2}-shadow-still-shadow-map_still\.exr$' || fail "no kept shadow map dump: $(ls "$WORK/dump")"
+ls "$WORK/dump" | grep -qE '^[0-9]{2}-shadow-copy-shadow-map\.exr$' || fail "no shadow map dump: $(ls "$WORK/dump")"
 ls "$WORK/dump" | grep -qE '^[0-9]{2}-msaa-resolve-hdr\.exr$' || fail "no resolved hdr dump: $(ls "$WORK/dump")"
 ! ls "$WORK/dump" | grep -q 'msaa\.exr$' || fail "a multisampled image was dumped"
 "$MEDUSA" render --msaa 1 --width 96 --height 54 --out "$WORK/g.png" --dump-passes "$WORK/dump1" || fail "dump exited $?"
