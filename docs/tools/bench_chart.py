@@ -5,7 +5,8 @@
 
 Each label gets one bar per pass group, the median over its runs of each pass's GPU median,
 summed over the passes of the group. Groups: a pass's name up to the first '/', with the skin's
-blur steps (skin-blur<i>-h/-v) as one group "skin-blur (12 passes)" per surface folded together.
+blur steps (skin-blur<i>-h/-v) as one group "skin-blur (12 passes)" per surface folded together,
+and the key light's shadow passes (shadow, shadow-still, shadow-copy) as one group "shadow".
 Python's standard library only; convert to PNG with ImageMagick (`convert OUT.svg OUT.png`).
 """
 import collections
@@ -21,6 +22,8 @@ def group_of(name):
     base = name.split("/")[0]
     if re.fullmatch(r"skin-blur\d-[hv]", base):
         return "skin-blur (all steps)"
+    if base in ("shadow-still", "shadow-copy"):
+        return "shadow"
     return base
 
 
