@@ -71,6 +71,12 @@ bool is_depth_format(VkFormat format)
            format == VK_FORMAT_D32_SFLOAT_S8_UINT;
 }
 
+bool is_uint_format(VkFormat format)
+{
+    return format == VK_FORMAT_R8_UINT || format == VK_FORMAT_R16_UINT || format == VK_FORMAT_R32_UINT ||
+           format == VK_FORMAT_R32G32_UINT || format == VK_FORMAT_R32G32B32A32_UINT;
+}
+
 VkImageAspectFlags aspect_of(VkFormat format)
 {
     return is_depth_format(format) ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;

@@ -45,6 +45,7 @@ struct ImageDesc {
 };
 
 bool is_depth_format(VkFormat format);
+bool is_uint_format(VkFormat format);  // an unsigned integer colour format (sampled through a usampler)
 VkImageAspectFlags aspect_of(VkFormat format);
 uint32_t bytes_per_texel(VkFormat format);
 

@@ -7,7 +7,7 @@ namespace medusa {
 namespace {
 
 struct TonemapDraw {
-    VkPipeline pipeline;
+    VkPipeline pipeline;  // of the input's component type
     VkPipelineLayout layout;
     VkDescriptorSetLayout setLayout;
     VkSampler sampler;
@@ -31,20 +31,28 @@ public:
     {
         setLayout_ = create_set_layout(setup.context, {sampler_binding(TONEMAP_BINDING_SOURCE)});
         layout_ = create_pipeline_layout(setup.context, {setLayout_}, sizeof(glsl::TonemapPush));
-        pipeline_ = create_graphics_pipeline(
-            setup.context,
+        GraphicsPipelineDesc desc =
             fullscreen_pipeline_desc("base/tonemap.frag", layout_,
-                                     setup.graph.compatible_render_pass({setup.outputFormat}, VK_FORMAT_UNDEFINED)));
+                                     setup.graph.compatible_render_pass({setup.outputFormat}, VK_FORMAT_UNDEFINED));
+        pipeline_ = create_graphics_pipeline(setup.context, desc);
+        desc.defines = {"TONEMAP_SOURCE_UINT"};
+        uintPipeline_ = create_graphics_pipeline(setup.context, desc);
     }
 
     void declare(FrameGraph& graph, const FrameView& frame) override
     {
         const bool raw = frame.shownImage.valid();
-        TonemapDraw draw{pipeline_,
+        const ImageRef input = raw ? frame.shownImage : frame.hdr;
+        // The viewer may show any image the frame wrote: integer ones through a usampler, and
+        // those the device cannot filter (depth, integers) with nearest sampling.
+        const VkFormat format = graph.desc(input).format;
+        const bool ids = is_uint_format(format);
+        const bool filterable = !ids && !is_depth_format(format);
+        TonemapDraw draw{ids ? uintPipeline_.get() : pipeline_.get(),
                          layout_,
                          setLayout_,
-                         scene_.sampler(SamplerKind::LinearClamp),
-                         raw ? frame.shownImage : frame.hdr,
+                         scene_.sampler(filterable ? SamplerKind::LinearClamp : SamplerKind::NearestClamp),
+                         input,
                          {}};
         draw.push.exposure = scene_.scene().exposure;
         draw.push.showRaw = raw ? 1u : 0u;
@@ -55,7 +63,7 @@ private:
     const GpuScene& scene_;
     DescriptorSetLayoutHandle setLayout_;
     PipelineLayoutHandle layout_;
-    PipelineHandle pipeline_;
+    PipelineHandle pipeline_, uintPipeline_;  // float images; unsigned integer images (the viewer)
 };
 
 }  // namespace
