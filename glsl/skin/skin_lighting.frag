@@ -18,8 +18,14 @@ layout(set = SKIN_TRIANGLE_SET, binding = SKIN_TRIANGLE_BINDING_IDS) uniform usa
 layout(std430, set = SKIN_TRIANGLE_SET, binding = SKIN_TRIANGLE_BINDING_VERTICES) readonly buffer MeshVertices {
     PackedVertex meshVertices[];
 };
-layout(std430, set = SKIN_TRIANGLE_SET, binding = SKIN_TRIANGLE_BINDING_CORNERS) readonly buffer Corners {
-    uvec4 corners[];
+layout(std430, set = SKIN_TRIANGLE_SET, binding = SKIN_TRIANGLE_BINDING_INDICES) readonly buffer MeshIndices {
+    uint meshIndices[];
+};
+layout(std430, set = SKIN_TRIANGLE_SET, binding = SKIN_TRIANGLE_BINDING_COPY_SOURCE) readonly buffer CopySource {
+    uint copySource[];
+};
+layout(std430, set = SKIN_TRIANGLE_SET, binding = SKIN_TRIANGLE_BINDING_COPY_TEXSPACE) readonly buffer CopyTexspace {
+    PackedVertex copyTexspace[];
 };
 
 layout(location = 0) out vec4 outIrradiance;
@@ -45,13 +51,14 @@ Corner corner(PackedVertex v, vec2 texspaceUV)
     return c;
 }
 
-// Corner k of the triangle of id `slot` + 1. A seam copy is a mesh triangle drawn elsewhere in
-// texture space: its corners are mesh vertices (so they move with the morphed mesh), only where
-// they land differs; one table holds both kinds, so a corner costs one record and one vertex.
-Corner triangle_corner(uint slot, uint k)
+// A seam copy is a mesh triangle drawn elsewhere in texture space: its corners are mesh vertices
+// (so they move with the morphed mesh), only where they land differs. One vertex read either way
+// (lavapipe evaluates both sides of a branch that differs between pixels).
+Corner triangle_corner(uint triangle, bool seamCopy, uint k)
 {
-    uvec4 record = corners[3u * slot + k];
-    return corner(meshVertices[record.x], uintBitsToFloat(record.yz));
+    uint i = 3u * triangle + k;
+    PackedVertex v = meshVertices[seamCopy ? copySource[i] : meshIndices[i]];
+    return corner(v, seamCopy ? copyTexspace[i].q[1].zw : v.q[1].zw);
 }
 
 // Barycentric weights of `p` in the triangle and their change per pixel along x and y.
@@ -72,10 +79,11 @@ void main()
     bool covered = id != 0u;
     // An uncovered texel shades triangle 0 at its first corner (finite values throughout, uniform
     // control flow) and writes zeros.
-    uint slot = covered ? id - 1u : 0u;
-    Corner c0 = triangle_corner(slot, 0u);
-    Corner c1 = triangle_corner(slot, 1u);
-    Corner c2 = triangle_corner(slot, 2u);
+    uint triangle = covered ? (id - 1u) >> 1 : 0u;
+    bool seamCopy = covered && (id - 1u & 1u) != 0u;
+    Corner c0 = triangle_corner(triangle, seamCopy, 0u);
+    Corner c1 = triangle_corner(triangle, seamCopy, 1u);
+    Corner c2 = triangle_corner(triangle, seamCopy, 2u);
     vec3 b, dbdx, dbdy;
     barycentrics(c0, c1, c2, covered ? gl_FragCoord.xy : c0.pixel, b, dbdx, dbdy);
 

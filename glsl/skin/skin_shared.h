@@ -32,11 +32,11 @@
 // Set 4 of the texture-space lighting shader (skin_lighting.frag): which triangle covers each texel
 // (skin_triangles.frag) and the vertices the texel's surface point is rebuilt from.
 #define SKIN_TRIANGLE_SET 4
-#define SKIN_TRIANGLE_BINDING_IDS 0       // R32_UINT: 0 none, else (triangle << 1 | seam copy) + 1
-#define SKIN_TRIANGLE_BINDING_VERTICES 1  // the mesh's vertices at the frame's time (Vertex)
-// Three uvec4 per id - 1, one a corner: the mesh vertex, and where it lands in texture space (UV
-// units, as float bits; a seam copy's corner lands elsewhere than its vertex's uv).
-#define SKIN_TRIANGLE_BINDING_CORNERS 2
+#define SKIN_TRIANGLE_BINDING_IDS 0            // R32_UINT: 0 none, else (triangle << 1 | seam copy) + 1
+#define SKIN_TRIANGLE_BINDING_VERTICES 1       // the mesh's vertices at the frame's time (Vertex)
+#define SKIN_TRIANGLE_BINDING_INDICES 2        // the mesh's index buffer
+#define SKIN_TRIANGLE_BINDING_COPY_SOURCE 3    // the seam copies: the mesh vertex of each, three per triangle
+#define SKIN_TRIANGLE_BINDING_COPY_TEXSPACE 4  // where each copy vertex lands (Vertex, only uv)
 
 // Set 0 of the blur shader.
 #define SKIN_BLUR_BINDING_SOURCE 0

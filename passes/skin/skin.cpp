@@ -37,7 +37,6 @@ SkinTechnique::SkinTechnique(const TechniqueSetup& setup)
         const SeamGutter gutter = build_seam_gutter(*object->object->mesh, object->object->transform,
                                                     kSeamReachMm / params_.back().mmPerUnit);
         gutters_.push_back(upload_gutter(setup.context, gutter));
-        corners_.push_back(upload_corner_table(setup.context, *object->object->mesh, gutter));
         borders_.push_back(texture_space_border(gutter.overflow));
     }
     bump_ = std::make_unique<BumpSets>(setup.context, setup.scene, objects_, kSkinDefaultBumpHeight);
@@ -124,9 +123,8 @@ SkinTechnique::Surface SkinTechnique::add_surface(FrameGraph& graph, const Frame
 void SkinTechnique::add_texture_space(FrameGraph& graph, const FrameView& frame, size_t i, Surface& s,
                                       const SkinPush& push)
 {
-    const SkinLightingPass::Geometry geometry{stitched(frame, i) ? &gutters_[i] : nullptr, &corners_[i]};
-    const SkinLightingPass::Output lit =
-        lighting_->add(graph, frame, *s.object, s.name, s.facial, push, size_, geometry);
+    const GutterMesh* gutter = stitched(frame, i) ? &gutters_[i] : nullptr;
+    const SkinLightingPass::Output lit = lighting_->add(graph, frame, *s.object, s.name, s.facial, push, size_, gutter);
     s.irradiance = lit.irradiance;
     s.stretch = lit.stretch;
     // The border shrinks UV onto 1 - 2 border of texture space: stretch in texture-space units.

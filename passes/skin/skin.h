@@ -99,7 +99,6 @@ private:
     std::vector<SkinParams> params_;       // per skin object, validated once
     std::vector<SurfaceStretch> stretch_;  // per skin object (SkinBlurPass), in UV units
     std::vector<GutterMesh> gutters_;      // per skin object: its seam copies
-    std::vector<Buffer> corners_;          // per skin object: the lighting pass's corner table
     std::vector<float> borders_;           // per skin object: the texture-space border its copies need
     std::unique_ptr<BumpSets> bump_;
     Image beckmann_, rhod_;

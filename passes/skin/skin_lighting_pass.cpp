@@ -1,7 +1,5 @@
 #include "skin_lighting_pass.h"
 
-#include <algorithm>
-
 #include "skin_profile.h"
 
 namespace medusa {
@@ -37,16 +35,25 @@ struct LightingDraw {
     SkinSurfaceDraw surface;
     VkDescriptorSetLayout triangleSetLayout;
     ImageRef triangles;
-    VkBuffer corners;
+    const GutterMesh* gutter;  // may be null
 };
 
-// Set 4: the triangle ids, the corners of each and the vertices they index.
+// Set 4: the triangle ids and the vertices they index. Without seam copies, the copies' bindings
+// hold the mesh's indices and vertices, which no texel reads.
 VkDescriptorSet triangle_set(PassContext& ctx, const LightingDraw& draw)
 {
+    const GpuObject& object = *draw.surface.object;
+    VkBuffer copySource = object.mesh->indices.get(), copyTexspace = object.vertex_buffer();
+    if (draw.gutter && draw.gutter->vertexCount > 0) {
+        copySource = draw.gutter->source.get();
+        copyTexspace = draw.gutter->texspace.get();
+    }
     DescriptorWriter writer(ctx.allocate_set(draw.triangleSetLayout));
     writer.image(SKIN_TRIANGLE_BINDING_IDS, ctx.view(draw.triangles), draw.surface.tables.nearest)
-        .storage_buffer(SKIN_TRIANGLE_BINDING_VERTICES, draw.surface.object->vertex_buffer())
-        .storage_buffer(SKIN_TRIANGLE_BINDING_CORNERS, draw.corners);
+        .storage_buffer(SKIN_TRIANGLE_BINDING_VERTICES, object.vertex_buffer())
+        .storage_buffer(SKIN_TRIANGLE_BINDING_INDICES, object.mesh->indices.get())
+        .storage_buffer(SKIN_TRIANGLE_BINDING_COPY_SOURCE, copySource)
+        .storage_buffer(SKIN_TRIANGLE_BINDING_COPY_TEXSPACE, copyTexspace);
     writer.update(ctx.context.device());
     return writer.set();
 }
@@ -76,35 +83,21 @@ GutterMesh upload_gutter(Context& context, const SeamGutter& gutter)
     mesh.texspace = Buffer(context, texspace.size() * sizeof(Vertex),
                            VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
     mesh.texspace.write(texspace.data(), texspace.size() * sizeof(Vertex));
+    mesh.source = Buffer(context, gutter.source.size() * sizeof(uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+    mesh.source.write(gutter.source.data(), gutter.source.size() * sizeof(uint32_t));
     return mesh;
-}
-
-Buffer upload_corner_table(Context& context, const MeshData& mesh, const SeamGutter& gutter)
-{
-    // Slot 2t + s holds mesh triangle t (s = 0) or seam copy t (s = 1), as the triangle ids count.
-    const size_t meshTriangles = mesh.indices.size() / 3, copies = gutter.source.size() / 3;
-    std::vector<glm::uvec4> corners(6 * std::max<size_t>({meshTriangles, copies, 1}), glm::uvec4(0u));
-    auto record = [](uint32_t vertex, glm::vec2 texspaceUV) {
-        return glm::uvec4(vertex, glm::floatBitsToUint(texspaceUV.x), glm::floatBitsToUint(texspaceUV.y), 0u);
-    };
-    for (size_t i = 0; i < 3 * meshTriangles; ++i) {
-        const uint32_t vertex = mesh.indices[i];
-        corners[3 * (2 * (i / 3)) + i % 3] = record(vertex, mesh.vertices[vertex].uv);
-    }
-    for (size_t i = 0; i < 3 * copies; ++i)
-        corners[3 * (2 * (i / 3) + 1) + i % 3] = record(gutter.source[i], gutter.texspace[i]);
-    Buffer buffer(context, corners.size() * sizeof(glm::uvec4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
-    buffer.write(corners.data(), corners.size() * sizeof(glm::uvec4));
-    return buffer;
 }
 
 SkinLightingPass::SkinLightingPass(Context& context, FrameGraph& graph, const GpuScene& scene, const SkinShared& shared)
     : SkinSurfacePass(context, scene, shared, SKIN_BINDING_RHOD + 1), context_(context)
 {
     constexpr VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
-    triangleSetLayout_ = create_set_layout(context, {sampler_binding(SKIN_TRIANGLE_BINDING_IDS),
-                                                     storage_buffer_binding(SKIN_TRIANGLE_BINDING_VERTICES, fragment),
-                                                     storage_buffer_binding(SKIN_TRIANGLE_BINDING_CORNERS, fragment)});
+    triangleSetLayout_ =
+        create_set_layout(context, {sampler_binding(SKIN_TRIANGLE_BINDING_IDS),
+                                    storage_buffer_binding(SKIN_TRIANGLE_BINDING_VERTICES, fragment),
+                                    storage_buffer_binding(SKIN_TRIANGLE_BINDING_INDICES, fragment),
+                                    storage_buffer_binding(SKIN_TRIANGLE_BINDING_COPY_SOURCE, fragment),
+                                    storage_buffer_binding(SKIN_TRIANGLE_BINDING_COPY_TEXSPACE, fragment)});
     lightingLayout_ = create_pipeline_layout(
         context, {scene.frame_layout(), scene.material_layout(), shared.bump.layout(), setLayout_, triangleSetLayout_},
         sizeof(SkinPush));
@@ -130,9 +123,9 @@ SkinLightingPass::SkinLightingPass(Context& context, FrameGraph& graph, const Gp
 
 SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameView& frame, const GpuObject& object,
                                                const std::string& surface, const FacialMaps& facial,
-                                               const SkinPush& push, uint32_t size, Geometry geometry)
+                                               const SkinPush& push, uint32_t size, const GutterMesh* gutter)
 {
-    const ImageRef triangles = import_triangles(graph, object, surface, push, size, geometry.gutter);
+    const ImageRef triangles = import_triangles(graph, object, surface, push, size, gutter);
     Output out;
 
     ImageDesc desc;
@@ -153,7 +146,7 @@ SkinLightingPass::Output SkinLightingPass::add(FrameGraph& graph, const FrameVie
     SkinSurfaceDraw draw =
         surface_draw(lightingPipelines_.get(surface_defines(frame, object)), frame, object, facial, push);
     draw.layout = lightingLayout_;
-    pass.record(LightingDraw{draw, triangleSetLayout_, triangles, geometry.corners->get()}, record_lighting);
+    pass.record(LightingDraw{draw, triangleSetLayout_, triangles, gutter}, record_lighting);
     return out;
 }
 

@@ -22,18 +22,15 @@
 
 namespace medusa {
 
-// A surface's seam copies on the GPU for the triangle pass, three vertices a triangle: a Vertex
-// stream whose uv is each copy vertex's texture-space position. (The lighting pass reads each copy
-// corner's mesh vertex, from the mesh's own, possibly morphed, vertices, through the corner table.)
+// A surface's seam copies on the GPU, three vertices a triangle: a Vertex stream whose uv is each
+// copy vertex's texture-space position, and the mesh vertex each copy vertex is (the lighting pass
+// reads that vertex from the mesh's own, possibly morphed, vertices).
 struct GutterMesh {
     Buffer texspace;
+    Buffer source;
     uint32_t vertexCount = 0;
 };
 GutterMesh upload_gutter(Context& context, const SeamGutter& gutter);
-
-// The lighting pass's corner table of a surface (SKIN_TRIANGLE_BINDING_CORNERS): for every triangle
-// id, mesh triangle or seam copy, each corner's mesh vertex and where it lands in texture space.
-Buffer upload_corner_table(Context& context, const MeshData& mesh, const SeamGutter& gutter);
 
 class SkinLightingPass : SkinSurfacePass {
 public:
@@ -42,15 +39,11 @@ public:
     struct Output {
         ImageRef irradiance, stretch;
     };
-    // The surface's seam copies and its corner table (upload_corner_table, seam copies included).
-    struct Geometry {
-        const GutterMesh* gutter;  // null: none drawn (no seams, or --seam-gutter off)
-        const Buffer* corners;
-    };
     // Declares "skin-triangles/<surface>" and "skin-light/<surface>"; `facial` holds the surface's facial maps (cleared
-    // ones when the scene has no key light, push.facialShadowPresent = 0).
+    // ones when the scene has no key light, push.facialShadowPresent = 0); `gutter` may be null (no seams, or
+    // --seam-gutter off).
     Output add(FrameGraph& graph, const FrameView& frame, const GpuObject& object, const std::string& surface,
-               const FacialMaps& facial, const SkinPush& push, uint32_t size, Geometry geometry);
+               const FacialMaps& facial, const SkinPush& push, uint32_t size, const GutterMesh* gutter);
 
     // Bytes of the surfaces' triangle-id images (kept across frames, one per surface).
     VkDeviceSize triangle_cache_bytes() const;
