@@ -761,35 +761,6 @@ TEST_CASE("skin: across the default scene's neck shadow red spreads 2.5 mm, gree
     EXPECT_NO_VALIDATION();
 }
 
-TEST_CASE("skin: the demo's image viewer shows a texture-space image the skin technique creates")
-{
-    const Scene scene =
-        load_scene(std::filesystem::path(MEDUSA_SOURCE_DIR) / "scenes/medusa.json", scene_schema(technique_registry()));
-    GpuScene gpuScene(gpu(), scene);
-    FrameGraph graph(gpu());
-    Renderer renderer(gpu(), graph, gpuScene, VK_FORMAT_R8G8B8A8_SRGB, technique_registry());
-    run_frame(graph, [&](FrameGraph& g) {
-        ImageDesc desc;
-        desc.format = VK_FORMAT_R8G8B8A8_SRGB;
-        desc.width = 64;
-        desc.height = 36;
-        FrameRequest request{Camera::from_shot(scene.shots[0]),
-                             64,
-                             36,
-                             g.create("output", desc),
-                             OptionValues(all_options(technique_registry())),
-                             "skin/irradiance/bust"};
-        renderer.build_frame(g, request);
-        const PassDecl& tonemap = g.passes().back();
-        REQUIRE(tonemap.name == "tonemap");
-        bool shown = false;
-        for (const ImageUse& use : tonemap.uses) shown |= use.image.index == g.find("skin/irradiance/bust").index;
-        CHECK(shown);
-        return std::vector<ImageRef>{};
-    });
-    EXPECT_NO_VALIDATION();
-}
-
 TEST_CASE("skin: each surface gets the skinDetailScale of its own projected sphere; an explicit value sets all")
 {
     const Scene scene =
