@@ -52,7 +52,7 @@ struct StillKey {
 // each frame copies into frame.shadowMap before the casters that move are drawn over it. A texel's
 // depth is the nearest caster's whatever the order they are drawn in, so the map is the one that
 // drawing every caster gives. In the default scene the crystals turn and the rest stands still:
-// the rest is the snakes' and the bust's 80,000 triangles, and the copy costs far less.
+// the snakes, the bust, the orb and the floor, nearly all the triangles; the copy costs far less.
 class ShadowPass final : public Technique {
 public:
     explicit ShadowPass(const TechniqueSetup& setup) : context_(setup.context)
