@@ -31,18 +31,12 @@ std::string format_name(VkFormat format)
     }
 }
 
-bool is_depth(VkFormat format)
-{
-    return format == VK_FORMAT_D32_SFLOAT || format == VK_FORMAT_D24_UNORM_S8_UINT || format == VK_FORMAT_D16_UNORM ||
-           format == VK_FORMAT_D32_SFLOAT_S8_UINT;
-}
-
 // Depth targets are timed against a copy into a one-channel float image of their size: a full-
 // screen depth write would measure the depth unit rather than the pass's shading. An integer
 // target (the skin's triangle ids) against the float format of its size: the copy shader is float.
 VkFormat copy_format(VkFormat format)
 {
-    return is_depth(format) || format == VK_FORMAT_R32_UINT ? VK_FORMAT_R32_SFLOAT : format;
+    return is_depth_format(format) || is_uint_format(format) ? VK_FORMAT_R32_SFLOAT : format;
 }
 
 struct CopyDraw {

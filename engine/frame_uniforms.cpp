@@ -25,15 +25,15 @@ glm::mat4 key_light_matrix(const Light& light, const Sphere& bounds)
     return glm::ortho(-r, r, -r, r, 0.5f * r, 2.5f * r) * glm::lookAt(eye, bounds.center, up);
 }
 
-std::optional<glm::mat4> key_light_view_proj(const GpuScene& gpuScene)
-{
-    const Scene& scene = gpuScene.scene();
-    for (size_t i = 0; i < gpuScene.light_count(); ++i)
-        if (scene.lights[i].castsShadow) return key_light_matrix(scene.lights[i], gpuScene.bounds());
-    return std::nullopt;
-}
-
 namespace {
+
+// The key light: the first shadow-casting one among the lights the frame uniforms hold; -1: none.
+int key_light_index(const GpuScene& gpuScene)
+{
+    for (uint32_t i = 0; i < gpuScene.light_count(); ++i)
+        if (gpuScene.scene().lights[i].castsShadow) return int(i);
+    return -1;
+}
 
 glsl::GpuLight gpu_light(const Light& light, bool key)
 {
@@ -49,6 +49,13 @@ glsl::GpuLight gpu_light(const Light& light, bool key)
 
 }  // namespace
 
+std::optional<glm::mat4> key_light_view_proj(const GpuScene& gpuScene)
+{
+    const int key = key_light_index(gpuScene);
+    if (key < 0) return std::nullopt;
+    return key_light_matrix(gpuScene.scene().lights[key], gpuScene.bounds());
+}
+
 FrameUniforms make_frame_uniforms(const GpuScene& gpuScene, const Camera& camera, uint32_t width, uint32_t height)
 {
     const Scene& scene = gpuScene.scene();
@@ -62,12 +69,10 @@ FrameUniforms make_frame_uniforms(const GpuScene& gpuScene, const Camera& camera
     u.viewportHeight = float(height);
     u.environmentIntensity = scene.environment.kind == EnvironmentKind::Sky ? 1.0f : scene.environment.intensity;
     u.environmentMips = float(gpuScene.environment().desc().mipLevels);
-    int keyLight = -1;
+    const int keyLight = key_light_index(gpuScene);
     const int count = int(gpuScene.light_count());
     for (int i = 0; i < count; ++i) {
-        const bool key = scene.lights[i].castsShadow && keyLight < 0;
-        if (key) keyLight = i;
-        u.lights[i] = gpu_light(scene.lights[i], key);
+        u.lights[i] = gpu_light(scene.lights[i], i == keyLight);
     }
     u.lightCount = uint32_t(count);
     for (int i = 0; i < 9; ++i) u.irradianceSH[i] = glm::vec4(gpuScene.irradiance_sh()[i], 0.0f);

@@ -27,7 +27,7 @@ void record_tonemap(PassContext& ctx, const TonemapDraw& draw)
 
 class TonemapPass final : public Technique {
 public:
-    explicit TonemapPass(const TechniqueSetup& setup) : scene_(setup.scene)
+    explicit TonemapPass(const TechniqueSetup& setup) : context_(setup.context), scene_(setup.scene)
     {
         setLayout_ = create_set_layout(setup.context, {sampler_binding(TONEMAP_BINDING_SOURCE)});
         layout_ = create_pipeline_layout(setup.context, {setLayout_}, sizeof(glsl::TonemapPush));
@@ -36,7 +36,7 @@ public:
                                      setup.graph.compatible_render_pass({setup.outputFormat}, VK_FORMAT_UNDEFINED));
         pipeline_ = create_graphics_pipeline(setup.context, desc);
         desc.defines = {"TONEMAP_SOURCE_UINT"};
-        uintPipeline_ = create_graphics_pipeline(setup.context, desc);
+        uintDesc_ = desc;
     }
 
     void declare(FrameGraph& graph, const FrameView& frame) override
@@ -48,6 +48,7 @@ public:
         const VkFormat format = graph.desc(input).format;
         const bool ids = is_uint_format(format);
         const bool filterable = !ids && !is_depth_format(format);
+        if (ids && !uintPipeline_) uintPipeline_ = create_graphics_pipeline(context_, uintDesc_);  // on first use
         TonemapDraw draw{ids ? uintPipeline_.get() : pipeline_.get(),
                          layout_,
                          setLayout_,
@@ -60,10 +61,13 @@ public:
     }
 
 private:
+    Context& context_;
     const GpuScene& scene_;
     DescriptorSetLayoutHandle setLayout_;
     PipelineLayoutHandle layout_;
-    PipelineHandle pipeline_, uintPipeline_;  // float images; unsigned integer images (the viewer)
+    PipelineHandle pipeline_;
+    GraphicsPipelineDesc uintDesc_;  // unsigned integer images (the viewer): made when first shown
+    PipelineHandle uintPipeline_;
 };
 
 }  // namespace
