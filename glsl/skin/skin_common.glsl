@@ -143,6 +143,23 @@ vec3 skin_irradiance(vec3 worldPos, vec3 Ng, vec3 N, vec3 albedo)
     return E * pow(albedo, vec3(skin.mixRatio));
 }
 
+// A unit vector as two numbers in [-1, 1] (octahedral: the octahedron |x| + |y| + |z| = 1 unfolded
+// onto a square), and back.
+vec2 oct_encode(vec3 n)
+{
+    vec2 p = n.xy / (abs(n.x) + abs(n.y) + abs(n.z));
+    vec2 signs = vec2(p.x >= 0.0 ? 1.0 : -1.0, p.y >= 0.0 ? 1.0 : -1.0);
+    return n.z >= 0.0 ? p : (1.0 - abs(p.yx)) * signs;
+}
+
+vec3 oct_decode(vec2 p)
+{
+    vec3 n = vec3(p, 1.0 - abs(p.x) - abs(p.y));
+    vec2 signs = vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
+    if (n.z < 0.0) n.xy = (1.0 - abs(n.yx)) * signs;
+    return normalize(n);
+}
+
 vec3 skin_mapped_normal(vec3 N, vec4 worldTangent, vec3 mapped)
 {
     vec3 T = tangent_along(N, worldTangent.xyz);

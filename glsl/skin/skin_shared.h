@@ -29,7 +29,7 @@
 #define SKIN_BINDING_SCREEN_DIFFUSE 5  // screen method's composite: the blurred irradiance ...
 #define SKIN_BINDING_SCREEN_DEPTH 6    // ... and the view depth of the screen light pass
 
-// Set 4 of the texture-space lighting shader (skin_lighting.frag): which triangle covers each texel
+// Set 4 of the texture-space geometry shader (skin_geometry.frag): which triangle covers each texel
 // (skin_triangles.frag) and the vertices the texel's surface point is rebuilt from.
 #define SKIN_TRIANGLE_SET 4
 #define SKIN_TRIANGLE_BINDING_IDS 0            // R32_UINT: 0 none, else (triangle << 1 | seam copy) + 1
@@ -37,6 +37,13 @@
 #define SKIN_TRIANGLE_BINDING_INDICES 2        // the mesh's index buffer
 #define SKIN_TRIANGLE_BINDING_COPY_SOURCE 3    // the seam copies: the mesh vertex of each, three per triangle
 #define SKIN_TRIANGLE_BINDING_COPY_TEXSPACE 4  // where each copy vertex lands (Vertex, only uv)
+
+// Set 4 of the texture-space lighting shader (skin_lighting.frag): the surface point of each texel
+// (skin_geometry.frag), read with texelFetch.
+#define SKIN_GEOMETRY_SET 4
+#define SKIN_GEOMETRY_BINDING_POSITION 0  // RGBA32F: world position, alpha 1 on covered texels
+#define SKIN_GEOMETRY_BINDING_NORMALS 1   // RGBA16F: the interpolated and the shading normal, octahedral
+#define SKIN_GEOMETRY_BINDING_ALBEDO 2    // RGBA16F: the albedo (rgb)
 
 // Set 0 of the blur shader.
 #define SKIN_BLUR_BINDING_SOURCE 0

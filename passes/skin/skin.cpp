@@ -11,6 +11,7 @@
 #include "seam_gutter.h"
 #include "skin_blur_pass.h"
 #include "skin_composite_pass.h"
+#include "skin_geometry_pass.h"
 #include "skin_lighting_pass.h"
 #include "skin_screen_blur_pass.h"
 #include "skin_screen_kernel.h"
@@ -44,6 +45,7 @@ SkinTechnique::SkinTechnique(const TechniqueSetup& setup)
     rhod_ = upload_texture(setup.context, rhod_table(), VK_FORMAT_R32_SFLOAT, false);
     shared_ = std::make_unique<SkinShared>(SkinShared{*bump_, beckmann_, rhod_});
     shadow_ = std::make_unique<SkinShadowPass>(setup.context, setup.graph, setup.scene);
+    geometry_ = std::make_unique<SkinGeometryPass>(setup.context, setup.graph, setup.scene, *shared_);
     lighting_ = std::make_unique<SkinLightingPass>(setup.context, setup.graph, setup.scene, *shared_);
     blur_ = std::make_unique<SkinBlurPass>(setup.context, setup.graph, setup.scene);
     composite_ = std::make_unique<SkinCompositePass>(setup.context, setup.graph, setup.scene, *shared_);
@@ -124,14 +126,14 @@ void SkinTechnique::add_texture_space(FrameGraph& graph, const FrameView& frame,
                                       const SkinPush& push)
 {
     const GutterMesh* gutter = stitched(frame, i) ? &gutters_[i] : nullptr;
-    const SkinLightingPass::Output lit = lighting_->add(graph, frame, *s.object, s.name, s.facial, push, size_, gutter);
-    s.irradiance = lit.irradiance;
-    s.stretch = lit.stretch;
+    const SurfaceGeometry geometry = geometry_->add(graph, frame, *s.object, s.name, push, size_, gutter);
+    s.irradiance = lighting_->add(graph, frame, *s.object, s.name, s.facial, geometry, push, size_);
+    s.stretch = geometry.stretch;
     // The border shrinks UV onto 1 - 2 border of texture space: stretch in texture-space units.
     const float border = 1.0f - 2.0f * push.texspaceBorder;
     const SurfaceStretch stretch{stretch_[i].densest * border, stretch_[i].typical * border};
-    const SkinBlurPass::Chain chain = blur_->add(graph, lit.irradiance, lit.stretch, s.name, params_[i].mmPerUnit,
-                                                 stretch, size_, push.texels, kernel_);
+    const SkinBlurPass::Chain chain =
+        blur_->add(graph, s.irradiance, s.stretch, s.name, params_[i].mmPerUnit, stretch, size_, push.texels, kernel_);
     s.temp = chain.temp;
     s.blurs = chain.blurs;
     composite_->add(graph, frame, *s.object, s.name, s.facial, s.blurs, push);
@@ -157,8 +159,9 @@ VkDeviceSize SkinTechnique::texture_space_bytes(const FrameGraph& graph) const
 {
     std::vector<ImageRef> images;
     for (const Surface& s : surfaces_) {
-        // Not the facial maps and triangle ids: each surface keeps its own (kept_bytes).
-        images.insert(images.end(), {s.irradiance, s.stretch, s.temp});
+        // Not the facial maps, triangle ids, geometry and stretch: each surface keeps its own
+        // (kept_bytes).
+        images.insert(images.end(), {s.irradiance, s.temp});
         images.insert(images.end(), s.blurs.begin(), s.blurs.end());
     }
     std::erase_if(images, [](ImageRef image) { return !image.valid(); });  // the screen method has none
@@ -167,7 +170,7 @@ VkDeviceSize SkinTechnique::texture_space_bytes(const FrameGraph& graph) const
 
 VkDeviceSize SkinTechnique::kept_bytes() const
 {
-    return (lighting_ ? lighting_->triangle_cache_bytes() : 0) + shadow_->kept_bytes();
+    return geometry_->kept_bytes() + shadow_->kept_bytes();
 }
 
 VkDeviceSize SkinTechnique::screen_space_bytes(const FrameGraph& graph) const
@@ -210,7 +213,7 @@ std::vector<ReportLine> SkinTechnique::report(const FrameGraph& graph) const
             {"skin surfaces", std::to_string(objects_.size())},
             {"bounding spheres", bounds},
             {"texture-space targets", bytes},
-            {"kept per surface (facial maps, triangle ids)", keptBytes},
+            {"kept per surface (facial maps, triangle ids, geometry)", keptBytes},
             {"screen-space targets", screenBytes}};
 }
 

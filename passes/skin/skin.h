@@ -1,13 +1,16 @@
 // Skin by texture-space diffusion (docs/skin.md, docs/techniques.md section 1). For every "skin"
-// object in turn: facial shadow -> texture-space lighting (+ stretch) -> six separable blur steps
-// -> screen-space composite into frame.hdr. Every surface uses logical images of the same names
-// and shapes with disjoint lifetimes, so the graph's pool gives all of them one set of targets.
+// object in turn: facial shadow -> texture-space geometry (+ stretch) -> texture-space lighting ->
+// six separable blur steps -> screen-space composite into frame.hdr. Every surface uses logical
+// images of the same names and shapes with disjoint lifetimes, so the graph's pool gives all of
+// them one set of targets; the facial maps and the geometry are the surface's own, kept across
+// frames.
 //
-// Pass names: skin-shadow/<surface>, skin-light/<surface>, skin-blur<i>-h/<surface>,
-// skin-blur<i>-v/<surface> (i = 1..6) in bench group "skin.texture-space", and
-// skin-composite/<surface> in "skin.composite"; <surface> is the object's name.
-// Images: skin/shadow, skin/entry, skin/irradiance, skin/stretch, skin/temp, skin/blur<i>, each
-// "/<surface>".
+// Pass names: skin-shadow/<surface>, skin-triangles/<surface>, skin-geometry/<surface>,
+// skin-light/<surface>, skin-blur<i>-h/<surface>, skin-blur<i>-v/<surface> (i = 1..6) in bench
+// group "skin.texture-space", and skin-composite/<surface> in "skin.composite"; <surface> is the
+// object's name.
+// Images: skin/shadow, skin/entry, skin/triangles, skin/position, skin/normals, skin/albedo,
+// skin/stretch, skin/irradiance, skin/temp, skin/blur<i>, each "/<surface>".
 // Options: --detail-scale (skinDetailScale; a shot may set it as "skinDetailScale"), --seam-mask,
 // --seam-gutter, --skin-method (texture: the above; screen: facial shadow -> screen-space
 // irradiance -> two screen-space blur passes -> the same composite, docs/skin.md "Screen-space
@@ -29,6 +32,7 @@ namespace medusa {
 
 class BumpSets;
 class SkinShadowPass;
+class SkinGeometryPass;
 class SkinLightingPass;
 class SkinCompositePass;
 class SkinScreenLightPass;
@@ -62,7 +66,7 @@ public:
     VkDeviceSize screen_space_bytes(const FrameGraph& graph) const;
     // Bytes of the images each surface keeps across frames, outside the shared targets above:
     // its facial maps (skin_shadow_pass.h) and, once the texture method has lit it, its
-    // triangle ids (skin_lighting_pass.h).
+    // triangle ids, geometry and stretch map (skin_geometry_pass.h).
     VkDeviceSize kept_bytes() const;
     // The last frame's scale of the surface named `surface`, or the largest over the surfaces.
     float last_detail_scale(const std::string& surface = "") const;
@@ -104,6 +108,7 @@ private:
     Image beckmann_, rhod_;
     std::unique_ptr<SkinShared> shared_;
     std::unique_ptr<SkinShadowPass> shadow_;
+    std::unique_ptr<SkinGeometryPass> geometry_;
     std::unique_ptr<SkinLightingPass> lighting_;
     std::unique_ptr<SkinBlurPass> blur_;
     std::unique_ptr<SkinCompositePass> composite_;

@@ -343,10 +343,11 @@ TEST_CASE("skin: two skin surfaces use the same texture-space bytes as one")
         CHECK(a == b);
         shared += a && b ? 1 : 0;
     }
-    CHECK(shared >= 8);  // the irradiance, the temp, blurs 2-6 (blur 1 is the irradiance here), the stretch
-    // Outside the shared targets, each surface keeps its own facial maps (D32 and R16F) and
-    // triangle ids (R32_UINT), 128^2 each.
-    CHECK(one.skin().kept_bytes() >= 128 * 128 * (4 + 2 + 4));
+    CHECK(shared >= 7);  // the irradiance, the temp, blurs 2-6 (blur 1 is the irradiance here)
+    // Outside the shared targets, each surface keeps its own facial maps (D32 and R16F), triangle
+    // ids (R32_UINT) and geometry (RGBA32F position, RGBA16F normals and albedo, RG16F stretch),
+    // 128^2 each.
+    CHECK(one.skin().kept_bytes() >= 128 * 128 * (4 + 2 + 4 + 16 + 8 + 8 + 4));
     CHECK(two.skin().kept_bytes() == 2 * one.skin().kept_bytes());
     EXPECT_NO_VALIDATION();
 }
@@ -367,12 +368,14 @@ std::vector<float> used_texels(const ImageData& image, int texels)
 
 }  // namespace
 
-TEST_CASE("skin: the facial maps are drawn again only when the pose or the used texels change")
+TEST_CASE("skin: the facial maps and the surface geometry are drawn again only when the pose or the used texels change")
 {
     // The bust turning (its transform changes with time, and with it its bounds and the light's
     // frustum fitted to them) and smiling then frowning (its morph
     // weights change; their magnitude does not, so neither do its bounds nor the light's frustum
     // fitted to them): each frame must equal a fresh renderer's frame of the same time and scale.
+    // The geometry pass (surface points, normals, albedo, stretch) has the same key, and the
+    // surface's pipeline besides (its bump form: the next test).
     const std::string light =
         R"({"type": "directional", "direction": [0.5, -0.7, -0.5], "intensity": 3, "shadow": true})";
     const std::string turning = R"({"name": "a", "mesh": {"generator": "bust"}, "material": {"type": "skin"},
@@ -385,7 +388,12 @@ TEST_CASE("skin: the facial maps are drawn again only when the pose or the used 
     for (const std::string& object : {turning, smiling}) {
         const std::string scene = scene_json(object, light);
         SkinFrame frame(parse(scene), 128);
-        auto facial_passes = [&] { return frame.passes_named("skin-shadow/a"); };
+        // Both passes of the frame, or neither.
+        auto facial_passes = [&] {
+            const long facial = frame.passes_named("skin-shadow/a");
+            CHECK(frame.passes_named("skin-geometry/a") == facial);
+            return facial;
+        };
         auto fresh_hdr = [&](double time, float scale) {
             SkinFrame fresh(parse(scene), 128);
             fresh.time = time;
@@ -405,6 +413,30 @@ TEST_CASE("skin: the facial maps are drawn again only when the pose or the used 
         CHECK(facial_passes() == 1);
         CHECK(smaller[0].pixels == fresh_hdr(1.0, 0.5f));
     }
+    EXPECT_NO_VALIDATION();
+}
+
+TEST_CASE("skin: the surface geometry is drawn again when the bump form changes, the facial maps are not")
+{
+    const std::string scene =
+        scene_json(R"({"name": "a", "mesh": {"generator": "bust"}, "material": {"type": "skin",
+        "displacement": [{"generator": "pores", "params": {"size": 256, "density": 32}}]}})",
+                   R"({"type": "directional", "direction": [0.5, -0.7, -0.5], "intensity": 3, "shadow": true})");
+    Camera camera;
+    camera.position = glm::vec3(0.0f, 0.25f, 1.6f);
+    camera.target = glm::vec3(0.0f, 0.23f, 0.0f);
+    const std::vector<std::string> irradiance = {"skin/irradiance/a"};
+    auto settings = [](const char* form) {
+        return OptionSettings{{&detail_scale_option(), "1"}, {&bump_form_option(), form}};
+    };
+    SkinFrame frame(parse(scene), 128);
+    const auto screen = frame.render(camera, 64, 64, settings("screen-space"), irradiance);
+    const auto normalMap = frame.render(camera, 64, 64, settings("normal-map"), irradiance);
+    CHECK(frame.passes_named("skin-geometry/a") == 1);
+    CHECK(frame.passes_named("skin-shadow/a") == 0);
+    CHECK(normalMap[2].pixels != screen[2].pixels);
+    SkinFrame fresh(parse(scene), 128);
+    CHECK(normalMap[2].pixels == fresh.render(camera, 64, 64, settings("normal-map"), irradiance)[2].pixels);
     EXPECT_NO_VALIDATION();
 }
 
