@@ -213,7 +213,7 @@ std::vector<ReportLine> SkinTechnique::report(const FrameGraph& graph) const
             {"skin surfaces", std::to_string(objects_.size())},
             {"bounding spheres", bounds},
             {"texture-space targets", bytes},
-            {"kept per surface (facial maps, triangle ids, geometry)", keptBytes},
+            {"kept across frames, all surfaces (facial maps, triangle ids, geometry)", keptBytes},
             {"screen-space targets", screenBytes}};
 }
 
