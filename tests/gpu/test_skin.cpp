@@ -416,7 +416,8 @@ TEST_CASE("skin: the facial maps and the surface geometry are drawn again only w
     EXPECT_NO_VALIDATION();
 }
 
-TEST_CASE("skin: the surface geometry is drawn again when the bump form changes, the facial maps are not")
+TEST_CASE(
+    "skin: the surface geometry is drawn again when the bump form or the seam copies change, the facial maps are not")
 {
     const std::string scene =
         scene_json(R"({"name": "a", "mesh": {"generator": "bust"}, "material": {"type": "skin",
@@ -426,8 +427,13 @@ TEST_CASE("skin: the surface geometry is drawn again when the bump form changes,
     camera.position = glm::vec3(0.0f, 0.25f, 1.6f);
     camera.target = glm::vec3(0.0f, 0.23f, 0.0f);
     const std::vector<std::string> irradiance = {"skin/irradiance/a"};
-    auto settings = [](const char* form) {
-        return OptionSettings{{&detail_scale_option(), "1"}, {&bump_form_option(), form}};
+    auto settings = [](const char* form, const char* gutter = "on") {
+        return OptionSettings{
+            {&detail_scale_option(), "1"}, {&bump_form_option(), form}, {&seam_gutter_option(), gutter}};
+    };
+    auto fresh_irradiance = [&](const OptionSettings& options) {
+        SkinFrame fresh(parse(scene), 128);
+        return fresh.render(camera, 64, 64, options, irradiance)[2].pixels;
     };
     SkinFrame frame(parse(scene), 128);
     const auto screen = frame.render(camera, 64, 64, settings("screen-space"), irradiance);
@@ -435,8 +441,13 @@ TEST_CASE("skin: the surface geometry is drawn again when the bump form changes,
     CHECK(frame.passes_named("skin-geometry/a") == 1);
     CHECK(frame.passes_named("skin-shadow/a") == 0);
     CHECK(normalMap[2].pixels != screen[2].pixels);
-    SkinFrame fresh(parse(scene), 128);
-    CHECK(normalMap[2].pixels == fresh.render(camera, 64, 64, settings("normal-map"), irradiance)[2].pixels);
+    CHECK(normalMap[2].pixels == fresh_irradiance(settings("normal-map")));
+    // Without the seam copies the triangle ids change, and with them the geometry.
+    const auto uncopied = frame.render(camera, 64, 64, settings("normal-map", "off"), irradiance);
+    CHECK(frame.passes_named("skin-triangles/a") == 1);
+    CHECK(frame.passes_named("skin-geometry/a") == 1);
+    CHECK(frame.passes_named("skin-shadow/a") == 0);
+    CHECK(uncopied[2].pixels == fresh_irradiance(settings("normal-map", "off")));
     EXPECT_NO_VALIDATION();
 }
 
