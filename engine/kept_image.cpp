@@ -2,6 +2,25 @@
 
 namespace medusa {
 
+const Option& keep_option()
+{
+    static const Option option{
+        .name = "keep-across-frames",
+        .help = "keep the images that depend only on what did not change since the frame before (the skin's facial "
+                "maps, triangle ids and geometry, the key light's map of the casters that stand still) or draw them "
+                "again in every frame (off)",
+        .kind = OptionKind::Toggle,
+        .defaultValue = "on",
+        .sweep = {{"on", "off"}, {}},  // every pass: the kept passes belong to several groups
+    };
+    return option;
+}
+
+bool keeps_across_frames(const OptionValues& options)
+{
+    return options.toggle(keep_option());
+}
+
 Image kept_image(Context& context, VkFormat format, uint32_t size, const std::string& name)
 {
     ImageDesc desc;

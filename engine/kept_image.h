@@ -8,9 +8,15 @@
 
 #include "context.h"
 #include "frame_graph.h"
+#include "options.h"
 #include "resources.h"
 
 namespace medusa {
+
+// --keep-across-frames: off draws every kept image again in every frame, as a frame in which
+// everything moves does. The bench sweeps it to show what a still frame saves.
+const Option& keep_option();
+bool keeps_across_frames(const OptionValues& options);
 
 // An image of `size`^2 texels that can be drawn, sampled, copied from and dumped.
 Image kept_image(Context& context, VkFormat format, uint32_t size, const std::string& name);

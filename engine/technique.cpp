@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "morph_deformer.h"
+#include "kept_image.h"
 #include "msaa.h"
 
 namespace medusa {
@@ -22,7 +23,7 @@ const TechniqueInfo& frame_info()
 {
     static const TechniqueInfo info{
         .name = "frame",
-        .options = {&msaa_option()},
+        .options = {&msaa_option(), &keep_option()},
         .benchGroups = {{kMsaaResolveGroup, "MSAA resolve"}, {kMorphGroup, "morph targets"}},
     };
     return info;

@@ -76,10 +76,11 @@ public:
         std::vector<CasterPose> poses = caster_poses(*frame.scene);
         StillKey still{key_light_view_proj(*frame.scene), {}};
         std::vector<const GpuObject*> moving;
+        const bool keep = keeps_across_frames(frame.options);
         for (const CasterPose& pose : poses) {
-            // On the first frame every caster counts as still.
-            const bool moved =
-                !lastPoses_.empty() && std::find(lastPoses_.begin(), lastPoses_.end(), pose) == lastPoses_.end();
+            // On the first frame every caster counts as still; without keeping, none does.
+            const bool moved = !keep || (!lastPoses_.empty() &&
+                                         std::find(lastPoses_.begin(), lastPoses_.end(), pose) == lastPoses_.end());
             if (moved)
                 moving.push_back(pose.object);
             else

@@ -148,10 +148,11 @@ SurfaceGeometry SkinGeometryPass::add(FrameGraph& graph, const FrameView& frame,
                                       const GutterMesh* gutter)
 {
     Cache& kept = cache(object, surface, size);
-    const ImageRef triangles = import_triangles(graph, kept, object, surface, push, gutter);
+    const bool keep = keeps_across_frames(frame.options);
+    const ImageRef triangles = import_triangles(graph, kept, object, surface, push, gutter, keep);
     const VkPipeline pipeline = geometryPipelines_.get(surface_defines(frame, object));
     const GeometryKey key{kept.trianglesDrawn, object.transform, object.poseWeights, pipeline};
-    const bool current = kept.geometryDrawn == key;
+    const bool current = keep && kept.geometryDrawn == key;
     const SurfaceGeometry out{
         import_kept_image(graph, kept.position, current), import_kept_image(graph, kept.normals, current),
         import_kept_image(graph, kept.albedo, current), import_kept_image(graph, kept.stretch, current)};
@@ -174,10 +175,11 @@ SurfaceGeometry SkinGeometryPass::add(FrameGraph& graph, const FrameView& frame,
 }
 
 ImageRef SkinGeometryPass::import_triangles(FrameGraph& graph, Cache& cache, const GpuObject& object,
-                                            const std::string& surface, const SkinPush& push, const GutterMesh* gutter)
+                                            const std::string& surface, const SkinPush& push, const GutterMesh* gutter,
+                                            bool keep)
 {
     const TriangleKey key{push.texels, push.texspaceBorder, gutter};
-    const bool current = cache.trianglesDrawn == key;
+    const bool current = keep && cache.trianglesDrawn == key;
     const ImageRef triangles = import_kept_image(graph, cache.triangles, current);
     if (current) return triangles;
     graph.add_pass("skin-triangles/" + surface)

@@ -76,7 +76,7 @@ private:
     };
     Cache& cache(const GpuObject& object, const std::string& surface, uint32_t size);
     ImageRef import_triangles(FrameGraph& graph, Cache& cache, const GpuObject& object, const std::string& surface,
-                              const SkinPush& push, const GutterMesh* gutter);
+                              const SkinPush& push, const GutterMesh* gutter, bool keep);
 
     Context& context_;
     std::map<const GpuObject*, Cache> caches_;

@@ -92,7 +92,7 @@ FacialMaps SkinShadowPass::add(FrameGraph& graph, const FrameView& frame, const 
         cache.entry = kept_image(context_, kEntryFormat, size, "skin/entry/" + surface);
     }
     const FacialKey key{light.present, light.viewProj, object.transform, object.poseWeights, texels};
-    const bool current = cache.drawn == key;
+    const bool current = keeps_across_frames(frame.options) && cache.drawn == key;
     const FacialMaps out{import_kept_image(graph, cache.depth, current),
                          import_kept_image(graph, cache.entry, current)};
     if (current) return out;
