@@ -1,4 +1,4 @@
-// Images a technique keeps across frames (the skin's triangle ids and facial maps, the key
+// Images a technique keeps across frames (the skin's triangle ids, geometry and facial maps, the key
 // light's map of the casters that stand still), redrawn only when what they were drawn from
 // changes. The graph tracks an imported image's layout and accesses from frame to frame, so the
 // barriers of a kept image come from its uses like a transient's.

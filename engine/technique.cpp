@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 
-#include "morph_deformer.h"
 #include "kept_image.h"
+#include "morph_deformer.h"
 #include "msaa.h"
 
 namespace medusa {
